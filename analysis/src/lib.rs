@@ -35,7 +35,7 @@ pub use error::{AnalysisError, Result};
 pub use slope::{SlopeFit, spectral_slope};
 pub use stats::{band_power, band_rms, mean, rms, std, variance};
 pub use welch::{
-    Average, ComplexSpectrum, Detrend, Scaling, Spectrum, ValidWelch, WelchParams, coherence, csd,
-    transfer_h1, welch,
+    Average, ComplexSpectrum, Detrend, MAX_NFFT, Scaling, Spectrum, ValidWelch, WelchParams,
+    coherence, csd, transfer_h1, welch,
 };
 pub use window::Window;

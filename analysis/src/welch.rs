@@ -183,6 +183,13 @@ impl WelchParams {
                 value: nfft.to_string(),
             });
         }
+        if nfft > MAX_NFFT {
+            return Err(AnalysisError::InvalidParameter {
+                name: "nfft",
+                requirement: format!("<= {MAX_NFFT} (2^30: each FFT buffer is 8 bytes a point)"),
+                value: nfft.to_string(),
+            });
+        }
         let win = self.window.samples(nperseg);
         let scale = match self.scaling {
             Scaling::Density => 1.0 / (self.fs_hz * win.iter().map(|w| w * w).sum::<f64>()),
@@ -204,6 +211,10 @@ impl WelchParams {
         })
     }
 }
+
+/// The largest FFT length [`WelchParams::check`] accepts: 2^30 points, 8 GiB per real
+/// buffer. A larger zero padding resolves nothing a user can see and only risks the memory.
+pub const MAX_NFFT: usize = 1 << 30;
 
 /// Parameters checked against a record length, with the window and FFT plan ready.
 /// Reuse it for many records of the same length.

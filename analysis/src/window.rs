@@ -22,6 +22,11 @@ pub enum Window {
 impl Window {
     /// The `n` periodic window samples.
     pub fn samples(self, n: usize) -> Vec<f64> {
+        if n == 1 {
+            // SciPy's `get_window` returns ones for a length of 1 (`_len_guards`); the
+            // periodic formula would give the zero window, and a Welch scale of 1 / 0.
+            return vec![1.0];
+        }
         let nf = n as f64;
         (0..n)
             .map(|k| {

@@ -249,3 +249,21 @@ fn bad_parameters_are_errors() {
     assert!(e.contains("sample 7"), "{e}");
     assert!(csd(&x, &x[..99], &WelchParams::new(1.0)).is_err());
 }
+
+#[test]
+fn one_sample_segments_match_scipy_and_huge_nfft_is_refused() {
+    // scipy.signal.welch(np.arange(10.0), fs=1, nperseg=1) (SciPy 1.17): the one-sample
+    // window is [1.] (`get_window` special-cases length 1), so with the default constant
+    // detrend every segment is zero -> [0.]; with detrend=False each periodogram is x_k^2 / fs
+    // and their mean is mean(x^2) = 28.5 -> [28.5].
+    let x: Vec<f64> = (0..10).map(f64::from).collect();
+    for w in [Window::Hann, Window::Hamming, Window::Blackman, Window::Boxcar] {
+        let p = WelchParams::new(1.0).nperseg(1).window(w);
+        assert_eq!(welch(&x, &p).unwrap().values, [0.0]);
+        let r = welch(&x, &p.clone().detrend(Detrend::None)).unwrap();
+        assert_eq!(r.frequency_hz, [0.0]);
+        assert!((r.values[0] - 28.5).abs() < 1e-12, "{w:?}: {:?}", r.values);
+    }
+    let huge = WelchParams { nfft: Some(usize::MAX), ..WelchParams::new(1.0) };
+    assert!(huge.check(10).unwrap_err().to_string().contains("nfft"));
+}

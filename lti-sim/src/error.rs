@@ -67,6 +67,16 @@ pub enum LtiError {
     /// An eigenvalue or other decomposition did not converge.
     #[error("{0} did not converge")]
     NoConvergence(&'static str),
+    /// A simulation left the floating-point range (an output or state became infinite or
+    /// NaN), which for finite inputs means the model is unstable over the run.
+    #[error("lsim: the output overflowed at t = {time_s} s; {why}")]
+    Diverged {
+        /// Time of the first non-finite output or state, s.
+        time_s: f64,
+        /// Why, in words: the largest real part of the poles (continuous) or the largest
+        /// pole magnitude (discrete).
+        why: String,
+    },
     /// The pole-mirroring feedback cannot be built (uncontrollable unstable mode, defective
     /// unstable eigenvalue, or an eigenvalue on the imaginary axis within tolerance).
     #[error("cannot mirror the unstable poles: {0}")]

@@ -94,8 +94,44 @@ pub fn uniform_step(time: &[f64]) -> Result<f64> {
     Ok(dt)
 }
 
+/// Refuses a result holding a non-finite output or state: names the first sample and the
+/// poles that explain it (inputs and `x0` were checked finite, so only growth overflows).
+fn check_diverged(
+    sys: &StateSpace,
+    time: &[f64],
+    outputs: &[f64],
+    states: &[f64],
+    p: usize,
+    n: usize,
+) -> Result<()> {
+    let first = |v: &[f64], w: usize| v.iter().position(|x| !x.is_finite()).map(|i| i / w.max(1));
+    let Some(k) = [first(outputs, p), first(states, n)].into_iter().flatten().min() else {
+        return Ok(());
+    };
+    let poles = sys.poles()?;
+    let why = if sys.is_discrete() {
+        let r = poles.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        if r > 1.0 {
+            format!("the model is unstable (largest pole magnitude |z| = {r:.6})")
+        } else {
+            format!("the inputs are too large for the model (largest pole magnitude |z| = {r:.6})")
+        }
+    } else {
+        let re = poles.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+        if re > 0.0 {
+            format!("the model is unstable (max Re lambda = {re:.6} 1/s)")
+        } else {
+            format!("the inputs are too large for the model (max Re lambda = {re:.6} 1/s)")
+        }
+    };
+    Err(LtiError::Diverged { time_s: time[k], why })
+}
+
 /// Simulates `sys` over the input samples `u` (time-major, `time.len() x m`) from the
 /// initial state `x0` (zero if `None`). See the module docs for the discretization.
+///
+/// A run whose outputs or states overflow is an error ([`LtiError::Diverged`]) naming the
+/// time and the largest real part of the poles, never a result holding `inf` or `NaN`.
 pub fn lsim(
     sys: &StateSpace,
     u: &[f64],
@@ -173,5 +209,6 @@ pub fn lsim(
         }
         stepper.step(uk, &mut outputs[k * p..(k + 1) * p]);
     }
+    check_diverged(sys, time, &outputs, &states, p, n)?;
     Ok(LsimResult { time: time.to_vec(), outputs, states, n_outputs: p, n_states: n })
 }

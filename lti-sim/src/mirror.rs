@@ -17,6 +17,8 @@
 //! Then `A_u - B_u K_u = -X A_u' X^-1`, similar to `-A_u'` (the mirrored set), and the right
 //! eigenvectors of the stable eigenvalues are annihilated by `W'`, so those stay put.
 //! Eigenvalues within `tol` of the axis (integrators such as heading) are not moved.
+//! The result is verified: every eigenvalue of `A - B K` must have a real part `<= tol`, or
+//! the feedback is refused with the offending eigenvalue.
 //! Not for: defective (repeated, non-diagonalizable) unstable eigenvalues, which are reported
 //! as an error because the eigenvector basis is then rank deficient.
 
@@ -92,5 +94,46 @@ pub fn mirror_feedback(a: &Matrix, b: &Matrix, tol: Option<f64>) -> Result<Mirro
         .map_err(|_| LtiError::Mirror("an unstable mode is not controllable from B".into()))?;
     let k = b_u.transpose().to_owned() * &x_inv_wt;
     check_finite("k", &k)?;
+    verify_closed_loop(a, b, &k, tol)?;
     Ok(MirrorFeedback { k, mirrored, tolerance: tol })
+}
+
+/// Checks that every eigenvalue of `A - B K` has a real part `<= tol` (the tolerance that
+/// decided which eigenvalues were unstable: eigenvalues on the axis within it, such as a
+/// heading integrator, are left in place by design). An ill-conditioned eigenvector basis or
+/// Lyapunov solution could otherwise leave a mode unstable without a word.
+fn verify_closed_loop(a: &Matrix, b: &Matrix, k: &Matrix, tol: f64) -> Result<()> {
+    let closed = a - b * k;
+    let worst = crate::state_space::eigenvalues(&closed)?
+        .into_iter()
+        .max_by(|x, y| x.re.total_cmp(&y.re))
+        .expect("n > 0 here");
+    if worst.re > tol {
+        return Err(LtiError::Mirror(format!(
+            "the closed loop keeps the eigenvalue {:.6} {:+.6}i in the right half-plane (tolerance {tol:.3e} on the real part)",
+            worst.re, worst.im
+        )));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::matrix::from_rows;
+
+    #[test]
+    fn the_closed_loop_check_refuses_a_gain_that_leaves_a_pole_unstable() {
+        // A = diag(1, -2), B = [1; 0]: the mirroring gain K = [2, 0] moves 1 to -1; K = [0.5, 0]
+        // leaves 0.5 in the right half-plane, and K = 0 leaves 1 there.
+        let a = from_rows("a", &[vec![1.0, 0.0], vec![0.0, -2.0]], 2).unwrap();
+        let b = from_rows("b", &[vec![1.0], vec![0.0]], 1).unwrap();
+        let fb = mirror_feedback(&a, &b, None).unwrap();
+        assert!((fb.k[(0, 0)] - 2.0).abs() < 1e-12 && fb.k[(0, 1)].abs() < 1e-12);
+        for (k, unstable) in [(0.5, "0.500000"), (0.0, "1.000000")] {
+            let bad = from_rows("k", &[vec![k, 0.0]], 2).unwrap();
+            let e = verify_closed_loop(&a, &b, &bad, 1e-9).unwrap_err().to_string();
+            assert!(e.contains(unstable) && e.contains("right half-plane"), "{e}");
+        }
+    }
 }

@@ -99,6 +99,9 @@ impl DiscreteStepper {
         assert!(u.len() == m && y.len() == self.p, "step: input or output length mismatch");
         self.z[n..].copy_from_slice(u);
         let rows = self.out.len();
+        if rows == 0 {
+            return; // no state and no output: nothing to compute
+        }
         self.out.fill(0.0);
         // Four columns per pass: a quarter of the loads and stores of `out`, same
         // vectorized axpy shape. The summation order is fixed, so results are reproducible.

@@ -158,3 +158,35 @@ fn lsim_rejects_bad_input() {
     let d = turb_lti_sim::c2d(&sys, 0.2, turb_lti_sim::Discretization::Zoh).unwrap();
     assert!(lsim(&d, &[1.0; 10], &t, None, Interpolation::Zoh).is_err(), "dt mismatch");
 }
+
+#[test]
+fn an_overflowing_run_is_an_error_at_the_first_infinite_sample() {
+    // x' = x + u from x = 0 under u = 1: x(t) = e^t - 1, which leaves f64 (max ~1.8e308)
+    // at t = ln(1.8e308) = 709.78 s; on a 0.1 s grid the first infinite sample is at 709.8 s.
+    let sys = StateSpace::from_rows(&[vec![1.0]], &[vec![1.0]], &[vec![1.0]], &[vec![0.0]], None)
+        .unwrap();
+    let t = grid(20_000, 0.1);
+    let u = vec![1.0; t.len()];
+    match lsim(&sys, &u, &t, None, Interpolation::Zoh) {
+        Err(LtiError::Diverged { time_s, why }) => {
+            assert!((time_s - 709.8).abs() < 0.15, "{time_s}");
+            assert!(why.contains("unstable") && why.contains("1.000000"), "{why}");
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn models_without_states_or_outputs_are_gains_or_nothing() {
+    // No state: y = D u exactly. No state and no output: an empty result, no panic.
+    let gain = StateSpace::from_rows(&[], &[], &[vec![]], &[vec![2.5]], None).unwrap();
+    let t = grid(5, 0.1);
+    let u = [1.0, -2.0, 3.0, 0.5, 0.0];
+    for interp in [Interpolation::Zoh, Interpolation::Foh] {
+        let r = lsim(&gain, &u, &t, None, interp).unwrap();
+        assert_eq!(r.output_column(0), u.map(|x| 2.5 * x));
+    }
+    let none = StateSpace::from_rows(&[], &[], &[], &[], None).unwrap();
+    let r = lsim(&none, &[], &t, None, Interpolation::Foh).unwrap();
+    assert!(r.outputs.is_empty() && r.states.is_empty());
+}

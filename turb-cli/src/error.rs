@@ -22,6 +22,26 @@ pub enum CliError {
     /// An option value is invalid.
     #[error("{0}")]
     Usage(String),
+    /// A request beyond a resource limit (sample count, memory cap, free disk).
+    #[error("{0}")]
+    Limit(String),
+    /// A result holds a non-finite value: where, and why.
+    #[error("{0}")]
+    NonFinite(String),
+    /// Standard output was closed by its reader (`turb gust | head`): ends quietly.
+    #[error("standard output closed")]
+    BrokenPipe,
+    /// An output file or folder refused or failed.
+    #[error(transparent)]
+    Output(#[from] turb_output::OutputError),
+    /// An error with the place it arose: a file and key of a scenario, a series, a command.
+    #[error("{context}: {source}")]
+    Context {
+        /// Where (for example `iris.toml: key 'sources.gust'`).
+        context: String,
+        /// What went wrong there.
+        source: Box<CliError>,
+    },
     /// A linear-systems error.
     #[error(transparent)]
     Lti(#[from] turb_lti_sim::LtiError),
@@ -38,3 +58,18 @@ pub enum CliError {
 
 /// Result alias for commands.
 pub type Result<T> = std::result::Result<T, CliError>;
+
+/// Adds the place of an error: `result.context(|| format!("series '{k}'"))`.
+pub trait Context<T> {
+    /// Wraps the error with `context()`, unless it is a closed pipe (which stays quiet).
+    fn context(self, context: impl FnOnce() -> String) -> Result<T>;
+}
+
+impl<T, E: Into<CliError>> Context<T> for std::result::Result<T, E> {
+    fn context(self, context: impl FnOnce() -> String) -> Result<T> {
+        self.map_err(|e| match e.into() {
+            CliError::BrokenPipe => CliError::BrokenPipe,
+            source => CliError::Context { context: context(), source: Box::new(source) },
+        })
+    }
+}

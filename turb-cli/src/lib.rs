@@ -9,7 +9,9 @@
 
 pub mod commands;
 pub mod error;
+pub mod limits;
 pub mod model_io;
+pub mod output;
 pub mod plot;
 pub mod scenario;
 pub mod table;

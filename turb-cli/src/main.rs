@@ -4,6 +4,8 @@
 //! file; bad input prints one line on stderr and exits with status 2, and an output file is
 //! written whole or not at all.
 
+use turb_cli::error::CliError;
+use turb_cli::limits::Limits;
 use turb_cli::{commands, model_io};
 
 use clap::{Parser, Subcommand};
@@ -12,6 +14,9 @@ use clap::{Parser, Subcommand};
 #[derive(Debug, Parser)]
 #[command(name = "turb", version, about, long_about = None)]
 struct Cli {
+    /// Memory a command may use, e.g. 4GiB or 500MB [default: half of this machine's memory]
+    #[arg(long, global = true, value_name = "SIZE")]
+    max_memory: Option<String>,
     #[command(subcommand)]
     command: Command,
 }
@@ -73,6 +78,21 @@ enum Command {
     Run(commands::run::RunArgs),
 }
 
+/// A clap error as one line: its first paragraph (which lists missing arguments by name),
+/// without the `error: ` prefix.
+fn clap_one_line(e: &clap::Error) -> String {
+    let text = e.to_string();
+    let first: Vec<&str> = text
+        .lines()
+        .skip_while(|l| l.trim().is_empty())
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect();
+    let line = first.join(" ");
+    let line = line.trim_start_matches("error: ");
+    if line.is_empty() { "invalid arguments".to_string() } else { line.to_string() }
+}
+
 fn main() {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
@@ -86,27 +106,34 @@ fn main() {
                 let _ = e.print();
                 std::process::exit(2);
             }
-            let text = e.to_string();
-            let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("invalid arguments");
-            eprintln!("turb: {}", first.trim_start_matches("error: "));
+            eprintln!("turb: {}", clap_one_line(&e));
             std::process::exit(2);
         }
     };
-    let result = match &cli.command {
-        Command::Psd(a) => commands::psd::run(a),
-        Command::Coherence(a) => commands::coherence::run(a),
-        Command::C2d(a) => commands::c2d::run(a),
-        Command::Lsim(a) => commands::lsim::run(a),
-        Command::Gust(a) => commands::gust::run(a),
-        Command::Ceti(a) => commands::ceti::run_ceti(a),
-        Command::Ade(a) => commands::ceti::run_ade(a),
-        Command::Vehicle(a) => commands::vehicle::run(a),
-        Command::Simulate(a) => commands::simulate::run(a),
-        Command::Spectrum(a) => commands::spectrum::run(a),
-        Command::Run(a) => commands::run::run(a),
-    };
-    if let Err(e) = result {
-        eprintln!("turb: {}", model_io::one_line(&e.to_string()));
-        std::process::exit(2);
+    let result = Limits::new(cli.max_memory.as_deref()).and_then(|limits| {
+        let l = &limits;
+        match &cli.command {
+            Command::Psd(a) => commands::psd::run(a, l),
+            Command::Coherence(a) => commands::coherence::run(a, l),
+            Command::C2d(a) => commands::c2d::run(a),
+            Command::Lsim(a) => commands::lsim::run(a, l),
+            Command::Gust(a) => commands::gust::run(a, l),
+            Command::Ceti(a) => commands::ceti::run_ceti(a, l),
+            Command::Ade(a) => commands::ceti::run_ade(a, l),
+            Command::Vehicle(a) => commands::vehicle::run(a),
+            Command::Simulate(a) => commands::simulate::run(a, l),
+            Command::Spectrum(a) => commands::spectrum::run(a, l),
+            Command::Run(a) => commands::run::run(a, l),
+        }
+    });
+    match result {
+        Ok(()) => {}
+        // A closed pipe ends quietly with the status of a process killed by SIGPIPE
+        // (128 + 13), as `yes | head` does.
+        Err(CliError::BrokenPipe) => std::process::exit(141),
+        Err(e) => {
+            eprintln!("turb: {}", model_io::one_line(&e.to_string()));
+            std::process::exit(2);
+        }
     }
 }

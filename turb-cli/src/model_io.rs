@@ -1,7 +1,8 @@
 //! Reading and writing model files (JSON or TOML by extension).
 
 use crate::error::{CliError, Result};
-use crate::table::{extension, write_atomic};
+use crate::output::{Output, stdout_bytes};
+use crate::table::extension;
 use turb_lti_sim::ModelFile;
 
 /// Reads a model file; unknown fields, wrong shapes and non-finite entries are errors that
@@ -18,26 +19,25 @@ pub fn read_model(path: &str) -> Result<ModelFile> {
     Ok(file)
 }
 
-/// Writes a model file as JSON (or TOML for a `.toml` path); `None` prints JSON to stdout.
-pub fn write_model(file: &ModelFile, output: Option<&str>) -> Result<()> {
+/// The extensions of model files.
+pub const MODEL_EXTENSIONS: [&str; 2] = ["json", "toml"];
+
+/// Writes a model file to the checked `output` as JSON (or TOML for a `.toml` path; JSON on
+/// standard output). A model with a non-finite entry is an error and nothing is written.
+pub fn write_model(file: &ModelFile, output: &Output) -> Result<()> {
+    file.to_state_space().map_err(|e| CliError::NonFinite(format!("the model to write: {e}")))?;
     let json = || serde_json::to_string_pretty(file).expect("a model serializes") + "\n";
     match output {
-        None => {
-            print!("{}", json());
-            Ok(())
-        }
-        Some(path) => {
-            let text = match extension(path).as_deref() {
-                Some("toml") => toml::to_string(file)
-                    .map_err(|e| CliError::Format { path: path.into(), message: e.to_string() })?,
-                Some("json") => json(),
-                _ => {
-                    return Err(CliError::Usage(format!(
-                        "-o {path}: a model file must end in .json or .toml"
-                    )));
-                }
+        Output::Stdout => stdout_bytes(json().as_bytes()),
+        Output::File(target) => {
+            let text = match target.extension() {
+                "toml" => toml::to_string(file).map_err(|e| CliError::Format {
+                    path: target.path().display().to_string(),
+                    message: e.to_string(),
+                })?,
+                _ => json(),
             };
-            write_atomic(path, text.as_bytes())
+            Ok(turb_output::write_atomic(target, text.as_bytes())?)
         }
     }
 }

@@ -1,8 +1,10 @@
 //! Tables of named f64 columns: read from CSV, written as CSV, NPY or JSON, whole or not at
-//! all (a temporary file in the target directory, renamed into place).
+//! all (a temporary file in the target directory, renamed into place), never with a
+//! non-finite value.
 
-use crate::error::{CliError, Result};
-use std::io::Write;
+use crate::error::{CliError, Context, Result};
+use crate::limits::{Limits, TEXT_BYTES_PER_VALUE};
+use crate::output::{Format, Output, push_number, stdout_bytes};
 use std::path::Path;
 
 /// Named columns of equal length.
@@ -32,16 +34,29 @@ impl Table {
         self.names.iter().position(|n| n == name).map(|i| self.columns[i].as_slice())
     }
 
-    /// Reads a CSV file with a header row; every other cell must parse as a finite number.
-    pub fn read_csv(path: &str) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| CliError::Io { path: path.into(), source })?;
+    /// Reads a CSV file with a header row; every other cell must parse as a finite number
+    /// and column names must be distinct. The file's size is checked against `limits` first
+    /// (the text and its columns: at most 5 bytes held per byte of file, a number taking at
+    /// least 2 bytes of text and 8 in memory).
+    pub fn read_csv(path: &str, limits: &Limits) -> Result<Self> {
+        let io = |source| CliError::Io { path: path.into(), source };
+        let size = std::fs::metadata(path).map_err(io)?.len();
+        limits.check(&format!("reading {path}"), 5.0 * size as f64, "5 bytes per byte of CSV")?;
+        let text = std::fs::read_to_string(path).map_err(io)?;
         let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
         let fmt = |message: String| CliError::Format { path: path.into(), message };
         let names: Vec<String> =
             rdr.headers().map_err(|e| fmt(e.to_string()))?.iter().map(str::to_string).collect();
         if names.is_empty() || names.iter().all(String::is_empty) {
             return Err(fmt("no header row".into()));
+        }
+        for (i, n) in names.iter().enumerate() {
+            if n.is_empty() {
+                return Err(fmt(format!("header: column {} has no name", i + 1)));
+            }
+            if names[..i].contains(n) {
+                return Err(fmt(format!("header: column name '{n}' appears twice")));
+            }
         }
         let mut columns = vec![Vec::new(); names.len()];
         for (r, rec) in rdr.records().enumerate() {
@@ -66,8 +81,26 @@ impl Table {
         Ok(Self { names, columns })
     }
 
-    /// CSV text: the header, then one row per sample; numbers in Rust's shortest
-    /// round-trip form, so writing and reading back is exact.
+    /// Refuses a table holding a non-finite value, naming the column and the row (and the
+    /// first column's value there, a time or a frequency).
+    pub fn check_finite(&self) -> Result<()> {
+        for (c, col) in self.columns.iter().enumerate() {
+            if let Some(r) = col.iter().position(|v| !v.is_finite()) {
+                let at = match (c, self.columns.first()) {
+                    (0, _) | (_, None) => format!("row {r}"),
+                    (_, Some(first)) => format!("row {r} ({} = {})", self.names[0], first[r]),
+                };
+                return Err(CliError::NonFinite(format!(
+                    "column '{}' {at} is {}",
+                    self.names[c], col[r]
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// CSV text: the header, then one row per sample; numbers in the shortest round-trip
+    /// form of [`push_number`], so writing and reading back is exact.
     pub fn to_csv(&self) -> String {
         let mut s = self.names.join(",");
         s.push('\n');
@@ -76,7 +109,7 @@ impl Table {
                 if c > 0 {
                     s.push(',');
                 }
-                s.push_str(&col[r].to_string());
+                push_number(&mut s, col[r]);
             }
             s.push('\n');
         }
@@ -120,29 +153,38 @@ impl Table {
         buf
     }
 
-    /// Writes to `output` by its extension (`.csv`, `.npy`, `.json`), or CSV to stdout when
-    /// `output` is `None`.
-    pub fn write(&self, output: Option<&str>) -> Result<()> {
+    /// Writes to the checked `output` in its format (CSV on standard output), whole or
+    /// not at all; a non-finite value is an error and nothing is written.
+    pub fn write(&self, output: &Output) -> Result<()> {
+        let bytes = self.encode(output.format())?;
         match output {
-            None => {
-                let mut out = std::io::stdout().lock();
-                out.write_all(self.to_csv().as_bytes())
-                    .map_err(|source| CliError::Io { path: "<stdout>".into(), source })
-            }
-            Some(path) => {
-                let bytes = match extension(path).as_deref() {
-                    Some("csv") => self.to_csv().into_bytes(),
-                    Some("npy") => self.to_npy(),
-                    Some("json") => self.to_json().into_bytes(),
-                    _ => {
-                        return Err(CliError::Usage(format!(
-                            "-o {path}: the extension must be .csv, .npy or .json"
-                        )));
-                    }
-                };
-                write_atomic(path, &bytes)
-            }
+            Output::Stdout => stdout_bytes(&bytes),
+            Output::File(target) => Ok(turb_output::write_atomic(target, &bytes)?),
         }
+    }
+
+    /// Writes the table as CSV to `path` (a file of a study's folder); a non-finite value is
+    /// an error naming the file.
+    pub fn write_csv_file(&self, path: &Path) -> Result<()> {
+        let name = path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+        let bytes = self.encode(Format::Csv).context(|| name)?;
+        write_atomic(&path.to_string_lossy(), &bytes)
+    }
+
+    /// The bytes of the table in `format`; a non-finite value is an error.
+    pub fn encode(&self, format: Format) -> Result<Vec<u8>> {
+        self.check_finite()?;
+        Ok(match format {
+            Format::Csv => self.to_csv().into_bytes(),
+            Format::Npy => self.to_npy(),
+            Format::Json => self.to_json().into_bytes(),
+        })
+    }
+
+    /// Bytes held to write a table of `rows x columns` values as text: the values and their
+    /// text (for [`Limits::check`]).
+    pub fn text_bytes(rows: usize, columns: usize) -> f64 {
+        rows as f64 * columns as f64 * (8 + TEXT_BYTES_PER_VALUE) as f64
     }
 }
 
@@ -151,21 +193,9 @@ pub fn extension(path: &str) -> Option<String> {
     Path::new(path).extension().map(|e| e.to_string_lossy().to_ascii_lowercase())
 }
 
-/// Writes `bytes` to `path` whole or not at all: a temporary file beside it, then rename.
+/// Writes `bytes` to `path` whole or not at all (a file of a study's staging folder),
+/// after checking the target as [`turb_output::FileTarget::check`] does.
 pub fn write_atomic(path: &str, bytes: &[u8]) -> Result<()> {
-    let target = Path::new(path);
-    let dir = target.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let io = |source| CliError::Io { path: path.into(), source };
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, target)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.map_err(io)
+    let target = turb_output::FileTarget::check(Path::new(path), &[])?;
+    Ok(turb_output::write_atomic(&target, bytes)?)
 }

@@ -175,6 +175,8 @@ fn bad_input_exits_2_with_one_line_and_no_output_file() {
     let (path, _, _) = signal_csv(dir.path());
     let out = dir.path().join("never.csv");
     let o = out.to_str().unwrap();
+    let out_json = dir.path().join("never.json");
+    let oj = out_json.to_str().unwrap();
     let nan_csv = dir.path().join("nan.csv");
     std::fs::write(&nan_csv, "time,u\n0,1\n0.1,nan\n0.2,3\n").unwrap();
     let bad_model = write_model(
@@ -204,7 +206,9 @@ fn bad_input_exits_2_with_one_line_and_no_output_file() {
         (vec!["coherence", "--input", &path, "--x", "u", "--y", "nope", "-o", o], "nope"),
         (vec!["c2d", "--model", &bad_model, "--dt", "0.1"], "colour"),
         (vec!["c2d", "--model", &wrong_shape, "--dt", "0.1"], "columns"),
-        (vec!["c2d", "--model", &good_model, "--dt", "0", "-o", o], "dt"),
+        (vec!["c2d", "--model", &good_model, "--dt", "0", "-o", oj], "dt"),
+        // the output is checked before any work: a table extension for a model is refused
+        (vec!["c2d", "--model", &good_model, "--dt", "0", "-o", o], "extension must be .json"),
         (
             vec!["c2d", "--model", &good_model, "--dt", "0.1", "--method", "zoh", "--prewarp", "3"],
             "prewarp",
@@ -217,7 +221,7 @@ fn bad_input_exits_2_with_one_line_and_no_output_file() {
     ];
     for (args, needle) in cases {
         assert_fails(&args, needle);
-        assert!(!out.exists(), "{args:?} left an output file");
+        assert!(!out.exists() && !out_json.exists(), "{args:?} left an output file");
     }
     // no temporary files left behind either
     let leftovers: Vec<_> = std::fs::read_dir(dir.path())

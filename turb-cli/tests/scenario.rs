@@ -368,15 +368,27 @@ channels = ["u", "w"]
     // a missing model file names itself
     let bad = write(tmp.path(), "bad.toml", &scenario("file = \"nope.json\""));
     assert_fails(&["run", &bad, "-o", &tmp.path().join("x").to_string_lossy()], "nope.json");
-    // a failed run leaves no output folder behind
-    assert!(!tmp.path().join("x").exists() && !tmp.path().join("x.partial").exists());
-    // a run replaces an earlier output folder whole
-    let stale = dirs[0].join("stale.csv");
-    std::fs::write(&stale, "old").unwrap();
+    // a failed run leaves no output folder behind, nor a staging folder or lock beside it
+    let names: Vec<String> = std::fs::read_dir(tmp.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(!names.iter().any(|n| n.starts_with("x")), "{names:?}");
+    // a file of the user's in an earlier output: refused, nothing changed
+    let mine = dirs[0].join("mine.csv");
+    std::fs::write(&mine, "mine").unwrap();
     let path = tmp.path().join("file.toml").to_string_lossy().to_string();
-    let (code, _, err) = common::turb(&["run", &path, "-o", &dirs[0].to_string_lossy()]);
+    let before = std::fs::read(dirs[0].join("sim.csv")).unwrap();
+    assert_fails(&["run", &path, "-o", &dirs[0].to_string_lossy()], "mine.csv");
+    assert!(mine.is_file() && std::fs::read(dirs[0].join("sim.csv")).unwrap() == before);
+    // without it, a run replaces the earlier output whole: the figure it no longer makes goes
+    std::fs::remove_file(&mine).unwrap();
+    let no_figure = scenario("file = \"quad.json\"");
+    let no_figure = &no_figure[..no_figure.find("[figures.f]").unwrap()];
+    let path = write(tmp.path(), "file.toml", no_figure);
+    let (code, _, err) = common::turb(&["run", &path, "-o", &format!("{}/", dirs[0].display())]);
     assert_eq!(code, 0, "{err}");
-    assert!(!stale.exists() && dirs[0].join("sim.csv").is_file());
+    assert!(!dirs[0].join("f.png").exists() && dirs[0].join("sim.csv").is_file());
 }
 
 /// Rate-gust signs: `+q+r` flips r against the default `+q-r` and leaves the rest, sample for

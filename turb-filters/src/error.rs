@@ -17,6 +17,17 @@ pub enum FilterError {
     /// Karman), or an operation the method does not support.
     #[error("{0}")]
     NotApplicable(String),
+    /// A buffer of the requested size cannot be had (its byte count overflows, or the
+    /// allocator refused it): the request is too large for this machine.
+    #[error("{what}: cannot allocate {count} elements ({bytes} bytes)")]
+    Allocation {
+        /// What the buffer holds, with the parameter that sized it.
+        what: &'static str,
+        /// Elements requested.
+        count: usize,
+        /// Bytes requested (may exceed the address space).
+        bytes: u128,
+    },
     /// An error from the spectra.
     #[error(transparent)]
     Spectra(#[from] turb_spectra::SpectraError),
@@ -35,4 +46,23 @@ pub fn positive(name: &'static str, value: f64) -> Result<f64> {
     } else {
         Err(FilterError::InvalidParameter { name, requirement: "finite and > 0", value })
     }
+}
+
+/// A vector of `count` copies of `value`, or [`FilterError::Allocation`] where the memory
+/// cannot be had (`Vec::try_reserve_exact`): a huge request is an error, never an abort.
+pub fn filled<T: Clone>(count: usize, value: T, what: &'static str) -> Result<Vec<T>> {
+    let mut v = reserved(count, what)?;
+    v.resize(count, value);
+    Ok(v)
+}
+
+/// An empty vector with room for `count` elements, or [`FilterError::Allocation`].
+pub fn reserved<T>(count: usize, what: &'static str) -> Result<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(count).map_err(|_| FilterError::Allocation {
+        what,
+        count,
+        bytes: count as u128 * std::mem::size_of::<T>() as u128,
+    })?;
+    Ok(v)
 }

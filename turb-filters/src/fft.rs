@@ -7,7 +7,7 @@
 //! its sample variance equals `sum_k A_k^2 / 2` exactly (Parseval) — the predicted variance.
 //! Block generation only: a record of N samples is made whole, not streamed.
 
-use crate::error::{Result, positive};
+use crate::error::{Result, filled, positive};
 use crate::forming::{RateSigns, rate_time_constants};
 use num_complex::Complex;
 use rand::RngExt;
@@ -35,9 +35,12 @@ pub fn synthesize(
     let gain = |sign: f64, tau: f64, w: f64| {
         Complex::new(0.0, sign * w / airspeed) / Complex::new(1.0, w * tau)
     };
+    let mut out = filled(n, [0.0; 6], "fft record (n_steps)")?;
+    let mut spec0 = filled(nb, Complex::new(0.0, 0.0), "fft spectrum (n_steps)")?;
+    let mut spec1 = filled(nb, Complex::new(0.0, 0.0), "fft spectrum (n_steps)")?;
+    let mut buf = filled(n, 0.0, "fft buffer (n_steps)")?;
     let mut planner = RealFftPlanner::<f64>::new();
     let c2r = planner.plan_fft_inverse(n.max(1));
-    let mut out = vec![[0.0; 6]; n];
     let mut var = [0.0; 6];
     // (component, output index, rate filter (sign, tau, output index))
     type Channel = (Component, usize, Option<(f64, f64, usize)>);
@@ -47,9 +50,6 @@ pub fn synthesize(
         (Component::W, 2, Some((sq, tau_q, 4))),
         (Component::P, 3, None),
     ];
-    let mut spec0 = vec![Complex::new(0.0, 0.0); nb];
-    let mut spec1 = vec![Complex::new(0.0, 0.0); nb];
-    let mut buf = vec![0.0; n];
     for (ch, (comp, idx, rate)) in channels.into_iter().enumerate() {
         spec0.fill(Complex::new(0.0, 0.0));
         spec1.fill(Complex::new(0.0, 0.0));

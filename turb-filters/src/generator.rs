@@ -243,7 +243,7 @@ impl ValidGustConfig {
             return Ok(GustSeries { dt: self.cfg.dt, samples });
         }
         let mut g = self.generator(realization)?;
-        let mut samples = vec![[0.0; 6]; n_steps];
+        let mut samples = crate::error::filled(n_steps, [0.0; 6], "gust record (n_steps)")?;
         g.fill(&mut samples);
         Ok(GustSeries { dt: self.cfg.dt, samples })
     }

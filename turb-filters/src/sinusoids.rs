@@ -14,7 +14,7 @@
 //! variance is `sum_k Phi_t(omega_k) d omega_k |G|^2`, the truncated and discretized target;
 //! [`SinusoidBank::predicted_variance`] reports it per realization.
 
-use crate::error::{FilterError, Result, positive};
+use crate::error::{FilterError, Result, filled, positive, reserved};
 use crate::forming::{RateSigns, rate_time_constants};
 use num_complex::Complex;
 use rand::RngExt;
@@ -115,9 +115,10 @@ impl SinusoidBank {
         };
         let mut make = |ch: usize, comp: Component, rate: Option<(f64, f64)>| -> Result<Bank> {
             let rng = &mut rngs[ch];
-            let mut rot = Vec::with_capacity(opts.n_terms);
-            let mut coef0 = Vec::with_capacity(opts.n_terms);
-            let mut coef1 = Vec::new();
+            const WHAT: &str = "sinusoid terms (n_terms)";
+            let mut rot = reserved(opts.n_terms, WHAT)?;
+            let mut coef0 = reserved(opts.n_terms, WHAT)?;
+            let mut coef1 = reserved(if rate.is_some() { opts.n_terms } else { 0 }, WHAT)?;
             for k in 0..opts.n_terms {
                 let off = match opts.spacing {
                     Spacing::Uniform => 0.5,
@@ -135,7 +136,7 @@ impl SinusoidBank {
             }
             let outputs = if rate.is_some() { 2 } else { 1 };
             Ok(Bank {
-                z: vec![Complex::new(1.0, 0.0); rot.len()],
+                z: filled(rot.len(), Complex::new(1.0, 0.0), WHAT)?,
                 rot,
                 coef: [coef0, coef1],
                 outputs,

@@ -5,6 +5,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::{Map, Value, json};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+use turb_cli::scenario::Scenario;
 
 /// Stages the scenario runner reports (for the progress bar's length).
 const STAGES: u64 = 6;
@@ -21,14 +22,13 @@ pub struct Options {
 }
 
 fn write(path: &Path, text: &str) -> Result<(), String> {
-    let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, text).map_err(|e| format!("{}: {e}", tmp.display()))?;
-    std::fs::rename(&tmp, path).map_err(|e| format!("{}: {e}", path.display()))
+    turb_cli::table::write_atomic(&path.to_string_lossy(), text.as_bytes())
+        .map_err(|e| e.to_string())
 }
 
-/// Runs the study; returns the wall time per scenario and stage.
-pub fn reproduce(o: &Options) -> Result<Value, String> {
-    let start = Instant::now();
+/// The scenario files of `folder`, sorted, parsed and (with `quick`) shortened, with the
+/// memory each run holds checked against the default cap.
+fn scenarios(o: &Options) -> Result<Vec<(PathBuf, Scenario)>, String> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(&o.scenarios)
         .map_err(|e| format!("{}: {e}", o.scenarios.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
@@ -38,17 +38,36 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
     if files.is_empty() {
         return Err(format!("{}: no scenario files", o.scenarios.display()));
     }
-    let scenarios = files
-        .iter()
+    let limits = turb_cli::limits::Limits::default();
+    files
+        .into_iter()
         .map(|f| {
             let s = turb_cli::scenario::load(&f.to_string_lossy()).map_err(|e| e.to_string())?;
-            Ok::<_, String>(match o.quick {
+            let s = match o.quick {
                 Some(q) => s.quick(q),
                 None => s,
-            })
+            };
+            turb_cli::scenario::checks::check_memory(&s, &o.scenarios, &limits)
+                .map_err(|e| format!("{}: {e}", f.display()))?;
+            Ok((f, s))
         })
-        .collect::<Result<Vec<_>, _>>()?;
-    std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
+        .collect()
+}
+
+/// Runs the study into `o.out` (one output folder, checked and locked before any work and
+/// swapped into place whole once everything is written: see `turb_output::OutputDir`);
+/// returns the wall time per scenario and stage.
+pub fn reproduce(o: &Options) -> Result<Value, String> {
+    let start = Instant::now();
+    let scenarios = scenarios(o)?;
+    let template_path = o.scenarios.join("REPORT.template.md");
+    let mut inputs: Vec<PathBuf> = vec![template_path.clone()];
+    for (f, s) in &scenarios {
+        inputs.extend(turb_cli::scenario::inputs(s, f).map_err(|e| e.to_string())?);
+    }
+    let refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
+    let dir = turb_output::OutputDir::prepare(&o.out, &refs).map_err(|e| e.to_string())?;
+    let staging = dir.staging().to_path_buf();
     let bar = ProgressBar::with_draw_target(
         Some(STAGES * scenarios.len() as u64),
         ProgressDrawTarget::stderr(),
@@ -60,19 +79,18 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
     );
     let mut summary = Map::new();
     let mut timings = Map::new();
-    for s in &scenarios {
+    for (file, s) in &scenarios {
         let name = s.scenario.name.clone();
-        let dir = o.out.join(&name);
         let t0 = Instant::now();
         let mut first = true;
-        let report = turb_cli::scenario::run_replacing(s, &o.scenarios, &dir, &mut |stage| {
+        let report = turb_cli::scenario::run(s, &o.scenarios, &staging.join(&name), &mut |stage| {
             if !first {
                 bar.inc(1);
             }
             first = false;
             bar.set_message(format!("{name}: {stage}"));
         })
-        .map_err(|e| format!("{name}: {e}"))?;
+        .map_err(|e| format!("{}: {e}", file.display()))?;
         bar.inc(1);
         let mut t = Map::new();
         for (stage, secs) in &report.timings {
@@ -83,7 +101,7 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
         summary.insert(name, report.summary);
     }
     bar.set_message("report");
-    let summary_path = o.out.join("summary.json");
+    let summary_path = staging.join("summary.json");
     write(
         &summary_path,
         &(serde_json::to_string_pretty(&Value::Object(summary)).expect("json") + "\n"),
@@ -93,19 +111,19 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
         .map_err(|e| format!("{}: {e}", summary_path.display()))?;
     let parsed: Value =
         serde_json::from_str(&text).map_err(|e| format!("{}: {e}", summary_path.display()))?;
-    let template_path = o.scenarios.join("REPORT.template.md");
     let template = std::fs::read_to_string(&template_path)
         .map_err(|e| format!("{}: {e}", template_path.display()))?;
     let report = crate::report::render(&template, &parsed)
         .map_err(|e| format!("{}: {e}", template_path.display()))?;
-    write(&o.out.join("REPORT.md"), &report)?;
+    write(&staging.join("REPORT.md"), &report)?;
     bar.finish_and_clear();
     timings.insert("total".into(), json!(start.elapsed().as_secs_f64()));
     let timings = Value::Object(timings);
     write(
-        &o.out.join("timings.json"),
+        &staging.join("timings.json"),
         &(serde_json::to_string_pretty(&timings).expect("json") + "\n"),
     )?;
+    dir.commit("reproduce").map_err(|e| e.to_string())?;
     Ok(timings)
 }
 
@@ -154,7 +172,8 @@ mod tests {
                 "{} differs",
                 rel.display()
             );
-            *compared.entry(p.extension().unwrap().to_string_lossy().to_string()).or_default() += 1;
+            let ext = p.extension().map_or_else(String::new, |e| e.to_string_lossy().to_string());
+            *compared.entry(ext).or_default() += 1;
         }
         // The comparison covered what the summary lists: every series with its PSD (CSV, JSON
         // record) and every figure (PNG, SVG) of every scenario, and the report.
@@ -176,6 +195,11 @@ mod tests {
             }
         }
         assert_eq!(compared.get("md"), Some(&1), "{compared:?}");
+        // The output folder is marked as turb's, listing every file it holds.
+        let marker: Value =
+            serde_json::from_str(&std::fs::read_to_string(a.join(".turb-output")).unwrap())
+                .unwrap();
+        assert_eq!(marker["files"].as_array().unwrap().len(), fa.len() - 1);
         let mut fb = Vec::new();
         files(&b, &mut fb);
         assert_eq!(fa.len(), fb.len());

@@ -1,7 +1,8 @@
 //! `turb c2d`: discretize a continuous model file.
 
-use crate::error::{CliError, Result};
-use crate::model_io::{read_model, write_model};
+use crate::error::{CliError, Context, Result};
+use crate::model_io::{MODEL_EXTENSIONS, read_model, write_model};
+use crate::output::{Output, number};
 use clap::{Args, ValueEnum};
 use turb_lti_sim::{Discretization, ModelFile, c2d};
 
@@ -38,6 +39,7 @@ pub struct C2dArgs {
 
 /// Runs `turb c2d`.
 pub fn run(args: &C2dArgs) -> Result<()> {
+    let output = Output::check(args.output.as_deref(), &MODEL_EXTENSIONS, "-o")?;
     let file = read_model(&args.model)?;
     let sys = file.to_state_space()?;
     if args.prewarp.is_some() && !matches!(args.method, MethodArg::Tustin) {
@@ -54,12 +56,12 @@ pub fn run(args: &C2dArgs) -> Result<()> {
             args.model
         )));
     }
-    let d = c2d(&sys, args.dt, method)?;
+    let d = c2d(&sys, args.dt, method).context(|| format!("--dt {}", number(args.dt)))?;
     let out = ModelFile::from_state_space(
         &d,
         Some(file.state_names_or_default()),
         Some(file.input_names_or_default()),
         Some(file.output_names_or_default()),
     )?;
-    write_model(&out, args.output.as_deref())
+    write_model(&out, &output)
 }

@@ -2,13 +2,16 @@
 
 use super::vehicle::load;
 use crate::error::{CliError, Result};
-use crate::table::{Table, write_atomic};
+use crate::limits::{Limits, TEXT_BYTES_PER_VALUE, sample_count};
+use crate::output::{Output, TABLE_EXTENSIONS, number, stdout_bytes};
+use crate::table::Table;
 use clap::{Args, ValueEnum};
 use turb_ade::hybrid::{HybridModel, iris_mapping};
 use turb_ade::{BtVariant, vehicle_mapping};
 use turb_ceti::{
     FirstOrderCeti, NoiseConvention, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients, generate,
 };
+use turb_output::{FileTarget, Staged};
 
 /// CETI models available on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -53,7 +56,7 @@ pub struct CetiArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub duration: f64,
     /// Seed of the noise streams (one per channel)
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     pub seed: u64,
     /// Noise convention
     #[arg(long, value_enum, default_value = "unit-intensity")]
@@ -111,20 +114,21 @@ fn uh60_model(a: &CetiArgs) -> Result<Uh60Ceti> {
     Uh60Ceti::new(coeffs, a.sigma, a.u0, a.length).map_err(|e| CliError::Usage(e.to_string()))
 }
 
-/// Number of samples of the run; validates dt and duration (and, first, the UH-60
-/// parameters, which every model's options carry).
-fn steps(a: &CetiArgs) -> Result<usize> {
+/// Bytes held per sample: the control histories (a 4-value row and its vector header),
+/// the gusts, and the seven table columns with their text.
+const BYTES_PER_SAMPLE: f64 = 72.0 + 48.0 + 7.0 * (8.0 + TEXT_BYTES_PER_VALUE as f64);
+
+/// Number of samples of the run: validates dt and duration (and, first, the UH-60
+/// parameters, which every model's options carry) and the memory the run holds.
+fn steps(a: &CetiArgs, limits: &Limits) -> Result<usize> {
     uh60_model(a)?;
-    if !(a.duration.is_finite() && a.duration > 0.0) {
-        return Err(CliError::Usage(format!(
-            "--duration must be finite and > 0, got {}",
-            a.duration
-        )));
-    }
-    if !(a.dt.is_finite() && a.dt > 0.0) {
-        return Err(CliError::Usage(format!("--dt must be finite and > 0, got {}", a.dt)));
-    }
-    Ok((a.duration / a.dt).round() as usize + 1)
+    let n = sample_count(a.duration, a.dt, "--duration", "--dt")?;
+    limits.check(
+        &format!("--duration {} s at --dt {} s", number(a.duration), number(a.dt)),
+        n as f64 * BYTES_PER_SAMPLE,
+        &format!("{n} samples x {BYTES_PER_SAMPLE} B"),
+    )?;
+    Ok(n)
 }
 
 fn convention(a: &CetiArgs) -> NoiseConvention {
@@ -135,8 +139,12 @@ fn convention(a: &CetiArgs) -> NoiseConvention {
 }
 
 /// Time and control histories of `model` (`UH60_CHANNELS`, or `lon` for the Iris).
-fn histories(model: CetiModelArg, a: &CetiArgs) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
-    let n = steps(a)?;
+fn histories(
+    model: CetiModelArg,
+    a: &CetiArgs,
+    limits: &Limits,
+) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
+    let n = steps(a, limits)?;
     let tfs =
         match model {
             CetiModelArg::Uh60 => uh60_model(a)?
@@ -159,8 +167,9 @@ fn histories(model: CetiModelArg, a: &CetiArgs) -> Result<(Vec<f64>, Vec<Vec<f64
 }
 
 /// Runs `turb ceti`: `time,lat,lon,ped,col` (inches).
-pub fn run_ceti(args: &CetiCmd) -> Result<()> {
-    let (time, h) = histories(args.model, &args.common)?;
+pub fn run_ceti(args: &CetiCmd, limits: &Limits) -> Result<()> {
+    let output = Output::check(args.common.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
+    let (time, h) = histories(args.model, &args.common, limits)?;
     let mut names = vec!["time".to_string()];
     if args.model == CetiModelArg::Uh60 {
         names.extend(UH60_CHANNELS.iter().map(|s| s.to_string()));
@@ -169,11 +178,52 @@ pub fn run_ceti(args: &CetiCmd) -> Result<()> {
     }
     let mut cols = vec![time];
     cols.extend((0..names.len() - 1).map(|c| h.iter().map(|r| r[c]).collect::<Vec<f64>>()));
-    Table::new(names, cols).write(args.common.output.as_deref())
+    Table::new(names, cols).write(&output)
 }
 
-fn write_diagnostics(path: &str, value: serde_json::Value) -> Result<()> {
-    write_atomic(path, (serde_json::to_string_pretty(&value).expect("json") + "\n").as_bytes())
+/// The outputs of `turb ade`, checked before any work.
+struct AdeOutputs {
+    gusts: Output,
+    diagnostics: Option<FileTarget>,
+}
+
+impl AdeOutputs {
+    fn check(args: &AdeCmd) -> Result<Self> {
+        let gusts = Output::check(args.common.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
+        let diagnostics = match &args.diagnostics {
+            None => None,
+            Some(p) => Some(
+                FileTarget::check(std::path::Path::new(p), &["json"])
+                    .map_err(|e| CliError::Usage(format!("--diagnostics {e}")))?,
+            ),
+        };
+        if let (Output::File(g), Some(d)) = (&gusts, &diagnostics)
+            && turb_output::normalize(g.path()).ok() == turb_output::normalize(d.path()).ok()
+        {
+            return Err(CliError::Usage("-o and --diagnostics name the same file".into()));
+        }
+        Ok(Self { gusts, diagnostics })
+    }
+
+    /// Writes the diagnostics and the gusts together: both land, or neither does.
+    fn write(&self, gusts: &Table, diagnostics: Option<serde_json::Value>) -> Result<()> {
+        let bytes = gusts.encode(self.gusts.format())?;
+        let mut staged = Staged::new();
+        if let (Some(target), Some(value)) = (&self.diagnostics, diagnostics) {
+            let text = serde_json::to_string_pretty(&value).expect("json") + "\n";
+            staged.add(target, text.as_bytes())?;
+        }
+        match &self.gusts {
+            Output::File(target) => {
+                staged.add(target, &bytes)?;
+                Ok(staged.commit()?)
+            }
+            Output::Stdout => {
+                staged.commit()?;
+                stdout_bytes(&bytes)
+            }
+        }
+    }
 }
 
 /// The diagnostics of an ADE mapping as JSON (singular values, rank, tolerance, condition
@@ -196,15 +246,15 @@ pub fn mapping_json(map: &turb_ade::AdeMapping, rows: &[&str], cols: &[&str]) ->
     })
 }
 
-fn write_gusts(time: Vec<f64>, gusts: &[[f64; 6]], output: Option<&str>) -> Result<()> {
+fn gust_table(time: Vec<f64>, gusts: &[[f64; 6]]) -> Table {
     let names = ["time", "u", "v", "w", "p", "q", "r"].map(String::from).to_vec();
     let mut cols = vec![time];
     cols.extend((0..6).map(|i| gusts.iter().map(|g| g[i]).collect::<Vec<f64>>()));
-    Table::new(names, cols).write(output)
+    Table::new(names, cols)
 }
 
 /// `turb ade --ceti iris-plus|hybrid`: the Iris ADE (M_q = 0: u_t only) and the Hybrid model.
-fn run_small_quad(args: &AdeCmd) -> Result<()> {
+fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Result<()> {
     let usage = |e: turb_ade::AdeError| CliError::Usage(e.to_string());
     let iris = load("iris-plus-longitudinal")?;
     let uh60 = load("uh60")?;
@@ -215,7 +265,7 @@ fn run_small_quad(args: &AdeCmd) -> Result<()> {
         uh60_model(&args.common)?,
     )
     .map_err(usage)?;
-    let n = steps(&args.common)?;
+    let n = steps(&args.common, limits)?;
     let time: Vec<f64> = (0..n).map(|k| k as f64 * args.common.dt).collect();
     let gusts: Vec<[f64; 6]> = if args.ceti == CetiModelArg::Hybrid {
         h.generate(args.common.dt, n, args.common.seed).map_err(usage)?
@@ -225,7 +275,8 @@ fn run_small_quad(args: &AdeCmd) -> Result<()> {
             .map_err(|e| CliError::Usage(e.to_string()))?;
         d.iter().map(|r| [h.u_per_delta * r[0], 0.0, 0.0, 0.0, 0.0, 0.0]).collect()
     };
-    if let Some(path) = &args.diagnostics {
+    let mut diagnostics = None;
+    if args.diagnostics.is_some() {
         let map = iris_mapping(&iris).map_err(usage)?;
         let mut d = mapping_json(&map, &["u_t", "q_t"], &["delta_lag"]);
         d["vehicle"] = serde_json::json!(iris.name);
@@ -234,16 +285,17 @@ fn run_small_quad(args: &AdeCmd) -> Result<()> {
             d["lateral_scale"] = serde_json::json!(h.lateral_scale);
             d["w_per_col_ft_s_per_in"] = serde_json::json!(h.w_per_col);
         }
-        write_diagnostics(path, d)?;
+        diagnostics = Some(d);
     }
-    write_gusts(time, &gusts, args.common.output.as_deref())
+    outputs.write(&gust_table(time, &gusts), diagnostics)
 }
 
 /// Runs `turb ade`: `time,u,v,w,p,q,r` (ft/s, rad/s) from the same histories `turb ceti`
 /// writes for the same options and seed.
-pub fn run_ade(args: &AdeCmd) -> Result<()> {
+pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
+    let outputs = AdeOutputs::check(args)?;
     if args.ceti != CetiModelArg::Uh60 {
-        return run_small_quad(args);
+        return run_small_quad(args, &outputs, limits);
     }
     let vehicle = load(&args.vehicle)?;
     if vehicle.input_names != UH60_CHANNELS {
@@ -260,13 +312,13 @@ pub fn run_ade(args: &AdeCmd) -> Result<()> {
     };
     let map =
         vehicle_mapping(&vehicle, variant, None).map_err(|e| CliError::Usage(e.to_string()))?;
-    let (time, h) = histories(CetiModelArg::Uh60, &args.common)?;
+    let (time, h) = histories(CetiModelArg::Uh60, &args.common, limits)?;
     let gusts = map.map(&h).map_err(|e| CliError::Usage(e.to_string()))?;
-    if let Some(path) = &args.diagnostics {
+    let diagnostics = args.diagnostics.as_ref().map(|_| {
         let mut d = mapping_json(&map, &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"], &UH60_CHANNELS);
         d["bt_variant"] = serde_json::json!(format!("{variant:?}"));
         d["vehicle"] = serde_json::json!(vehicle.name);
-        write_diagnostics(path, d)?;
-    }
-    write_gusts(time, &gusts, args.common.output.as_deref())
+        d
+    });
+    outputs.write(&gust_table(time, &gusts), diagnostics)
 }

@@ -2,6 +2,8 @@
 
 use super::welch_args::{WelchArgs, column};
 use crate::error::Result;
+use crate::limits::Limits;
+use crate::output::{Output, TABLE_EXTENSIONS};
 use crate::table::Table;
 use clap::Args;
 
@@ -26,12 +28,13 @@ pub struct CoherenceArgs {
 }
 
 /// Runs `turb coherence`: writes `frequency_hz,coherence`.
-pub fn run(args: &CoherenceArgs) -> Result<()> {
-    let table = Table::read_csv(&args.input)?;
+pub fn run(args: &CoherenceArgs, limits: &Limits) -> Result<()> {
+    let output = Output::check(args.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
+    let table = Table::read_csv(&args.input, limits)?;
     let params = args.welch.params(&table, &args.input)?;
     let x = column(&table, &args.x, &args.input)?;
     let y = column(&table, &args.y, &args.input)?;
     let c = params.check(table.rows())?.coherence(x, y)?;
     Table::new(vec!["frequency_hz".into(), "coherence".into()], vec![c.frequency_hz, c.values])
-        .write(args.output.as_deref())
+        .write(&output)
 }

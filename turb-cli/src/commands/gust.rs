@@ -2,6 +2,10 @@
 
 use super::turbulence_args::TurbulenceArgs;
 use crate::error::{CliError, Result};
+use crate::limits::{
+    Limits, TEXT_BYTES_PER_VALUE, TYPICAL_TEXT_BYTES_PER_VALUE, human, sample_count,
+};
+use crate::output::{Format, Output, RecordWriter, TABLE_EXTENSIONS, number};
 use crate::table::Table;
 use clap::{Args, ValueEnum};
 use std::io::IsTerminal;
@@ -54,34 +58,66 @@ pub struct GustArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub duration: f64,
     /// Seed of the noise streams
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     pub seed: u64,
     /// Sign pair of the q and r filters
     #[arg(long, value_enum, default_value = "+q-r", allow_hyphen_values = true)]
     pub signs: SignsArg,
     /// Terms per noise channel for --method sinusoids
-    #[arg(long, default_value_t = 2048)]
+    #[arg(long, default_value_t = 2048, allow_hyphen_values = true)]
     pub terms: usize,
     /// Output file (.csv, .npy, .json); CSV on stdout if absent
     #[arg(short = 'o', long)]
     pub output: Option<String>,
 }
 
-/// Runs `turb gust`.
-pub fn run(args: &GustArgs) -> Result<()> {
-    let params = args.turbulence.params()?;
-    if !(args.duration.is_finite() && args.duration > 0.0) {
-        return Err(CliError::Usage(format!(
-            "--duration must be finite and > 0, got {}",
-            args.duration
+/// Bytes held per sample by a whole record: the six components, the seven table columns
+/// and their text, and for `fft` its spectra and buffer.
+fn whole_record_bytes_per_sample(method: Method) -> u64 {
+    let fft = if method == Method::Fft { 2 * 16 / 2 + 8 } else { 0 };
+    48 + 7 * (8 + TEXT_BYTES_PER_VALUE) + fft
+}
+
+/// Bytes of the sinusoid bank per term: four channels of rotor, coefficient and phasor
+/// (16 bytes each), two of them with a rate coefficient.
+const SINUSOID_BYTES_PER_TERM: f64 = 4.0 * 48.0 + 2.0 * 16.0;
+
+/// Refuses a file larger than the free space of its folder.
+pub fn check_disk(output: &Output, rows: usize, columns: usize) -> Result<()> {
+    let Some(free) = output.free_space() else { return Ok(()) };
+    let per_value = match output.format() {
+        Format::Npy => 8,
+        _ => TYPICAL_TEXT_BYTES_PER_VALUE,
+    };
+    let bytes = rows as f64 * columns as f64 * per_value as f64;
+    if bytes > free as f64 {
+        return Err(CliError::Limit(format!(
+            "-o: the file would take about {} ({rows} rows x {columns} columns), more than the {} free in its folder",
+            human(bytes),
+            human(free as f64)
         )));
     }
+    Ok(())
+}
+
+/// Runs `turb gust`: state-space and sinusoid records stream to the output (CSV or NPY) in
+/// blocks, so their length is bounded by the disk, not the memory; `fft` records and JSON
+/// output are built whole, within the memory cap.
+pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
+    let output = Output::check(args.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
+    let params = args.turbulence.params()?;
+    let n = sample_count(args.duration, args.dt, "--duration", "--dt")?;
     let method = match args.method {
         MethodArg::Zoh => Method::Zoh,
         MethodArg::Tustin => Method::Tustin,
         MethodArg::Recursive => Method::Recursive,
         MethodArg::Exact => Method::Exact,
         MethodArg::Sinusoids => {
+            limits.check(
+                &format!("--terms {}", args.terms),
+                args.terms as f64 * SINUSOID_BYTES_PER_TERM,
+                &format!("{SINUSOID_BYTES_PER_TERM} B per term"),
+            )?;
             Method::Sinusoids(SinusoidOptions { n_terms: args.terms, ..Default::default() })
         }
         MethodArg::Fft => Method::Fft,
@@ -96,29 +132,50 @@ pub fn run(args: &GustArgs) -> Result<()> {
         .signs(signs)
         .seed(args.seed)
         .check()?;
-    let n = (args.duration / args.dt).round() as usize + 1;
-    let samples = if method == Method::Fft {
-        cfg.generate(n, 0)?.samples
-    } else {
-        let mut g = cfg.generator(0)?;
-        let mut out = vec![[0.0; 6]; n];
-        let chunk = 100_000;
-        let bar = (std::io::stderr().is_terminal() && n > 10 * chunk)
-            .then(|| indicatif::ProgressBar::new(n as u64));
-        for block in out.chunks_mut(chunk) {
-            g.fill(block);
-            if let Some(b) = &bar {
-                b.inc(block.len() as u64);
-            }
-        }
-        if let Some(b) = bar {
-            b.finish_and_clear();
-        }
-        out
-    };
-    let time: Vec<f64> = (0..n).map(|k| k as f64 * args.dt).collect();
-    let mut cols = vec![time];
-    cols.extend((0..6).map(|i| samples.iter().map(|s| s[i]).collect::<Vec<f64>>()));
-    let names = ["time", "u", "v", "w", "p", "q", "r"].map(String::from).to_vec();
-    Table::new(names, cols).write(args.output.as_deref())
+    check_disk(&output, n, 7)?;
+    if method == Method::Fft || output.format() == Format::Json {
+        let per = whole_record_bytes_per_sample(method);
+        limits.check(
+            &format!("--duration {} s at --dt {} s", number(args.duration), number(args.dt)),
+            n as f64 * per as f64,
+            &format!("{n} samples x {per} B; --method zoh, tustin, recursive, exact or sinusoids to .csv or .npy streams instead"),
+        )?;
+        let samples = cfg.generate(n, 0)?.samples;
+        let time: Vec<f64> = (0..n).map(|k| k as f64 * args.dt).collect();
+        let mut cols = vec![time];
+        cols.extend((0..6).map(|i| samples.iter().map(|s| s[i]).collect::<Vec<f64>>()));
+        return Table::new(NAMES.map(String::from).to_vec(), cols).write(&output);
+    }
+    stream(&cfg, n, args.dt, &output)
 }
+
+const NAMES: [&str; 7] = ["time", "u", "v", "w", "p", "q", "r"];
+
+/// Streams realization 0 of `cfg` to `output` in blocks of [`BLOCK_STEPS`] samples.
+fn stream(cfg: &turb_filters::ValidGustConfig, n: usize, dt: f64, output: &Output) -> Result<()> {
+    let mut g = cfg.generator(0)?;
+    let mut w = RecordWriter::new(output, &NAMES, n)?;
+    let mut block = vec![[0.0; 6]; BLOCK_STEPS.min(n)];
+    let bar = (std::io::stderr().is_terminal() && n > 10 * BLOCK_STEPS)
+        .then(|| indicatif::ProgressBar::new(n as u64));
+    let mut k = 0;
+    while k < n {
+        let len = BLOCK_STEPS.min(n - k);
+        g.fill(&mut block[..len]);
+        for s in &block[..len] {
+            let t = k as f64 * dt;
+            w.row(&[t, s[0], s[1], s[2], s[3], s[4], s[5]])?;
+            k += 1;
+        }
+        if let Some(b) = &bar {
+            b.inc(len as u64);
+        }
+    }
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    w.finish()
+}
+
+/// Samples generated per block when streaming.
+pub const BLOCK_STEPS: usize = 65_536;

@@ -1,10 +1,12 @@
 //! `turb lsim`: simulate a model file over inputs from a CSV file.
 
 use crate::error::{CliError, Result};
+use crate::limits::Limits;
 use crate::model_io::read_model;
+use crate::output::{Output, TABLE_EXTENSIONS};
 use crate::table::Table;
 use clap::{Args, ValueEnum};
-use turb_lti_sim::{Interpolation, lsim};
+use turb_lti_sim::{Interpolation, StateSpace, lsim};
 
 /// Input interpolation on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -37,10 +39,14 @@ pub struct LsimArgs {
 }
 
 /// Runs `turb lsim`: writes `time` then one column per model output.
-pub fn run(args: &LsimArgs) -> Result<()> {
+pub fn run(args: &LsimArgs, limits: &Limits) -> Result<()> {
+    let output = Output::check(args.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
     let file = read_model(&args.model)?;
     let sys = file.to_state_space()?;
-    let table = Table::read_csv(&args.input)?;
+    if sys.n_outputs() == 0 {
+        return Err(CliError::Usage(format!("{}: the model has no outputs", args.model)));
+    }
+    let table = Table::read_csv(&args.input, limits)?;
     let time = table
         .column("time")
         .ok_or_else(|| CliError::Usage(format!("{}: no 'time' column", args.input)))?
@@ -70,6 +76,7 @@ pub fn run(args: &LsimArgs) -> Result<()> {
         }
     };
     let m = sys.n_inputs();
+    check_simulation_memory(limits, time.len(), &sys)?;
     let mut u = vec![0.0; time.len() * m];
     for (j, col) in inputs.iter().enumerate() {
         for (k, v) in col.iter().enumerate() {
@@ -85,5 +92,17 @@ pub fn run(args: &LsimArgs) -> Result<()> {
     names.extend(file.output_names_or_default());
     let mut cols = vec![time];
     cols.extend((0..sys.n_outputs()).map(|j| r.output_column(j)));
-    Table::new(names, cols).write(args.output.as_deref())
+    Table::new(names, cols).write(&output)
+}
+
+/// Refuses a simulation of `rows` samples whose inputs, states, outputs and output text
+/// (8 bytes a value held, plus the text of `time` and the outputs) exceed the memory cap.
+pub fn check_simulation_memory(limits: &Limits, rows: usize, sys: &StateSpace) -> Result<()> {
+    let (n, m, p) = (sys.n_states(), sys.n_inputs(), sys.n_outputs());
+    let held = rows as f64 * (m + n + 2 * p) as f64 * 8.0;
+    limits.check(
+        "the simulation",
+        held + Table::text_bytes(rows, p + 1),
+        &format!("{rows} samples x ({m} inputs + {n} states + {p} outputs)"),
+    )
 }

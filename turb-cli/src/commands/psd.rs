@@ -2,6 +2,8 @@
 
 use super::welch_args::{WelchArgs, column};
 use crate::error::Result;
+use crate::limits::Limits;
+use crate::output::{Output, TABLE_EXTENSIONS};
 use crate::table::Table;
 use clap::Args;
 
@@ -23,14 +25,17 @@ pub struct PsdArgs {
 }
 
 /// Runs `turb psd`: writes `frequency_hz` then one PSD column per input column.
-pub fn run(args: &PsdArgs) -> Result<()> {
-    let table = Table::read_csv(&args.input)?;
+pub fn run(args: &PsdArgs, limits: &Limits) -> Result<()> {
+    let output = Output::check(args.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
+    let table = Table::read_csv(&args.input, limits)?;
     let params = args.welch.params(&table, &args.input)?;
     let names: Vec<String> = match &args.columns {
         Some(c) => c.clone(),
         None => table.names.iter().filter(|n| *n != "time").cloned().collect(),
     };
     let valid = params.check(table.rows())?;
+    let bins = valid.frequencies_hz().len();
+    limits.check("the PSD", Table::text_bytes(bins, names.len() + 1), "columns as text")?;
     let mut out_names = vec!["frequency_hz".to_string()];
     let mut out_cols = vec![valid.frequencies_hz()];
     for name in &names {
@@ -38,5 +43,5 @@ pub fn run(args: &PsdArgs) -> Result<()> {
         out_cols.push(valid.psd(x)?.values);
         out_names.push(name.clone());
     }
-    Table::new(out_names, out_cols).write(args.output.as_deref())
+    Table::new(out_names, out_cols).write(&output)
 }

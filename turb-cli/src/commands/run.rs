@@ -1,6 +1,7 @@
 //! `turb run SCENARIO.toml`: a whole study from a scenario file.
 
-use crate::error::{CliError, Result};
+use crate::error::{CliError, Context, Result};
+use crate::limits::Limits;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::path::{Path, PathBuf};
@@ -19,17 +20,24 @@ pub struct RunArgs {
 }
 
 /// Runs `turb run`: writes series, spectra, models, figures and `summary.json` to the output
-/// folder (replacing it, and only once the whole study has run); a spinner names the stage
-/// on a terminal, nothing is printed otherwise.
-pub fn run(args: &RunArgs) -> Result<()> {
+/// folder, which is checked and locked before any work and replaced whole, atomically, once
+/// the whole study has run (see [`crate::scenario::run_to_folder`]); a spinner names the
+/// stage on a terminal, nothing is printed otherwise.
+pub fn run(args: &RunArgs, limits: &Limits) -> Result<()> {
     let mut s = crate::scenario::load(&args.scenario)?;
     if let Some(q) = args.quick {
         if !(q.is_finite() && q > 0.0) {
             return Err(CliError::Usage(format!("--quick must be finite and > 0, got {q}")));
         }
         s = s.quick(q);
+        crate::scenario::validate(&s).map_err(|m| CliError::Format {
+            path: args.scenario.clone(),
+            message: format!("with --quick {q}: {m}"),
+        })?;
     }
-    let base = Path::new(&args.scenario).parent().unwrap_or(Path::new(".")).to_path_buf();
+    let file = Path::new(&args.scenario);
+    let base = file.parent().unwrap_or(Path::new("."));
+    crate::scenario::checks::check_memory(&s, base, limits).context(|| args.scenario.clone())?;
     let out = args
         .out
         .as_ref()
@@ -39,7 +47,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
         ProgressStyle::with_template("{spinner} {prefix}: {msg} [{elapsed}]").expect("template"),
     );
     bar.set_prefix(s.scenario.name.clone());
-    let report = crate::scenario::run_replacing(&s, &base, &out, &mut |stage| {
+    let report = crate::scenario::run_to_folder(&s, file, &out, &mut |stage| {
         bar.set_message(stage.to_string())
     });
     bar.finish_and_clear();

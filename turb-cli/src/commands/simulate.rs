@@ -1,9 +1,11 @@
 //! `turb simulate`: the response of a (stabilized) vehicle to a gust CSV.
 
-use super::lsim::InterpArg;
+use super::lsim::{InterpArg, check_simulation_memory};
 use super::vehicle::{StabilizeArg, prepared};
 use super::welch_args::column;
 use crate::error::{CliError, Result};
+use crate::limits::Limits;
+use crate::output::{Output, TABLE_EXTENSIONS};
 use crate::table::Table;
 use clap::Args;
 use turb_lti_sim::{Interpolation, lsim};
@@ -29,9 +31,10 @@ pub struct SimulateArgs {
 }
 
 /// Runs `turb simulate`: `time` then the vehicle outputs (u v w p q r for the presets).
-pub fn run(args: &SimulateArgs) -> Result<()> {
+pub fn run(args: &SimulateArgs, limits: &Limits) -> Result<()> {
+    let output = Output::check(args.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
     let v = prepared(&args.vehicle, args.stabilize)?;
-    let table = Table::read_csv(&args.gusts)?;
+    let table = Table::read_csv(&args.gusts, limits)?;
     let time = table
         .column("time")
         .ok_or_else(|| CliError::Usage(format!("{}: no 'time' column", args.gusts)))?
@@ -41,13 +44,14 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         .map(|c| column(&table, c, &args.gusts))
         .collect::<Result<_>>()?;
     let n = time.len();
+    let sys = v.gust_system().map_err(|e| CliError::Usage(e.to_string()))?;
+    check_simulation_memory(limits, n, &sys)?;
     let mut u = vec![0.0; n * 6];
     for (j, col) in cols.iter().enumerate() {
         for k in 0..n {
             u[k * 6 + j] = col[k];
         }
     }
-    let sys = v.gust_system().map_err(|e| CliError::Usage(e.to_string()))?;
     let interp = match args.interp {
         InterpArg::Zoh => Interpolation::Zoh,
         InterpArg::Foh => Interpolation::Foh,
@@ -57,5 +61,5 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     names.extend(v.output_names.iter().cloned());
     let mut out = vec![time];
     out.extend((0..sys.n_outputs()).map(|j| r.output_column(j)));
-    Table::new(names, out).write(args.output.as_deref())
+    Table::new(names, out).write(&output)
 }

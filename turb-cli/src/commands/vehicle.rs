@@ -2,7 +2,9 @@
 //! `turb simulate`.
 
 use crate::error::{CliError, Result};
-use crate::table::{extension, write_atomic};
+use crate::model_io::MODEL_EXTENSIONS;
+use crate::output::{Output, stdout_bytes};
+use crate::table::extension;
 use clap::{Args, ValueEnum};
 use turb_vehicles::{LinearVehicle, modes, presets, stabilize_mirror};
 
@@ -38,16 +40,17 @@ pub fn load(spec: &str) -> Result<LinearVehicle> {
     if let Some(v) = presets::preset(spec) {
         return v.map_err(|e| CliError::Usage(format!("preset {spec}: {e}")));
     }
+    let ext = extension(spec);
+    if !matches!(ext.as_deref(), Some("toml" | "json")) {
+        return Err(CliError::Usage(format!(
+            "{spec}: not a preset (uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal) nor a .json or .toml file"
+        )));
+    }
     let text = std::fs::read_to_string(spec)
         .map_err(|source| CliError::Io { path: spec.into(), source })?;
-    let parsed = match extension(spec).as_deref() {
+    let parsed = match ext.as_deref() {
         Some("toml") => LinearVehicle::from_toml(&text),
-        Some("json") => LinearVehicle::from_json(&text),
-        _ => {
-            return Err(CliError::Usage(format!(
-                "{spec}: not a preset (uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal) nor a .json or .toml file"
-            )));
-        }
+        _ => LinearVehicle::from_json(&text),
     };
     parsed.map_err(|e| CliError::Format { path: spec.into(), message: e.to_string() })
 }
@@ -91,6 +94,10 @@ fn describe(v: &LinearVehicle) -> Result<String> {
 
 /// Runs `turb vehicle`.
 pub fn run(args: &VehicleArgs) -> Result<()> {
+    let output = Output::check(args.output.as_deref(), &MODEL_EXTENSIONS, "-o")?;
+    if args.describe && args.output.is_some() {
+        return Err(CliError::Usage("--describe prints to standard output: drop -o".into()));
+    }
     let spec = args
         .preset
         .as_deref()
@@ -114,25 +121,13 @@ pub fn run(args: &VehicleArgs) -> Result<()> {
                 ));
             }
         }
-        print!("{text}");
-        return Ok(());
+        return stdout_bytes(text.as_bytes());
     }
-    match args.output.as_deref() {
-        None => {
-            print!("{}", v.to_json());
-            Ok(())
-        }
-        Some(path) => {
-            let text = match extension(path).as_deref() {
-                Some("json") => v.to_json(),
-                Some("toml") => v.to_toml(),
-                _ => {
-                    return Err(CliError::Usage(format!(
-                        "-o {path}: a vehicle file must end in .json or .toml"
-                    )));
-                }
-            };
-            write_atomic(path, text.as_bytes())
+    match &output {
+        Output::Stdout => stdout_bytes(v.to_json().as_bytes()),
+        Output::File(target) => {
+            let text = if target.extension() == "toml" { v.to_toml() } else { v.to_json() };
+            Ok(turb_output::write_atomic(target, text.as_bytes())?)
         }
     }
 }

@@ -54,13 +54,13 @@ pub struct WelchArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub fs: Option<f64>,
     /// Samples per segment
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = 256, allow_hyphen_values = true)]
     pub nperseg: usize,
     /// Overlap in samples [default: nperseg / 2]
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub noverlap: Option<usize>,
     /// FFT length (zero padding) [default: nperseg]
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub nfft: Option<usize>,
     /// Window
     #[arg(long, value_enum, default_value = "hann")]

@@ -15,6 +15,7 @@
 //! `summary.json` (RMS, comparisons, coherence, singular values, fits). Every file is a
 //! function of the scenario alone: same file, same bytes.
 
+pub mod checks;
 pub mod run;
 pub mod schema;
 mod studies;
@@ -22,7 +23,8 @@ mod studies;
 pub use run::{RunReport, run};
 pub use schema::Scenario;
 
-use crate::error::{CliError, Result};
+use crate::error::{CliError, Context, Result};
+use std::path::{Path, PathBuf};
 
 /// Channel names of gust series.
 pub const GUST_CHANNELS: [&str; 6] = ["u", "v", "w", "p", "q", "r"];
@@ -52,44 +54,46 @@ pub fn parse(text: &str, path: &str) -> Result<Scenario> {
     Ok(s)
 }
 
-/// [`run()`] into `out`, replacing it whole: the study runs into the sibling `<out>.partial`,
-/// which is renamed into place only when everything has been written, so a failure leaves
-/// neither a partial folder nor a mix of old and new files.
-pub fn run_replacing(
+/// [`run()`] of the scenario `s`, read from `scenario_file`, into the output folder `out`
+/// through [`turb_output::OutputDir`]: `out` is checked and locked before any work (never
+/// the current folder or one above it, one holding an input, or a folder turb did not write),
+/// the study runs into a staging folder, and only a complete result is swapped into place,
+/// atomically. A failure leaves `out` as it was; run-time errors name the scenario file and
+/// the key.
+pub fn run_to_folder(
     s: &Scenario,
-    base: &std::path::Path,
-    out: &std::path::Path,
+    scenario_file: &Path,
+    out: &Path,
     progress: &mut dyn FnMut(&str),
 ) -> Result<RunReport> {
-    let mut partial = out.as_os_str().to_owned();
-    partial.push(".partial");
-    let partial = std::path::PathBuf::from(partial);
-    let io = |path: &std::path::Path| {
-        let path = path.display().to_string();
-        move |source| CliError::Io { path, source }
-    };
-    if partial.exists() {
-        std::fs::remove_dir_all(&partial).map_err(io(&partial))?;
-    }
-    let report = match run(s, base, &partial, progress) {
-        Ok(r) => r,
-        Err(e) => {
-            let _ = std::fs::remove_dir_all(&partial);
-            return Err(e);
-        }
-    };
-    if out.exists() {
-        std::fs::remove_dir_all(out).map_err(io(out))?;
-    }
-    std::fs::rename(&partial, out).map_err(io(out))?;
+    let base = scenario_file.parent().unwrap_or(Path::new("."));
+    let inputs = inputs(s, scenario_file)?;
+    let refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
+    let dir = turb_output::OutputDir::prepare(out, &refs)?;
+    let report =
+        run(s, base, dir.staging(), progress).context(|| scenario_file.display().to_string())?;
+    dir.commit(&s.scenario.name)?;
     Ok(report)
 }
 
-/// Reads and parses a scenario file.
+/// The files a run of `s` reads: the scenario file itself and its vehicle files.
+pub fn inputs(s: &Scenario, scenario_file: &Path) -> Result<Vec<PathBuf>> {
+    let base = scenario_file.parent().unwrap_or(Path::new("."));
+    let fmt =
+        |message: String| CliError::Format { path: scenario_file.display().to_string(), message };
+    let mut files = vec![scenario_file.to_path_buf()];
+    files.extend(checks::input_files(s, base).map_err(fmt)?);
+    Ok(files)
+}
+
+/// Reads and parses a scenario file, and checks the files it names (vehicle presets and
+/// files, relative to the scenario's folder).
 pub fn load(path: &str) -> Result<Scenario> {
     let text = std::fs::read_to_string(path)
         .map_err(|source| CliError::Io { path: path.into(), source })?;
-    parse(&text, path)
+    let s = parse(&text, path)?;
+    inputs(&s, Path::new(path))?;
+    Ok(s)
 }
 
 fn finite_positive(key: &str, v: f64) -> std::result::Result<(), String> {
@@ -101,9 +105,16 @@ fn finite_positive(key: &str, v: f64) -> std::result::Result<(), String> {
 }
 
 /// Checks what serde cannot: positive times, names that exist, known options.
-pub(crate) fn validate(s: &Scenario) -> std::result::Result<(), String> {
+pub fn validate(s: &Scenario) -> std::result::Result<(), String> {
     finite_positive("scenario.dt_s", s.scenario.dt_s)?;
     finite_positive("scenario.duration_s", s.scenario.duration_s)?;
+    let n = checks::samples(s)?;
+    checks::check_study_sizes(s)?;
+    checks::check_figure_options(s)?;
+    checks::check_file_names(s)?;
+    run::welch_params(&s.analysis.welch, 1.0 / s.scenario.dt_s)
+        .and_then(|w| Ok(w.check(n)?))
+        .map_err(|e| format!("key 'analysis.welch': {e}"))?;
     if s.scenario.duration_s < 2.0 * s.scenario.dt_s {
         return Err(format!(
             "key 'scenario.duration_s': {} s is less than two steps of {} s",
@@ -174,12 +185,14 @@ pub(crate) fn validate(s: &Scenario) -> std::result::Result<(), String> {
             schema::Source::Theoretical(t) => {
                 run::turbulence_params(t).map_err(|e| format!("key 'sources.{k}': {e}"))?;
                 run::rate_signs(t).map_err(|e| format!("key 'sources.{k}.signs': {e}"))?;
-                if turb_filters::Method::parse(&t.method).is_none() {
+                let Some(method) = turb_filters::Method::parse(&t.method) else {
                     return Err(format!(
                         "key 'sources.{k}.method': '{}' is not one of zoh, tustin, recursive, exact, sinusoids, fft",
                         t.method
                     ));
-                }
+                };
+                run::gust_config(t, method, s.scenario.dt_s, 0)
+                    .map_err(|e| format!("key 'sources.{k}': {e}"))?;
             }
             schema::Source::Ceti(c) => {
                 if c.model != "uh60" && c.model != "iris-plus" {

@@ -10,7 +10,7 @@ use super::schema::{
     AdeSource, CetiSource, Figure, Scenario, Simulation, Source, TheoreticalSource, WelchSpec,
 };
 use super::{GUST_CHANNELS, studies};
-use crate::error::{CliError, Result};
+use crate::error::{CliError, Context, Result};
 use crate::plot::{BarFigure, Line, LineFigure, LineStyle, Panel};
 use crate::table::{Table, write_atomic};
 use serde_json::{Value, json};
@@ -142,12 +142,22 @@ pub fn theoretical_series(
     seed: u64,
     realization: u64,
 ) -> Result<Vec<[f64; 6]>> {
-    let cfg = GustConfig::new(model(t)?, turbulence_params(t)?, t.airspeed_ft_s, dt)
+    let cfg = gust_config(t, method, dt, seed)?;
+    Ok(cfg.generate(n, realization)?.samples)
+}
+
+/// The checked generator configuration of a theoretical source.
+pub fn gust_config(
+    t: &TheoreticalSource,
+    method: Method,
+    dt: f64,
+    seed: u64,
+) -> Result<turb_filters::ValidGustConfig> {
+    Ok(GustConfig::new(model(t)?, turbulence_params(t)?, t.airspeed_ft_s, dt)
         .method(method)
         .signs(rate_signs(t)?)
         .seed(seed)
-        .check()?;
-    Ok(cfg.generate(n, realization)?.samples)
+        .check()?)
 }
 
 /// The rate-gust signs of a theoretical source.
@@ -284,37 +294,10 @@ pub fn run(
     let mut vehicles: BTreeMap<String, Vehicle> = BTreeMap::new();
     let mut vsum = serde_json::Map::new();
     for (k, spec) in &s.vehicles {
-        let open = match (&spec.preset, &spec.file) {
-            (Some(p), _) => crate::commands::vehicle::load(p)?,
-            (None, Some(f)) => crate::commands::vehicle::load(&base.join(f).to_string_lossy())?,
-            (None, None) => unreachable!("validated"),
-        };
-        let (closed, gain) = if spec.stabilize == "mirror" {
-            let (kmat, cl) = stabilize_mirror(&open).map_err(usage(&format!("vehicle {k}")))?;
-            (cl, Some(to_rows(&kmat)))
-        } else {
-            (open.clone(), None)
-        };
-        write_atomic(
-            &out.join(format!("{k}_open.json")).to_string_lossy(),
-            (open.to_json() + "\n").as_bytes(),
-        )?;
-        write_atomic(
-            &out.join(format!("{k}_closed.json")).to_string_lossy(),
-            (closed.to_json() + "\n").as_bytes(),
-        )?;
-        vsum.insert(
-            k.clone(),
-            json!({
-                "name": open.name,
-                "states": open.state_names,
-                "inputs": open.input_names,
-                "open_loop": eig_json(&open)?,
-                "closed_loop": eig_json(&closed)?,
-                "feedback_gain": gain,
-            }),
-        );
-        vehicles.insert(k.clone(), Vehicle { open, closed });
+        let (vehicle, info) =
+            load_vehicle(k, spec, base, out).context(|| format!("key 'vehicles.{k}'"))?;
+        vsum.insert(k.clone(), info);
+        vehicles.insert(k.clone(), vehicle);
     }
     summary.insert("vehicles".into(), Value::Object(vsum));
     timings.push(("vehicles".to_string(), t0.elapsed().as_secs_f64()));
@@ -327,8 +310,10 @@ pub fn run(
     let seed_of = |o: Option<u64>| o.unwrap_or(s.scenario.seed);
     for (k, src) in &s.sources {
         let (ser, info) = match src {
-            Source::Theoretical(t) => theoretical_source(t, dt, n, seed_of(t.seed), &time)?,
-            Source::Ceti(c) => ceti_source(c, dt, n, seed_of(c.seed), &time)?,
+            Source::Theoretical(t) => theoretical_source(t, dt, n, seed_of(t.seed), &time)
+                .context(|| format!("key 'sources.{k}'"))?,
+            Source::Ceti(c) => ceti_source(c, dt, n, seed_of(c.seed), &time)
+                .context(|| format!("key 'sources.{k}'"))?,
             Source::Hybrid(h) => {
                 let iris = crate::commands::vehicle::load("iris-plus-longitudinal")?;
                 let uh60 = crate::commands::vehicle::load("uh60")?;
@@ -364,8 +349,10 @@ pub fn run(
     }
     for (k, src) in &s.sources {
         let (ser, info) = match src {
-            Source::Ade(a) => ade_source(k, a, &series, &vehicles, out)?,
-            Source::IrisAde(a) => iris_ade_source(k, &a.ceti, &a.vehicle, &series, &vehicles)?,
+            Source::Ade(a) => ade_source(k, a, &series, &vehicles, out)
+                .context(|| format!("key 'sources.{k}'"))?,
+            Source::IrisAde(a) => iris_ade_source(k, &a.ceti, &a.vehicle, &series, &vehicles)
+                .context(|| format!("key 'sources.{k}'"))?,
             _ => continue,
         };
         series.insert(k.clone(), ser);
@@ -378,7 +365,8 @@ pub fn run(
     progress("simulations");
     let t0 = Instant::now();
     for (k, sim) in &s.simulations {
-        let ser = simulate(k, sim, s, &series, &vehicles)?;
+        let ser =
+            simulate(k, sim, s, &series, &vehicles).context(|| format!("key 'simulations.{k}'"))?;
         series.insert(k.clone(), ser);
     }
     timings.push(("simulations".to_string(), t0.elapsed().as_secs_f64()));
@@ -391,23 +379,9 @@ pub fn run(
     let mut psds: BTreeMap<String, Vec<Spectrum>> = BTreeMap::new();
     let mut rms = serde_json::Map::new();
     for (k, ser) in &series {
-        ser.table().write(Some(&out.join(format!("{k}.csv")).to_string_lossy()))?;
-        let spectra: Vec<Spectrum> =
-            ser.columns.iter().map(|c| wp.psd(c)).collect::<std::result::Result<_, _>>()?;
-        let mut names = vec!["frequency_hz".to_string()];
-        names.extend(ser.names.iter().cloned());
-        let mut cols = vec![spectra[0].frequency_hz.clone()];
-        cols.extend(spectra.iter().map(|p| p.values.clone()));
-        Table::new(names, cols).write(Some(&out.join(format!("{k}_psd.csv")).to_string_lossy()))?;
-        write_json(
-            &out.join(format!("{k}_psd.json")),
-            &welch_record(&s.analysis.welch, fs, &format!("{k}.csv")),
-        )?;
-        let mut r = serde_json::Map::new();
-        for (name, c) in ser.names.iter().zip(&ser.columns) {
-            r.insert(name.clone(), json!(turb_analysis::rms(c)?));
-        }
-        rms.insert(k.clone(), Value::Object(r));
+        let (spectra, r) = series_files(k, ser, &wp, &s.analysis.welch, fs, out)
+            .context(|| format!("series '{k}'"))?;
+        rms.insert(k.clone(), r);
         psds.insert(k.clone(), spectra);
     }
     summary.insert("rms".into(), Value::Object(rms.clone()));
@@ -428,35 +402,11 @@ pub fn run(
     summary.insert("compare".into(), Value::Object(comp));
     let mut coh_sum = serde_json::Map::new();
     let mut coherences: BTreeMap<String, (Vec<String>, Vec<Spectrum>)> = BTreeMap::new();
-    for p in &s.analysis.coherence {
+    for (i, p) in s.analysis.coherence.iter().enumerate() {
         let (a, b) = (&series[&p.reference], &series[&p.test]);
-        let names: Vec<String> = a.names.iter().filter(|x| b.names.contains(x)).cloned().collect();
-        let mut cs = Vec::new();
-        let mut c = serde_json::Map::new();
-        for name in &names {
-            let coh =
-                wp.coherence(a.channel(name).expect("listed"), b.channel(name).expect("listed"))?;
-            // Mean coherence over the thesis's band of interest, 0.1-10 rad/s.
-            let (lo, hi) =
-                (0.1 / (2.0 * std::f64::consts::PI), 10.0 / (2.0 * std::f64::consts::PI));
-            let band: Vec<f64> = coh
-                .frequency_hz
-                .iter()
-                .zip(&coh.values)
-                .filter(|(f, _)| **f >= lo && **f <= hi)
-                .map(|(_, v)| *v)
-                .collect();
-            c.insert(name.clone(), json!({"mean_0p1_10_rad_s": turb_analysis::mean(&band)?}));
-            cs.push(coh);
-        }
-        let key = format!("{}_vs_{}", p.test, p.reference);
-        let mut cols = vec![cs[0].frequency_hz.clone()];
-        cols.extend(cs.iter().map(|x| x.values.clone()));
-        let mut tn = vec!["frequency_hz".to_string()];
-        tn.extend(names.iter().cloned());
-        Table::new(tn, cols)
-            .write(Some(&out.join(format!("{key}_coherence.csv")).to_string_lossy()))?;
-        coh_sum.insert(key, Value::Object(c));
+        let (key, c, names, cs) = coherence_pair(p, a, b, &wp, out)
+            .context(|| format!("key 'analysis.coherence[{i}]'"))?;
+        coh_sum.insert(key, c);
         coherences.insert(p.test.clone(), (names, cs));
     }
     summary.insert("coherence".into(), Value::Object(coh_sum));
@@ -467,7 +417,8 @@ pub fn run(
     let t0 = Instant::now();
     let mut st = serde_json::Map::new();
     for (k, study) in &s.studies {
-        let v = studies::run_study(k, study, s, &vehicles_open(&vehicles), out)?;
+        let v = studies::run_study(k, study, s, &vehicles_open(&vehicles), out)
+            .context(|| format!("key 'studies.{k}'"))?;
         st.insert(k.clone(), v);
     }
     summary.insert("studies".into(), Value::Object(st));
@@ -478,7 +429,8 @@ pub fn run(
     let t0 = Instant::now();
     let mut figs = serde_json::Map::new();
     for (k, f) in &s.figures {
-        figure(k, f, s, &series, &psds, &rms, &coherences, &ssum, out)?;
+        figure(k, f, s, &series, &psds, &rms, &coherences, &ssum, out)
+            .context(|| format!("key 'figures.{k}'"))?;
         figs.insert(
             k.clone(),
             json!({"title": f.title, "png": format!("{k}.png"), "svg": format!("{k}.svg")}),
@@ -490,6 +442,120 @@ pub fn run(
     let summary = Value::Object(summary);
     write_json(&out.join("summary.json"), &summary)?;
     Ok(RunReport { summary, timings })
+}
+
+/// Writes a series' files (`<k>.csv`, `<k>_psd.csv`, `<k>_psd.json`); returns its PSDs and
+/// the RMS of each channel.
+fn series_files(
+    k: &str,
+    ser: &Series,
+    wp: &turb_analysis::ValidWelch,
+    welch: &WelchSpec,
+    fs: f64,
+    out: &Path,
+) -> Result<(Vec<Spectrum>, Value)> {
+    ser.table().write_csv_file(&out.join(format!("{k}.csv")))?;
+    let spectra: Vec<Spectrum> =
+        ser.columns.iter().map(|c| wp.psd(c)).collect::<std::result::Result<_, _>>()?;
+    let mut names = vec!["frequency_hz".to_string()];
+    names.extend(ser.names.iter().cloned());
+    let mut cols = vec![spectra[0].frequency_hz.clone()];
+    cols.extend(spectra.iter().map(|p| p.values.clone()));
+    Table::new(names, cols).write_csv_file(&out.join(format!("{k}_psd.csv")))?;
+    write_json(&out.join(format!("{k}_psd.json")), &welch_record(welch, fs, &format!("{k}.csv")))?;
+    let mut r = serde_json::Map::new();
+    for (name, c) in ser.names.iter().zip(&ser.columns) {
+        r.insert(name.clone(), json!(turb_analysis::rms(c)?));
+    }
+    Ok((spectra, Value::Object(r)))
+}
+
+/// The coherence of every channel two series share, written as
+/// `<test>_vs_<reference>_coherence.csv`, with its mean over the thesis's band of interest,
+/// 0.1-10 rad/s: (key, summary, channel names, coherences).
+fn coherence_pair(
+    p: &super::schema::Pair,
+    a: &Series,
+    b: &Series,
+    wp: &turb_analysis::ValidWelch,
+    out: &Path,
+) -> Result<(String, Value, Vec<String>, Vec<Spectrum>)> {
+    let names: Vec<String> = a.names.iter().filter(|x| b.names.contains(x)).cloned().collect();
+    if names.is_empty() {
+        return Err(CliError::Usage(format!(
+            "'{}' and '{}' share no channel",
+            p.reference, p.test
+        )));
+    }
+    let (lo, hi) = (0.1 / (2.0 * std::f64::consts::PI), 10.0 / (2.0 * std::f64::consts::PI));
+    let mut cs = Vec::new();
+    let mut c = serde_json::Map::new();
+    for name in &names {
+        let coh =
+            wp.coherence(a.channel(name).expect("listed"), b.channel(name).expect("listed"))?;
+        let band: Vec<f64> = coh
+            .frequency_hz
+            .iter()
+            .zip(&coh.values)
+            .filter(|(f, _)| **f >= lo && **f <= hi)
+            .map(|(_, v)| *v)
+            .collect();
+        if band.is_empty() {
+            return Err(CliError::Usage(format!(
+                "no frequency bin of the Welch PSD lies in 0.1-10 rad/s (bin width {:.3} Hz): the record or nperseg is too short",
+                coh.frequency_hz.get(1).copied().unwrap_or(f64::NAN)
+            )));
+        }
+        c.insert(name.clone(), json!({"mean_0p1_10_rad_s": turb_analysis::mean(&band)?}));
+        cs.push(coh);
+    }
+    let key = format!("{}_vs_{}", p.test, p.reference);
+    let mut cols = vec![cs[0].frequency_hz.clone()];
+    cols.extend(cs.iter().map(|x| x.values.clone()));
+    let mut tn = vec!["frequency_hz".to_string()];
+    tn.extend(names.iter().cloned());
+    Table::new(tn, cols).write_csv_file(&out.join(format!("{key}_coherence.csv")))?;
+    Ok((key, Value::Object(c), names, cs))
+}
+
+/// A scenario vehicle, open and (if asked) closed loop, written as `<k>_open.json` and
+/// `<k>_closed.json`, with its summary entry.
+fn load_vehicle(
+    k: &str,
+    spec: &super::schema::VehicleSpec,
+    base: &Path,
+    out: &Path,
+) -> Result<(Vehicle, Value)> {
+    let open = match (&spec.preset, &spec.file) {
+        (Some(p), _) => crate::commands::vehicle::load(p)?,
+        (None, Some(f)) => crate::commands::vehicle::load(&base.join(f).to_string_lossy())?,
+        (None, None) => {
+            return Err(CliError::Usage("give exactly one of preset and file".into()));
+        }
+    };
+    let (closed, gain) = if spec.stabilize == "mirror" {
+        let (kmat, cl) = stabilize_mirror(&open).map_err(usage("stabilize"))?;
+        (cl, Some(to_rows(&kmat)))
+    } else {
+        (open.clone(), None)
+    };
+    write_atomic(
+        &out.join(format!("{k}_open.json")).to_string_lossy(),
+        (open.to_json() + "\n").as_bytes(),
+    )?;
+    write_atomic(
+        &out.join(format!("{k}_closed.json")).to_string_lossy(),
+        (closed.to_json() + "\n").as_bytes(),
+    )?;
+    let info = json!({
+        "name": open.name,
+        "states": open.state_names,
+        "inputs": open.input_names,
+        "open_loop": eig_json(&open)?,
+        "closed_loop": eig_json(&closed)?,
+        "feedback_gain": gain,
+    });
+    Ok((Vehicle { open, closed }, info))
 }
 
 fn vehicles_open(v: &BTreeMap<String, Vehicle>) -> BTreeMap<String, LinearVehicle> {

@@ -118,7 +118,8 @@ fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario, base: &str) -> Resul
         }
         sum.insert(m.clone(), Value::Object(ms));
     }
-    Table::new(names.clone(), cols.clone()).write(Some(&format!("{base}.csv")))?;
+    Table::new(names.clone(), cols.clone())
+        .write_csv_file(std::path::Path::new(&format!("{base}.csv")))?;
     let panels = [0usize, 2, 3, 5]
         .iter()
         .map(|&c| {
@@ -216,7 +217,7 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario, base: &str) -> Result<Value> {
     let afit = turb_analysis::spectral_slope(&f, &analytic, lo, hi)?;
     names.push("analytic".into());
     cols.push(analytic.clone());
-    Table::new(names, cols).write(Some(&format!("{base}.csv")))?;
+    Table::new(names, cols).write_csv_file(std::path::Path::new(&format!("{base}.csv")))?;
     lines.push(Line {
         label: format!("analytic {} (slope {:.2})", t.model, afit.slope),
         x: f[1..].to_vec(),
@@ -298,7 +299,7 @@ fn ceti_fit(
         vec!["frequency_hz".into(), "extracted".into(), "fit".into()],
         vec![p.frequency_hz.clone(), p.values.clone(), model.clone()],
     )
-    .write(Some(&format!("{base}.csv")))?;
+    .write_csv_file(std::path::Path::new(&format!("{base}.csv")))?;
     let unit = v.input_units[j].clone();
     LineFigure {
         title: format!(
@@ -427,7 +428,7 @@ fn iris_frequency(
             ..Default::default()
         });
     }
-    Table::new(names, cols).write(Some(&format!("{base}.csv")))?;
+    Table::new(names, cols).write_csv_file(std::path::Path::new(&format!("{base}.csv")))?;
     LineFigure {
         title: "Iris W_noise → q frequency response, CETI and CETI-ADE (open loop)".into(),
         panels: panels_mag,

@@ -1,0 +1,240 @@
+//! Where a command's result goes: standard output or an output file checked before any work
+//! (extension, folder, file type: [`turb_output::FileTarget`]), and records streamed to it
+//! row by row so that a long record needs no memory of its length.
+//!
+//! Standard output is written through [`stdout_bytes`]: a closed pipe (`turb gust | head`)
+//! ends the command quietly, as Unix tools do; any other write error (`> /dev/full`) is an
+//! error with exit status 2.
+
+use crate::error::{CliError, Result};
+use std::io::Write;
+use std::path::Path;
+use turb_output::{FileTarget, TempFile};
+
+/// Table formats by extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// Header row, then one row per sample (shortest round-trip decimals).
+    Csv,
+    /// A C-order `rows x columns` float64 array (`numpy.load`), columns in header order.
+    Npy,
+    /// An object of named arrays.
+    Json,
+}
+
+/// The extensions of table outputs.
+pub const TABLE_EXTENSIONS: [&str; 3] = ["csv", "npy", "json"];
+
+/// A command's destination.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Output {
+    /// Standard output (CSV, or JSON for models).
+    Stdout,
+    /// A checked file.
+    File(FileTarget),
+}
+
+impl Output {
+    /// Checks `path` (given with `option`, e.g. `-o`) as an output with one of the
+    /// extensions `allowed`; `None` is standard output.
+    pub fn check(path: Option<&str>, allowed: &[&str], option: &str) -> Result<Self> {
+        match path {
+            None => Ok(Output::Stdout),
+            Some(p) => FileTarget::check(Path::new(p), allowed)
+                .map(Output::File)
+                .map_err(|e| CliError::Usage(format!("{option} {e}"))),
+        }
+    }
+
+    /// The table format: by extension, CSV on standard output.
+    pub fn format(&self) -> Format {
+        match self {
+            Output::Stdout => Format::Csv,
+            Output::File(f) => match f.extension() {
+                "npy" => Format::Npy,
+                "json" => Format::Json,
+                _ => Format::Csv,
+            },
+        }
+    }
+
+    /// Free bytes where the file will go (`None` for standard output or where unknown).
+    pub fn free_space(&self) -> Option<u64> {
+        match self {
+            Output::Stdout => None,
+            Output::File(f) => {
+                let folder = f.path().parent().filter(|p| !p.as_os_str().is_empty());
+                turb_output::free_space_bytes(folder.unwrap_or(Path::new(".")))
+            }
+        }
+    }
+}
+
+/// Writes `bytes` to standard output and flushes: a closed pipe is [`CliError::BrokenPipe`]
+/// (ended quietly by `main`), other failures an I/O error on `<stdout>`.
+pub fn stdout_bytes(bytes: &[u8]) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(bytes).and_then(|()| out.flush()).map_err(stdout_error)
+}
+
+/// The error of a failed write to standard output.
+pub fn stdout_error(source: std::io::Error) -> CliError {
+    if source.kind() == std::io::ErrorKind::BrokenPipe {
+        CliError::BrokenPipe
+    } else {
+        CliError::Io { path: "<stdout>".into(), source }
+    }
+}
+
+/// The header of a version 1.0 `.npy` file holding a C-order `rows x columns` float64
+/// array (format of numpy's `lib.format`: magic, version, little-endian header length, a
+/// Python dict literal padded with spaces to a multiple of 64 bytes, ending in a newline).
+pub fn npy_header(rows: usize, columns: usize) -> Vec<u8> {
+    let dict =
+        format!("{{'descr': '<f8', 'fortran_order': False, 'shape': ({rows}, {columns}), }}");
+    let unpadded = 10 + dict.len() + 1;
+    let total = unpadded.div_ceil(64) * 64;
+    let mut h = b"\x93NUMPY\x01\x00".to_vec();
+    h.extend_from_slice(&((total - 10) as u16).to_le_bytes());
+    h.extend_from_slice(dict.as_bytes());
+    h.resize(total - 1, b' ');
+    h.push(b'\n');
+    h
+}
+
+/// Appends the finite `v` in Rust's shortest round-trip form: plain decimals (`Display`:
+/// `0`, `-3`, `0.0123`) for magnitudes in [1e-5, 1e16), exponent notation (`ryu`: `1e-320`,
+/// `2.5e20`) outside, where plain decimals would run to hundreds of digits. Both read back
+/// exactly.
+pub fn push_number(s: &mut String, v: f64) {
+    use std::fmt::Write as _;
+    let a = v.abs();
+    if v == 0.0 || (1e-5..1e16).contains(&a) {
+        let _ = write!(s, "{v}");
+    } else {
+        let mut buf = ryu::Buffer::new();
+        s.push_str(buf.format_finite(v));
+    }
+}
+
+/// `v` as [`push_number`] writes it (`inf` and `NaN` as themselves): for messages, where
+/// a user's `1e308` must not come back as 309 digits.
+pub fn number(v: f64) -> String {
+    if !v.is_finite() {
+        return v.to_string();
+    }
+    let mut s = String::new();
+    push_number(&mut s, v);
+    s
+}
+
+/// Where streamed rows go.
+#[derive(Debug)]
+enum Sink {
+    Stdout(std::io::BufWriter<std::io::StdoutLock<'static>>),
+    File(TempFile),
+}
+
+/// A table written row by row to CSV or NPY (standard output or a temporary file renamed
+/// into place by [`RecordWriter::finish`]); every value is checked finite.
+#[derive(Debug)]
+pub struct RecordWriter {
+    sink: Sink,
+    format: Format,
+    names: Vec<String>,
+    rows: usize,
+    written: usize,
+    line: String,
+    bytes: Vec<u8>,
+}
+
+impl RecordWriter {
+    /// Starts a table of `rows` rows with the columns `names`; JSON cannot be streamed.
+    pub fn new(output: &Output, names: &[&str], rows: usize) -> Result<Self> {
+        let format = output.format();
+        let sink = match output {
+            Output::Stdout => {
+                Sink::Stdout(std::io::BufWriter::with_capacity(1 << 20, std::io::stdout().lock()))
+            }
+            Output::File(f) => Sink::File(TempFile::create(f)?),
+        };
+        let mut w = RecordWriter {
+            sink,
+            format,
+            names: names.iter().map(|n| n.to_string()).collect(),
+            rows,
+            written: 0,
+            line: String::with_capacity(256),
+            bytes: Vec::with_capacity(64),
+        };
+        match format {
+            Format::Csv => {
+                let header = names.join(",") + "\n";
+                w.write(header.as_bytes())?;
+            }
+            Format::Npy => w.write(&npy_header(rows, names.len()))?,
+            Format::Json => {
+                return Err(CliError::Usage("JSON tables are written whole, not streamed".into()));
+            }
+        }
+        Ok(w)
+    }
+
+    fn write(&mut self, bytes: &[u8]) -> Result<()> {
+        match &mut self.sink {
+            Sink::Stdout(w) => w.write_all(bytes).map_err(stdout_error),
+            Sink::File(f) => {
+                let r = f.writer().write_all(bytes);
+                r.map_err(|e| f.error(e).into())
+            }
+        }
+    }
+
+    /// Appends one row (as many values as columns; all finite, else an error naming the
+    /// column and the row).
+    pub fn row(&mut self, values: &[f64]) -> Result<()> {
+        debug_assert_eq!(values.len(), self.names.len());
+        if let Some(c) = values.iter().position(|v| !v.is_finite()) {
+            return Err(CliError::NonFinite(format!(
+                "column '{}' row {} is {}",
+                self.names[c], self.written, values[c]
+            )));
+        }
+        self.written += 1;
+        match self.format {
+            Format::Npy => {
+                let mut bytes = std::mem::take(&mut self.bytes);
+                bytes.clear();
+                for v in values {
+                    bytes.extend_from_slice(&v.to_le_bytes());
+                }
+                let r = self.write(&bytes);
+                self.bytes = bytes;
+                r
+            }
+            _ => {
+                let mut line = std::mem::take(&mut self.line);
+                line.clear();
+                for (i, v) in values.iter().enumerate() {
+                    if i > 0 {
+                        line.push(',');
+                    }
+                    push_number(&mut line, *v);
+                }
+                line.push('\n');
+                let r = self.write(line.as_bytes());
+                self.line = line;
+                r
+            }
+        }
+    }
+
+    /// Ends the table: flushes standard output, or syncs and renames the file into place.
+    pub fn finish(self) -> Result<()> {
+        debug_assert_eq!(self.written, self.rows, "rows announced and written");
+        match self.sink {
+            Sink::Stdout(mut w) => w.flush().map_err(stdout_error),
+            Sink::File(f) => Ok(f.persist()?),
+        }
+    }
+}

@@ -1,0 +1,253 @@
+//! The checks of a scenario beyond its schema that need no run: sample counts in checked
+//! arithmetic, the file names it writes (every derived name, so no two items write one file),
+//! the figure options, the input files it reads, and an estimate of the memory a run holds.
+
+use super::schema::{Scenario, Source, Study};
+use crate::error::{CliError, Result};
+use crate::limits::{Limits, MAX_SAMPLES, TEXT_BYTES_PER_VALUE, sample_count};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// Most realizations a variance study may ask for (each is one record per method and step).
+pub const MAX_REALIZATIONS: usize = 1_000_000;
+
+/// Samples of the scenario's records.
+pub fn samples(s: &Scenario) -> std::result::Result<usize, String> {
+    sample_count(s.scenario.duration_s, s.scenario.dt_s, "scenario.duration_s", "scenario.dt_s")
+        .map_err(|e| format!("key 'scenario': {e}"))
+}
+
+/// Sample counts of the studies (each step of a variance study, each method-PSD record) and
+/// the realization count, in checked arithmetic.
+pub fn check_study_sizes(s: &Scenario) -> std::result::Result<(), String> {
+    for (k, st) in &s.studies {
+        match st {
+            Study::VarianceVsDt(v) => {
+                for (i, dt) in v.dt_s.iter().enumerate() {
+                    sample_count(
+                        v.duration_s,
+                        *dt,
+                        &format!("studies.{k}.duration_s"),
+                        &format!("studies.{k}.dt_s[{i}]"),
+                    )
+                    .map_err(|e| format!("key 'studies.{k}': {e}"))?;
+                }
+                if v.realizations > MAX_REALIZATIONS {
+                    return Err(format!(
+                        "key 'studies.{k}.realizations': {} is above {MAX_REALIZATIONS}",
+                        v.realizations
+                    ));
+                }
+            }
+            Study::MethodPsd(m) => {
+                sample_count(
+                    m.duration_s,
+                    s.scenario.dt_s,
+                    &format!("studies.{k}.duration_s"),
+                    "scenario.dt_s",
+                )
+                .map_err(|e| format!("key 'studies.{k}': {e}"))?;
+                let [lo, hi] = m.slope_band_hz;
+                if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
+                    return Err(format!(
+                        "key 'studies.{k}.slope_band_hz': need 0 < low < high, both finite, got [{lo}, {hi}]"
+                    ));
+                }
+            }
+            Study::CetiFit(c) => {
+                let [lo, hi] = c.band_hz;
+                if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo) {
+                    return Err(format!(
+                        "key 'studies.{k}.band_hz': need 0 <= low < high, both finite, got [{lo}, {hi}]"
+                    ));
+                }
+            }
+            Study::IrisFrequencyResponse(f) => {
+                let [lo, hi] = f.omega_rad_s;
+                if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
+                    return Err(format!(
+                        "key 'studies.{k}.omega_rad_s': need 0 < min < max, both finite, got [{lo}, {hi}]"
+                    ));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The options of figures that serde cannot check: a positive finite `t_max_s`, a
+/// non-empty `channels` list without repeats.
+pub fn check_figure_options(s: &Scenario) -> std::result::Result<(), String> {
+    for (k, f) in &s.figures {
+        if let Some(t) = f.t_max_s
+            && !(t.is_finite() && t > 0.0)
+        {
+            return Err(format!("key 'figures.{k}.t_max_s': must be finite and > 0, got {t}"));
+        }
+        if let Some(c) = &f.channels {
+            if c.is_empty() {
+                return Err(format!(
+                    "key 'figures.{k}.channels': empty (leave it out for every channel)"
+                ));
+            }
+            if let Some((i, ch)) = c.iter().enumerate().find(|(i, ch)| c[..*i].contains(ch)) {
+                return Err(format!(
+                    "key 'figures.{k}.channels': '{ch}' is listed twice (item {i})"
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Every file a run writes, with the item that writes it (for error messages).
+pub fn output_files(s: &Scenario) -> Vec<(String, String)> {
+    let mut files = vec![("summary.json".to_string(), "the summary".to_string())];
+    let series = s
+        .sources
+        .keys()
+        .map(|k| (k, "sources"))
+        .chain(s.simulations.keys().map(|k| (k, "simulations")));
+    for (k, table) in series {
+        let item = format!("{table}.{k}");
+        for f in [format!("{k}.csv"), format!("{k}_psd.csv"), format!("{k}_psd.json")] {
+            files.push((f, item.clone()));
+        }
+        if matches!(s.sources.get(k), Some(Source::Ade(_))) {
+            files.push((format!("{k}_diagnostics.json"), item.clone()));
+        }
+    }
+    for k in s.vehicles.keys() {
+        for f in [format!("{k}_open.json"), format!("{k}_closed.json")] {
+            files.push((f, format!("vehicles.{k}")));
+        }
+    }
+    for (i, p) in s.analysis.coherence.iter().enumerate() {
+        let f = format!("{}_vs_{}_coherence.csv", p.test, p.reference);
+        files.push((f, format!("analysis.coherence[{i}]")));
+    }
+    for k in s.studies.keys() {
+        for ext in ["csv", "png", "svg"] {
+            files.push((format!("{k}.{ext}"), format!("studies.{k}")));
+        }
+    }
+    for (k, f) in &s.figures {
+        let bar = matches!(f.kind.as_str(), "rms" | "singular-values");
+        let exts: &[&str] = if bar { &["png", "svg", "csv"] } else { &["png", "svg"] };
+        for ext in exts {
+            files.push((format!("{k}.{ext}"), format!("figures.{k}")));
+        }
+    }
+    files
+}
+
+/// Refuses two items that would write one file (`X_psd.csv` of series `X` and series
+/// `X_psd`, a figure and a study of one name, two identical coherence pairs, ...). File
+/// systems that ignore case would merge names differing in case only: those clash too.
+pub fn check_file_names(s: &Scenario) -> std::result::Result<(), String> {
+    let mut seen: BTreeMap<String, String> = BTreeMap::new();
+    for (file, item) in output_files(s) {
+        if let Some(first) = seen.insert(file.to_ascii_lowercase(), item.clone())
+            && first != item
+        {
+            return Err(format!(
+                "key '{item}': it would write {file}, which '{first}' writes too (rename one)"
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The files a run reads besides the scenario: vehicle files, relative to `base`; every
+/// vehicle must be a known preset or an existing `.json` / `.toml` file.
+pub fn input_files(s: &Scenario, base: &Path) -> std::result::Result<Vec<PathBuf>, String> {
+    let mut files = Vec::new();
+    for (k, v) in &s.vehicles {
+        if let Some(p) = &v.preset
+            && turb_vehicles::presets::preset(p).is_none()
+        {
+            return Err(format!(
+                "key 'vehicles.{k}.preset': unknown preset '{p}' (uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal)"
+            ));
+        }
+        if let Some(f) = &v.file {
+            let path = base.join(f);
+            let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+            if !matches!(ext.as_deref(), Some("json" | "toml")) {
+                return Err(format!("key 'vehicles.{k}.file': '{f}' is not a .json or .toml file"));
+            }
+            if !path.is_file() {
+                return Err(format!("key 'vehicles.{k}.file': {} does not exist", path.display()));
+            }
+            files.push(path);
+        }
+    }
+    Ok(files)
+}
+
+/// An estimate of the bytes a run holds at its peak, with how it was made: every series
+/// (its channels twice: the record and its columns), each simulation's inputs, states and
+/// outputs, the text of the largest series file, and the largest study's records (one per
+/// thread at once for a variance study).
+pub fn memory_estimate(s: &Scenario, states_of: &dyn Fn(&str) -> usize) -> (f64, String) {
+    let n = s.scenario.duration_s / s.scenario.dt_s + 1.0;
+    let channels = |src: &Source| -> f64 {
+        match src {
+            Source::Ceti(c) if c.model == "iris-plus" => 1.0,
+            Source::Ceti(_) => 4.0,
+            _ => 6.0,
+        }
+    };
+    let series: f64 =
+        s.sources.values().map(channels).sum::<f64>() + 6.0 * s.simulations.len() as f64;
+    let mut bytes = 2.0 * 8.0 * n * series;
+    let sims: f64 = s
+        .simulations
+        .values()
+        .map(|sim| 8.0 * n * (6.0 + 12.0 + states_of(&sim.vehicle) as f64))
+        .fold(0.0, f64::max);
+    bytes += sims;
+    bytes += n * 7.0 * (8 + TEXT_BYTES_PER_VALUE) as f64;
+    let threads = std::thread::available_parallelism().map_or(1, |t| t.get()) as f64;
+    let study = s
+        .studies
+        .values()
+        .map(|st| match st {
+            Study::VarianceVsDt(v) => {
+                let longest = v.dt_s.iter().map(|dt| v.duration_s / dt).fold(0.0, f64::max);
+                threads.min(v.realizations as f64 * (v.methods.len() * v.dt_s.len()) as f64)
+                    * longest
+                    * 2.0
+                    * 48.0
+            }
+            Study::MethodPsd(m) => 2.0 * 48.0 * m.duration_s / s.scenario.dt_s,
+            _ => 4.0 * 48.0 * n,
+        })
+        .fold(0.0, f64::max);
+    bytes += study;
+    let detail = format!(
+        "{:.0} samples x {series} series channels, simulations and studies",
+        n.min(MAX_SAMPLES)
+    );
+    (bytes, detail)
+}
+
+/// Checks the memory estimate of a run against the cap.
+pub fn check_memory(s: &Scenario, base: &Path, limits: &Limits) -> Result<()> {
+    let states = |name: &str| -> usize {
+        let Some(v) = s.vehicles.get(name) else { return 0 };
+        let loaded = match (&v.preset, &v.file) {
+            (Some(p), _) => crate::commands::vehicle::load(p).ok(),
+            (None, Some(f)) => crate::commands::vehicle::load(&base.join(f).to_string_lossy()).ok(),
+            _ => None,
+        };
+        loaded.map_or(0, |v| v.state_names.len())
+    };
+    let (bytes, detail) = memory_estimate(s, &states);
+    limits.check(&format!("scenario '{}'", s.scenario.name), bytes, &detail).map_err(|e| match e {
+        CliError::Limit(m) => {
+            CliError::Limit(format!("{m}; lower scenario.duration_s or use --quick"))
+        }
+        other => other,
+    })
+}

@@ -1,0 +1,38 @@
+//! # turb-output: outputs written whole or not at all, never over what the tool did not write
+//!
+//! Two jobs, for every command and study of the toolkit:
+//!
+//! - **Files** ([`FileTarget`], [`Staged`]): an output path is checked before any work (its
+//!   extension, a parent folder that exists, a target that is absent or a regular file: a
+//!   device, a FIFO or a folder is refused, never replaced by a rename). Bytes go to a
+//!   temporary file beside the target and are renamed into place; several files of one command
+//!   are staged together and renamed only when all of them are written, so a command that
+//!   fails writes nothing.
+//! - **Folders** ([`OutputDir`]): a study writes into a fresh staging folder
+//!   `<out>.partial-<pid>` while holding the lock `<out>.lock`; on success the folder gets the
+//!   marker [`MARKER`] (written last: the tool's name, a format version, a label and the list
+//!   of files) and is swapped with the old output in one atomic `renameat2(RENAME_EXCHANGE)`,
+//!   after which the old one is deleted. At any moment — a `SIGKILL` included — `<out>` is the
+//!   old output whole or the new one whole; a later run removes what a killed one left.
+//!
+//! What is refused before any work, with a message that says how to proceed: `.`, `..`, the
+//! current folder or any folder above it, a folder that holds one of the run's input files, an
+//! existing path that is not a folder, a non-empty folder without the marker, and a marked
+//! folder that holds a file the marker does not list (something the user put there). An
+//! empty existing folder is used as it is: replacing it deletes nothing.
+//!
+//! Paths are normalized before anything is derived from them: `-o DIR/`, `-o DIR` and
+//! `-o ./DIR` name the same folder, and the staging and lock paths are its siblings.
+
+#![warn(missing_docs)]
+
+mod error;
+mod file;
+mod folder;
+mod lock;
+mod path;
+
+pub use error::{OutputError, Result};
+pub use file::{FileTarget, Staged, TempFile, free_space_bytes, write_atomic};
+pub use folder::{MARKER, Marker, OutputDir, PARTIAL_MARKER};
+pub use path::normalize;
