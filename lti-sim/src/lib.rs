@@ -58,7 +58,7 @@ pub use c2d::{Discretization, c2d, c2d_with_input_delay, zoh_matrices};
 pub use error::{LtiError, Result};
 pub use expm::expm;
 pub use faer::c64;
-pub use lsim::{Interpolation, LsimResult, lsim};
+pub use lsim::{Interpolation, LsimResult, LsimStepper, diverged, lsim};
 pub use lyapunov::{solve_continuous_lyapunov, solve_discrete_lyapunov};
 pub use matrix::Matrix;
 pub use mirror::{MirrorFeedback, mirror_feedback};

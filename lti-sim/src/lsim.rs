@@ -94,21 +94,112 @@ pub fn uniform_step(time: &[f64]) -> Result<f64> {
     Ok(dt)
 }
 
-/// Refuses a result holding a non-finite output or state: names the first sample and the
-/// poles that explain it (inputs and `x0` were checked finite, so only growth overflows).
-fn check_diverged(
-    sys: &StateSpace,
-    time: &[f64],
-    outputs: &[f64],
-    states: &[f64],
-    p: usize,
+/// The discrete recursion behind [`lsim`], advanced one sample at a time with no allocation
+/// per sample, so a long record can be streamed to a file: the same numbers as [`lsim`],
+/// bit for bit (which is built on it).
+#[derive(Debug, Clone)]
+pub struct LsimStepper {
+    stepper: DiscreteStepper,
+    /// FOH: `x = x_shift + G2 u` (`None` for ZOH and for a discrete system).
+    g2: Option<crate::Matrix>,
     n: usize,
-) -> Result<()> {
-    let first = |v: &[f64], w: usize| v.iter().position(|x| !x.is_finite()).map(|i| i / w.max(1));
-    let Some(k) = [first(outputs, p), first(states, n)].into_iter().flatten().min() else {
-        return Ok(());
+}
+
+impl LsimStepper {
+    /// Prepares the simulation of `sys` on the uniform grid `time` (checked as
+    /// [`uniform_step`]) from `x0` (zero if `None`), whose first input sample is `u0`.
+    pub fn new(
+        sys: &StateSpace,
+        time: &[f64],
+        x0: Option<&[f64]>,
+        u0: &[f64],
+        interp: Interpolation,
+    ) -> Result<Self> {
+        let dt = uniform_step(time)?;
+        let (n, m) = (sys.n_states(), sys.n_inputs());
+        let steps = time.len();
+        if u0.len() != m {
+            return Err(LtiError::Dimension {
+                name: "u",
+                expected: format!("{m} inputs per sample"),
+                got: u0.len().to_string(),
+            });
+        }
+        check_finite_slice("u", u0)?;
+        let x0: Vec<f64> = match x0 {
+            Some(x) => {
+                if x.len() != n {
+                    return Err(LtiError::Dimension {
+                        name: "x0",
+                        expected: format!("{n} states"),
+                        got: x.len().to_string(),
+                    });
+                }
+                check_finite_slice("x0", x)?;
+                x.to_vec()
+            }
+            None => vec![0.0; n],
+        };
+        // The discrete system, and for FOH the feedthrough G2 with x = x_shift + G2 u.
+        let (dsys, g2) = match sys.dt() {
+            Some(sys_dt) => {
+                if steps > 1 && (dt - sys_dt).abs() > 1e-8 + 1e-5 * sys_dt {
+                    return Err(LtiError::InvalidParameter {
+                        name: "time step of a discrete system",
+                        requirement: "equal to the system's dt",
+                        value: dt,
+                    });
+                }
+                (sys.clone(), None)
+            }
+            None => {
+                // A single sample needs no step: any positive dt gives the same y[0].
+                let step = if steps > 1 { dt } else { 1.0 };
+                match interp {
+                    Interpolation::Zoh => (c2d(sys, step, Discretization::Zoh)?, None),
+                    Interpolation::Foh => {
+                        let (_, _, g2) = foh_blocks(sys.a(), sys.b(), step)?;
+                        (c2d(sys, step, Discretization::Foh)?, Some(g2))
+                    }
+                }
+            }
+        };
+        let mut stepper = DiscreteStepper::new(&dsys)?;
+        let mut shifted = x0;
+        if let Some(g2) = &g2 {
+            for (i, x) in shifted.iter_mut().enumerate() {
+                *x -= (0..m).map(|j| g2[(i, j)] * u0[j]).sum::<f64>();
+            }
+        }
+        stepper.set_state(&shifted)?;
+        Ok(Self { stepper, g2, n })
+    }
+
+    /// Writes the state at the current sample, whose input is `u`, into `x`.
+    pub fn state(&self, u: &[f64], x: &mut [f64]) {
+        x.copy_from_slice(self.stepper.state());
+        if let Some(g2) = &self.g2 {
+            for (i, xi) in x.iter_mut().enumerate().take(self.n) {
+                *xi += u.iter().enumerate().map(|(j, uj)| g2[(i, j)] * uj).sum::<f64>();
+            }
+        }
+    }
+
+    /// Writes the output at the current sample, whose input is `u`, into `y`, and advances
+    /// one sample. Lengths as [`DiscreteStepper::step`].
+    #[inline]
+    pub fn step(&mut self, u: &[f64], y: &mut [f64]) {
+        self.stepper.step(u, y);
+    }
+}
+
+/// The error of a simulation of `sys` whose output or state first left the floating-point
+/// range at `time_s`: names the poles that explain it.
+pub fn diverged(sys: &StateSpace, time_s: f64) -> LtiError {
+    let poles = match sys.poles() {
+        Ok(p) => p,
+        Err(e) => return e,
     };
-    let poles = sys.poles()?;
     let why = if sys.is_discrete() {
         let r = poles.iter().map(|z| z.norm()).fold(0.0, f64::max);
         if r > 1.0 {
@@ -124,7 +215,7 @@ fn check_diverged(
             format!("the inputs are too large for the model (max Re lambda = {re:.6} 1/s)")
         }
     };
-    Err(LtiError::Diverged { time_s: time[k], why })
+    LtiError::Diverged { time_s, why }
 }
 
 /// Simulates `sys` over the input samples `u` (time-major, `time.len() x m`) from the
@@ -139,7 +230,6 @@ pub fn lsim(
     x0: Option<&[f64]>,
     interp: Interpolation,
 ) -> Result<LsimResult> {
-    let dt = uniform_step(time)?;
     let (n, m, p) = (sys.n_states(), sys.n_inputs(), sys.n_outputs());
     let steps = time.len();
     if u.len() != steps * m {
@@ -149,66 +239,19 @@ pub fn lsim(
             got: u.len().to_string(),
         });
     }
+    uniform_step(time)?;
     check_finite_slice("u", u)?;
-    let x0: Vec<f64> = match x0 {
-        Some(x) => {
-            if x.len() != n {
-                return Err(LtiError::Dimension {
-                    name: "x0",
-                    expected: format!("{n} states"),
-                    got: x.len().to_string(),
-                });
-            }
-            check_finite_slice("x0", x)?;
-            x.to_vec()
-        }
-        None => vec![0.0; n],
-    };
-    // The discrete system, and for FOH the feedthrough G2 with x = x_shift + G2 u.
-    let (dsys, g2) = match sys.dt() {
-        Some(sys_dt) => {
-            if steps > 1 && (dt - sys_dt).abs() > 1e-8 + 1e-5 * sys_dt {
-                return Err(LtiError::InvalidParameter {
-                    name: "time step of a discrete system",
-                    requirement: "equal to the system's dt",
-                    value: dt,
-                });
-            }
-            (sys.clone(), None)
-        }
-        None => {
-            // A single sample needs no step: any positive dt gives the same y[0].
-            let step = if steps > 1 { dt } else { 1.0 };
-            match interp {
-                Interpolation::Zoh => (c2d(sys, step, Discretization::Zoh)?, None),
-                Interpolation::Foh => {
-                    let (_, _, g2) = foh_blocks(sys.a(), sys.b(), step)?;
-                    (c2d(sys, step, Discretization::Foh)?, Some(g2))
-                }
-            }
-        }
-    };
-    let mut stepper = DiscreteStepper::new(&dsys)?;
-    let mut shifted = x0.clone();
-    if let Some(g2) = &g2 {
-        for i in 0..n {
-            shifted[i] -= (0..m).map(|j| g2[(i, j)] * u[j]).sum::<f64>();
-        }
-    }
-    stepper.set_state(&shifted)?;
+    let mut sim = LsimStepper::new(sys, time, x0, &u[..m], interp)?;
     let mut outputs = vec![0.0; steps * p];
     let mut states = vec![0.0; steps * n];
     for k in 0..steps {
         let uk = &u[k * m..(k + 1) * m];
-        let xs = &mut states[k * n..(k + 1) * n];
-        xs.copy_from_slice(stepper.state());
-        if let Some(g2) = &g2 {
-            for i in 0..n {
-                xs[i] += (0..m).map(|j| g2[(i, j)] * uk[j]).sum::<f64>();
-            }
-        }
-        stepper.step(uk, &mut outputs[k * p..(k + 1) * p]);
+        sim.state(uk, &mut states[k * n..(k + 1) * n]);
+        sim.step(uk, &mut outputs[k * p..(k + 1) * p]);
     }
-    check_diverged(sys, time, &outputs, &states, p, n)?;
+    let first = |v: &[f64], w: usize| v.iter().position(|x| !x.is_finite()).map(|i| i / w.max(1));
+    if let Some(k) = [first(&outputs, p), first(&states, n)].into_iter().flatten().min() {
+        return Err(diverged(sys, time[k]));
+    }
     Ok(LsimResult { time: time.to_vec(), outputs, states, n_outputs: p, n_states: n })
 }

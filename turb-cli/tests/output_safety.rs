@@ -95,17 +95,28 @@ fn sigkill_during_turb_run_leaves_the_old_or_the_new_folder_whole() {
     std::fs::remove_dir_all(d.join("probe")).unwrap();
     let kills = 40;
     let mut which = [0usize; 2];
-    for k in 0..kills {
+    let mut kill_after = |delay: Duration, which: &mut [usize; 2]| {
         let previous = if snapshot(&d.join("out")) == refs[0] { 0 } else { 1 };
-        let next = 1 - previous;
-        let mut child = spawn_run(d, &format!("s{next}.toml"), "out");
-        std::thread::sleep(life.mul_f64(1.1 * k as f64 / kills as f64));
+        let mut child = spawn_run(d, &format!("s{}.toml", 1 - previous), "out");
+        std::thread::sleep(delay);
         let _ = child.kill();
         let _ = child.wait();
         let now = snapshot(&d.join("out"));
         let is = refs.iter().position(|r| *r == now);
-        assert!(is.is_some(), "kill {k} at {:?}: the folder is neither study whole", life);
+        assert!(is.is_some(), "killed after {delay:?}: the folder is neither study whole");
         which[is.unwrap()] += 1;
+        is != Some(previous)
+    };
+    for k in 0..kills {
+        kill_after(life.mul_f64(1.5 * k as f64 / kills as f64), &mut which);
+    }
+    // On a loaded machine a run can outlast the probe: give some kills time to land after
+    // a swap (a swap is seen as the other study in the folder).
+    for extra in 2..12 {
+        if which[0] > 0 && which[1] > 0 {
+            break;
+        }
+        kill_after(life.mul_f64(extra as f64), &mut which);
     }
     // A later run removes what the killed ones left, and replaces the folder.
     let o = spawn_run(d, "s1.toml", "out").wait_with_output().unwrap();

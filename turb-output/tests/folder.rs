@@ -204,19 +204,30 @@ fn sigkill_at_any_point_leaves_the_old_or_the_new_output_whole() {
     let life = t0.elapsed();
     assert_eq!(assert_whole(&out), 1);
     let kills = 60;
-    let (mut old, mut new) = (0, 0);
-    for k in 0..kills {
+    let mut counts = [0usize; 2]; // kills that left the old, the new generation
+    let kill_after = |k: usize, delay: Duration, counts: &mut [usize; 2]| {
         let generation = 2 + k % 7;
         let previous = assert_whole(&out);
         let mut child = spawn_child(&out, generation);
-        std::thread::sleep(life.mul_f64(1.2 * k as f64 / kills as f64));
+        std::thread::sleep(delay);
         let _ = child.kill(); // SIGKILL
         let _ = child.wait();
         // The invariant: the folder is one generation whole, the old one or the new one.
         let now = assert_whole(&out);
         assert!(now == previous || now == generation, "kill {k}: {now} (was {previous})");
-        if now == previous { old += 1 } else { new += 1 }
+        counts[usize::from(now != previous)] += 1;
+    };
+    for k in 0..kills {
+        kill_after(k, life.mul_f64(1.2 * k as f64 / kills as f64), &mut counts);
     }
+    // On a loaded machine a child can outlast the probe: later kills land after the swap.
+    for extra in 2..12 {
+        if counts[1] > 0 {
+            break;
+        }
+        kill_after(kills + extra, life.mul_f64(extra as f64), &mut counts);
+    }
+    let [old, new] = counts;
     // The next run removes what the killed ones left; afterwards only the output remains.
     publish(&out, 3);
     assert_eq!(assert_whole(&out), 3);

@@ -1,12 +1,13 @@
 //! `turb lsim`: simulate a model file over inputs from a CSV file.
 
+use super::gust::check_disk;
 use crate::error::{CliError, Result};
 use crate::limits::Limits;
 use crate::model_io::read_model;
-use crate::output::{Output, TABLE_EXTENSIONS};
+use crate::output::{Format, Output, RecordWriter, TABLE_EXTENSIONS};
 use crate::table::Table;
 use clap::{Args, ValueEnum};
-use turb_lti_sim::{Interpolation, StateSpace, lsim};
+use turb_lti_sim::{Interpolation, LsimStepper, StateSpace, lsim};
 
 /// Input interpolation on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -75,24 +76,73 @@ pub fn run(args: &LsimArgs, limits: &Limits) -> Result<()> {
             others
         }
     };
-    let m = sys.n_inputs();
-    check_simulation_memory(limits, time.len(), &sys)?;
-    let mut u = vec![0.0; time.len() * m];
-    for (j, col) in inputs.iter().enumerate() {
-        for (k, v) in col.iter().enumerate() {
-            u[k * m + j] = *v;
-        }
-    }
     let interp = match args.interp {
         InterpArg::Zoh => Interpolation::Zoh,
         InterpArg::Foh => Interpolation::Foh,
     };
-    let r = lsim(&sys, &u, &time, args.x0.as_deref(), interp)?;
     let mut names = vec!["time".to_string()];
     names.extend(file.output_names_or_default());
-    let mut cols = vec![time];
-    cols.extend((0..sys.n_outputs()).map(|j| r.output_column(j)));
-    Table::new(names, cols).write(&output)
+    let sim =
+        Simulation { sys: &sys, time: &time, inputs: &inputs, x0: args.x0.as_deref(), interp };
+    sim.write(&names, &output, limits)
+}
+
+/// A simulation over sampled inputs, written as `time` then the outputs.
+pub struct Simulation<'a> {
+    /// The model.
+    pub sys: &'a StateSpace,
+    /// Sample times, s (uniform).
+    pub time: &'a [f64],
+    /// One column per model input.
+    pub inputs: &'a [&'a [f64]],
+    /// Initial state (zero if `None`).
+    pub x0: Option<&'a [f64]>,
+    /// Input interpolation of a continuous model.
+    pub interp: Interpolation,
+}
+
+impl Simulation<'_> {
+    /// Streams the rows to a CSV or NPY output (or stdout) as they are computed: the memory
+    /// is the input table's, whatever the length. JSON output is built whole, within the
+    /// memory cap. An output that overflows is an error naming the time and the poles.
+    pub fn write(&self, names: &[String], output: &Output, limits: &Limits) -> Result<()> {
+        let rows = self.time.len();
+        let (m, p) = (self.sys.n_inputs(), self.sys.n_outputs());
+        if output.format() == Format::Json {
+            check_simulation_memory(limits, rows, self.sys)?;
+            let mut u = vec![0.0; rows * m];
+            for (j, col) in self.inputs.iter().enumerate() {
+                for (k, v) in col.iter().enumerate() {
+                    u[k * m + j] = *v;
+                }
+            }
+            let r = lsim(self.sys, &u, self.time, self.x0, self.interp)?;
+            let mut cols = vec![self.time.to_vec()];
+            cols.extend((0..p).map(|j| r.output_column(j)));
+            return Table::new(names.to_vec(), cols).write(output);
+        }
+        check_disk(output, rows, p + 1)?;
+        let input_row = |k: usize, u: &mut [f64]| {
+            for (j, col) in self.inputs.iter().enumerate() {
+                u[j] = col[k];
+            }
+        };
+        let (mut u, mut row) = (vec![0.0; m], vec![0.0; p + 1]);
+        input_row(0, &mut u);
+        let mut sim = LsimStepper::new(self.sys, self.time, self.x0, &u, self.interp)?;
+        let header: Vec<&str> = names.iter().map(String::as_str).collect();
+        let mut w = RecordWriter::new(output, &header, rows)?;
+        for (k, &t) in self.time.iter().enumerate() {
+            input_row(k, &mut u);
+            row[0] = t;
+            sim.step(&u, &mut row[1..]);
+            if row[1..].iter().any(|y| !y.is_finite()) {
+                return Err(turb_lti_sim::diverged(self.sys, t).into());
+            }
+            w.row(&row)?;
+        }
+        w.finish()
+    }
 }
 
 /// Refuses a simulation of `rows` samples whose inputs, states, outputs and output text

@@ -1,6 +1,6 @@
 //! `turb simulate`: the response of a (stabilized) vehicle to a gust CSV.
 
-use super::lsim::{InterpArg, check_simulation_memory};
+use super::lsim::{InterpArg, Simulation};
 use super::vehicle::{StabilizeArg, prepared};
 use super::welch_args::column;
 use crate::error::{CliError, Result};
@@ -8,7 +8,7 @@ use crate::limits::Limits;
 use crate::output::{Output, TABLE_EXTENSIONS};
 use crate::table::Table;
 use clap::Args;
-use turb_lti_sim::{Interpolation, lsim};
+use turb_lti_sim::Interpolation;
 
 /// Options of `turb simulate`.
 #[derive(Debug, Args)]
@@ -43,23 +43,13 @@ pub fn run(args: &SimulateArgs, limits: &Limits) -> Result<()> {
         .iter()
         .map(|c| column(&table, c, &args.gusts))
         .collect::<Result<_>>()?;
-    let n = time.len();
     let sys = v.gust_system().map_err(|e| CliError::Usage(e.to_string()))?;
-    check_simulation_memory(limits, n, &sys)?;
-    let mut u = vec![0.0; n * 6];
-    for (j, col) in cols.iter().enumerate() {
-        for k in 0..n {
-            u[k * 6 + j] = col[k];
-        }
-    }
     let interp = match args.interp {
         InterpArg::Zoh => Interpolation::Zoh,
         InterpArg::Foh => Interpolation::Foh,
     };
-    let r = lsim(&sys, &u, &time, None, interp)?;
     let mut names = vec!["time".to_string()];
     names.extend(v.output_names.iter().cloned());
-    let mut out = vec![time];
-    out.extend((0..sys.n_outputs()).map(|j| r.output_column(j)));
-    Table::new(names, out).write(&output)
+    let sim = Simulation { sys: &sys, time: &time, inputs: &cols, x0: None, interp };
+    sim.write(&names, &output, limits)
 }
