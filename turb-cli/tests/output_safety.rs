@@ -95,7 +95,7 @@ fn sigkill_during_turb_run_leaves_the_old_or_the_new_folder_whole() {
     std::fs::remove_dir_all(d.join("probe")).unwrap();
     let kills = 40;
     let mut which = [0usize; 2];
-    let mut kill_after = |delay: Duration, which: &mut [usize; 2]| {
+    let kill_after = |delay: Duration, which: &mut [usize; 2]| {
         let previous = if snapshot(&d.join("out")) == refs[0] { 0 } else { 1 };
         let mut child = spawn_run(d, &format!("s{}.toml", 1 - previous), "out");
         std::thread::sleep(delay);
