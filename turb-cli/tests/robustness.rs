@@ -2,6 +2,8 @@
 //! option, key or file, never panics, and leaves the working folder exactly as it was (no
 //! output, no temporary file, no lock or staging folder, nothing of the user's changed).
 
+mod common;
+use common::TABLE2;
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::process::Command;
@@ -98,19 +100,6 @@ fn fixture() -> tempfile::TempDir {
     assert!(fifo.success());
     dir
 }
-
-const TABLE2: [&str; 10] = [
-    "--model",
-    "von-karman",
-    "--altitude",
-    "20",
-    "--w20",
-    "15",
-    "--airspeed",
-    "15",
-    "--span",
-    "26",
-];
 
 fn with<'a>(base: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
     base.iter().chain(extra).copied().collect()

@@ -310,18 +310,29 @@ fn remove_leftovers(target: &Path) {
     }
 }
 
+/// `renameat2(from, to, flags)` on Linux; `None` where the file system or kernel does not
+/// offer the flag (the caller falls back), `Some(result)` otherwise.
+#[cfg(target_os = "linux")]
+fn rename_with(
+    from: &Path,
+    to: &Path,
+    flags: rustix::fs::RenameFlags,
+) -> Option<std::io::Result<()>> {
+    use rustix::fs::{CWD, renameat_with};
+    match renameat_with(CWD, from, CWD, to, flags) {
+        Ok(()) => Some(Ok(())),
+        Err(e) if e == rustix::io::Errno::INVAL || e == rustix::io::Errno::NOSYS => None,
+        Err(e) => Some(Err(e.into())),
+    }
+}
+
 /// Swaps two folders atomically (Linux `renameat2(RENAME_EXCHANGE)`); where the file system
 /// cannot, falls back to two renames through `<target>.old-<pid>` (not atomic: a kill between
 /// them leaves the old output whole at that name and the new one whole at the staging name).
 fn exchange(staging: &Path, target: &Path) -> std::io::Result<()> {
     #[cfg(target_os = "linux")]
-    {
-        use rustix::fs::{CWD, RenameFlags, renameat_with};
-        match renameat_with(CWD, staging, CWD, target, RenameFlags::EXCHANGE) {
-            Ok(()) => return Ok(()),
-            Err(e) if e == rustix::io::Errno::INVAL || e == rustix::io::Errno::NOSYS => {}
-            Err(e) => return Err(e.into()),
-        }
+    if let Some(r) = rename_with(staging, target, rustix::fs::RenameFlags::EXCHANGE) {
+        return r;
     }
     let old = sibling(target, &format!(".old-{}", std::process::id()));
     std::fs::rename(target, &old)?;
@@ -332,13 +343,8 @@ fn exchange(staging: &Path, target: &Path) -> std::io::Result<()> {
 /// Renames `from` to `to`, failing if `to` appeared meanwhile (`RENAME_NOREPLACE` on Linux).
 fn rename_no_replace(from: &Path, to: &Path) -> std::io::Result<()> {
     #[cfg(target_os = "linux")]
-    {
-        use rustix::fs::{CWD, RenameFlags, renameat_with};
-        match renameat_with(CWD, from, CWD, to, RenameFlags::NOREPLACE) {
-            Ok(()) => return Ok(()),
-            Err(e) if e == rustix::io::Errno::INVAL || e == rustix::io::Errno::NOSYS => {}
-            Err(e) => return Err(e.into()),
-        }
+    if let Some(r) = rename_with(from, to, rustix::fs::RenameFlags::NOREPLACE) {
+        return r;
     }
     if to.exists() {
         return Err(std::io::Error::from(std::io::ErrorKind::AlreadyExists));
