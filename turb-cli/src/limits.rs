@@ -125,6 +125,34 @@ fn significant(v: f64) -> String {
     }
 }
 
+/// Largest model, vehicle or scenario file read (64 MiB): such files are a few kB, and a
+/// device such as `/dev/zero` must not be read without end.
+pub const MAX_SMALL_FILE_BYTES: u64 = 64 << 20;
+
+/// The text of `path`, read through a bound of `max_bytes` (a size from the file system is
+/// not trusted: a device or FIFO reports 0); more is an error naming the file, the bound and
+/// `what` set it, as is text that is not UTF-8.
+pub fn read_text(path: &str, max_bytes: u64, what: &str) -> Result<String> {
+    use std::io::Read;
+    let io = |source| CliError::Io { path: path.into(), source };
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(max_bytes + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > max_bytes {
+        return Err(CliError::Limit(format!(
+            "{path}: more than {} ({what})",
+            human(max_bytes as f64)
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| CliError::Format {
+        path: path.into(),
+        message: format!("not UTF-8 text (byte {})", e.utf8_error().valid_up_to()),
+    })
+}
+
 /// Physical memory from `/proc/meminfo` (`MemTotal`), bytes.
 pub fn machine_memory_bytes() -> Option<u64> {
     let text = std::fs::read_to_string("/proc/meminfo").ok()?;

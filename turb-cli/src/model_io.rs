@@ -1,6 +1,7 @@
 //! Reading and writing model files (JSON or TOML by extension).
 
 use crate::error::{CliError, Result};
+use crate::limits::{MAX_SMALL_FILE_BYTES, read_text};
 use crate::output::{Output, stdout_bytes};
 use crate::table::extension;
 use turb_lti_sim::ModelFile;
@@ -8,8 +9,7 @@ use turb_lti_sim::ModelFile;
 /// Reads a model file; unknown fields, wrong shapes and non-finite entries are errors that
 /// name the file and the field.
 pub fn read_model(path: &str) -> Result<ModelFile> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|source| CliError::Io { path: path.into(), source })?;
+    let text = read_text(path, MAX_SMALL_FILE_BYTES, "the bound of a model file")?;
     let fmt = |message: String| CliError::Format { path: path.into(), message };
     let file: ModelFile = match extension(path).as_deref() {
         Some("toml") => toml::from_str(&text).map_err(|e| fmt(one_line(&e.to_string())))?,

@@ -3,7 +3,7 @@
 //! non-finite value.
 
 use crate::error::{CliError, Context, Result};
-use crate::limits::{Limits, TEXT_BYTES_PER_VALUE};
+use crate::limits::{Limits, TEXT_BYTES_PER_VALUE, read_text};
 use crate::output::{Format, Output, push_number, stdout_bytes};
 use std::path::Path;
 
@@ -35,14 +35,13 @@ impl Table {
     }
 
     /// Reads a CSV file with a header row; every other cell must parse as a finite number
-    /// and column names must be distinct. The file's size is checked against `limits` first
-    /// (the text and its columns: at most 5 bytes held per byte of file, a number taking at
-    /// least 2 bytes of text and 8 in memory).
+    /// and column names must be distinct. At most a fifth of the memory cap of `limits` is
+    /// read (the text and its columns: at most 5 bytes held per byte of file, a number taking
+    /// at least 2 bytes of text and 8 in memory).
     pub fn read_csv(path: &str, limits: &Limits) -> Result<Self> {
-        let io = |source| CliError::Io { path: path.into(), source };
-        let size = std::fs::metadata(path).map_err(io)?.len();
-        limits.check(&format!("reading {path}"), 5.0 * size as f64, "5 bytes per byte of CSV")?;
-        let text = std::fs::read_to_string(path).map_err(io)?;
+        // The text and its columns: at most 5 bytes held per byte read.
+        let cap = limits.max_memory_bytes / 5;
+        let text = read_text(path, cap, "a fifth of the memory cap: --max-memory to change it")?;
         let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
         let fmt = |message: String| CliError::Format { path: path.into(), message };
         let names: Vec<String> =

@@ -186,6 +186,13 @@ fn file_readers_refuse_malformed_and_mismatched_files() {
         (psd("uneven.csv"), "uneven.csv"),
         (psd("backwards.csv"), "backwards.csv"),
         (psd("afolder"), "afolder"),
+        (
+            vec!["psd", "--input", "/dev/zero", "--max-memory", "10MB"],
+            "/dev/zero: more than 2.00 MB",
+        ),
+        (vec!["psd", "--input", "fifo.csv", "--max-memory", "10MB", "-o", "fifo.csv"], "fifo.csv"),
+        (vec!["c2d", "--model", "/dev/zero", "--dt", "0.1"], "/dev/zero: more than 67.1 MB"),
+        (vec!["run", "/dev/zero", "-o", "out"], "/dev/zero"),
         (vec!["psd", "--input", "sig.csv", "--nperseg", "0"], "nperseg"),
         (vec!["psd", "--input", "sig.csv", "--nperseg", "-3"], "--nperseg"),
         (vec!["psd", "--input", "sig.csv", "--noverlap", "300"], "noverlap"),

@@ -2,6 +2,7 @@
 //! `turb simulate`.
 
 use crate::error::{CliError, Result};
+use crate::limits::{MAX_SMALL_FILE_BYTES, read_text};
 use crate::model_io::MODEL_EXTENSIONS;
 use crate::output::{Output, stdout_bytes};
 use crate::table::extension;
@@ -46,8 +47,7 @@ pub fn load(spec: &str) -> Result<LinearVehicle> {
             "{spec}: not a preset (uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal) nor a .json or .toml file"
         )));
     }
-    let text = std::fs::read_to_string(spec)
-        .map_err(|source| CliError::Io { path: spec.into(), source })?;
+    let text = read_text(spec, MAX_SMALL_FILE_BYTES, "the bound of a vehicle file")?;
     let parsed = match ext.as_deref() {
         Some("toml") => LinearVehicle::from_toml(&text),
         _ => LinearVehicle::from_json(&text),

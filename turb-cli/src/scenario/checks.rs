@@ -215,10 +215,9 @@ pub fn memory_estimate(s: &Scenario, states_of: &dyn Fn(&str) -> usize) -> (f64,
         .map(|st| match st {
             Study::VarianceVsDt(v) => {
                 let longest = v.dt_s.iter().map(|dt| v.duration_s / dt).fold(0.0, f64::max);
-                threads.min(v.realizations as f64 * (v.methods.len() * v.dt_s.len()) as f64)
-                    * longest
-                    * 2.0
-                    * 48.0
+                let jobs = v.realizations as f64 * (v.methods.len() * v.dt_s.len()) as f64;
+                // records in flight, one per thread, and the job list with its results
+                threads.min(jobs) * longest * 2.0 * 48.0 + jobs * (16.0 + 48.0)
             }
             Study::MethodPsd(m) => 2.0 * 48.0 * m.duration_s / s.scenario.dt_s,
             _ => 4.0 * 48.0 * n,

@@ -24,6 +24,7 @@ pub use run::{RunReport, run};
 pub use schema::Scenario;
 
 use crate::error::{CliError, Context, Result};
+use crate::limits::{MAX_SMALL_FILE_BYTES, read_text};
 use std::path::{Path, PathBuf};
 
 /// Channel names of gust series.
@@ -89,8 +90,7 @@ pub fn inputs(s: &Scenario, scenario_file: &Path) -> Result<Vec<PathBuf>> {
 /// Reads and parses a scenario file, and checks the files it names (vehicle presets and
 /// files, relative to the scenario's folder).
 pub fn load(path: &str) -> Result<Scenario> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|source| CliError::Io { path: path.into(), source })?;
+    let text = read_text(path, MAX_SMALL_FILE_BYTES, "the bound of a scenario file")?;
     let s = parse(&text, path)?;
     inputs(&s, Path::new(path))?;
     Ok(s)
