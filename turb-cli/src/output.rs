@@ -7,6 +7,7 @@
 //! error with exit status 2.
 
 use crate::error::{CliError, Result};
+use crate::limits::{TYPICAL_TEXT_BYTES_PER_VALUE, human};
 use std::io::Write;
 use std::path::Path;
 use turb_output::{FileTarget, TempFile};
@@ -56,6 +57,26 @@ impl Output {
                 _ => Format::Csv,
             },
         }
+    }
+
+    /// Refuses a file of `rows x columns` values larger than the free space of its folder
+    /// (8 bytes a value for NPY, [`TYPICAL_TEXT_BYTES_PER_VALUE`] as text); nothing to check
+    /// for standard output.
+    pub fn check_space(&self, rows: usize, columns: usize) -> Result<()> {
+        let Some(free) = self.free_space() else { return Ok(()) };
+        let per_value = match self.format() {
+            Format::Npy => 8,
+            _ => TYPICAL_TEXT_BYTES_PER_VALUE,
+        };
+        let bytes = rows as f64 * columns as f64 * per_value as f64;
+        if bytes > free as f64 {
+            return Err(CliError::Limit(format!(
+                "-o: the file would take about {} ({rows} rows x {columns} columns), more than the {} free in its folder",
+                human(bytes),
+                human(free as f64)
+            )));
+        }
+        Ok(())
     }
 
     /// Free bytes where the file will go (`None` for standard output or where unknown).

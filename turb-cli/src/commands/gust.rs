@@ -1,10 +1,8 @@
 //! `turb gust`: a gust time series `time,u,v,w,p,q,r`.
 
 use super::turbulence_args::TurbulenceArgs;
-use crate::error::{CliError, Result};
-use crate::limits::{
-    Limits, TEXT_BYTES_PER_VALUE, TYPICAL_TEXT_BYTES_PER_VALUE, human, sample_count,
-};
+use crate::error::Result;
+use crate::limits::{Limits, TEXT_BYTES_PER_VALUE, sample_count};
 use crate::output::{Format, Output, RecordWriter, TABLE_EXTENSIONS, number};
 use crate::table::Table;
 use clap::{Args, ValueEnum};
@@ -82,24 +80,6 @@ fn whole_record_bytes_per_sample(method: Method) -> u64 {
 /// (16 bytes each), two of them with a rate coefficient.
 const SINUSOID_BYTES_PER_TERM: f64 = 4.0 * 48.0 + 2.0 * 16.0;
 
-/// Refuses a file larger than the free space of its folder.
-pub fn check_disk(output: &Output, rows: usize, columns: usize) -> Result<()> {
-    let Some(free) = output.free_space() else { return Ok(()) };
-    let per_value = match output.format() {
-        Format::Npy => 8,
-        _ => TYPICAL_TEXT_BYTES_PER_VALUE,
-    };
-    let bytes = rows as f64 * columns as f64 * per_value as f64;
-    if bytes > free as f64 {
-        return Err(CliError::Limit(format!(
-            "-o: the file would take about {} ({rows} rows x {columns} columns), more than the {} free in its folder",
-            human(bytes),
-            human(free as f64)
-        )));
-    }
-    Ok(())
-}
-
 /// Runs `turb gust`: state-space and sinusoid records stream to the output (CSV or NPY) in
 /// blocks, so their length is bounded by the disk, not the memory; `fft` records and JSON
 /// output are built whole, within the memory cap.
@@ -132,7 +112,7 @@ pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
         .signs(signs)
         .seed(args.seed)
         .check()?;
-    check_disk(&output, n, 7)?;
+    output.check_space(n, 7)?;
     if method == Method::Fft || output.format() == Format::Json {
         let per = whole_record_bytes_per_sample(method);
         limits.check(

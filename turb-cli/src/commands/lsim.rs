@@ -1,6 +1,5 @@
 //! `turb lsim`: simulate a model file over inputs from a CSV file.
 
-use super::gust::check_disk;
 use crate::error::{CliError, Result};
 use crate::limits::Limits;
 use crate::model_io::read_model;
@@ -121,7 +120,7 @@ impl Simulation<'_> {
             cols.extend((0..p).map(|j| r.output_column(j)));
             return Table::new(names.to_vec(), cols).write(output);
         }
-        check_disk(output, rows, p + 1)?;
+        output.check_space(rows, p + 1)?;
         let input_row = |k: usize, u: &mut [f64]| {
             for (j, col) in self.inputs.iter().enumerate() {
                 u[j] = col[k];
