@@ -142,6 +142,28 @@ mod tests {
         }
     }
 
+    /// `results/` must be turb's own: a folder of the user's is refused before any scenario
+    /// runs, and left byte for byte as it was; so is the folder holding the scenarios.
+    #[test]
+    fn reproduce_refuses_a_folder_it_did_not_write() {
+        let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/thesis");
+        let tmp = tempfile::tempdir().unwrap();
+        let mine = tmp.path().join("mine");
+        std::fs::create_dir(&mine).unwrap();
+        std::fs::write(mine.join("notes.txt"), "mine").unwrap();
+        for (out, needle) in [(mine.clone(), "not an output of turb"), (scenarios.clone(), "input")]
+        {
+            let o = Options { scenarios: scenarios.clone(), out, quick: Some(5.0) };
+            let e = reproduce(&o).unwrap_err();
+            assert!(e.contains(needle), "{e}");
+        }
+        assert_eq!(std::fs::read_dir(&mine).unwrap().count(), 1);
+        assert_eq!(std::fs::read_to_string(mine.join("notes.txt")).unwrap(), "mine");
+        let names: Vec<_> =
+            std::fs::read_dir(tmp.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+        assert_eq!(names, ["mine"], "no staging folder or lock left");
+    }
+
     /// The whole thesis set, shortened to 30 s, twice: byte-identical CSV, JSON, SVG and PNG
     /// files (timings.json aside), and a report whose numbers are the summary's.
     #[test]
