@@ -131,23 +131,24 @@ impl AdeMapping {
 
     /// Maps control histories (time-major, m per sample) to gust histories (6 per sample).
     pub fn map(&self, deltas: &[Vec<f64>]) -> Result<Vec<[f64; 6]>> {
+        deltas.iter().map(|d| self.map_one(d)).collect()
+    }
+
+    /// The gust equivalent `x_t = M delta` of one control sample (the same sums as
+    /// [`AdeMapping::map`], so a streamed history equals the whole one bit for bit).
+    pub fn map_one(&self, delta: &[f64]) -> Result<[f64; 6]> {
         let m = self.mapping.ncols();
-        deltas
-            .iter()
-            .map(|d| {
-                if d.len() != m {
-                    return Err(AdeError::Mismatch(format!(
-                        "control sample has {} channels, the mapping takes {m}",
-                        d.len()
-                    )));
-                }
-                let mut x = [0.0; 6];
-                for (i, xi) in x.iter_mut().enumerate() {
-                    *xi = (0..m).map(|j| self.mapping[(i, j)] * d[j]).sum();
-                }
-                Ok(x)
-            })
-            .collect()
+        if delta.len() != m {
+            return Err(AdeError::Mismatch(format!(
+                "control sample has {} channels, the mapping takes {m}",
+                delta.len()
+            )));
+        }
+        let mut x = [0.0; 6];
+        for (i, xi) in x.iter_mut().enumerate() {
+            *xi = (0..m).map(|j| self.mapping[(i, j)] * delta[j]).sum();
+        }
+        Ok(x)
     }
 }
 

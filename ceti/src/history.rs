@@ -59,6 +59,61 @@ fn channel(tf: &TransferFunction, dt: f64, conv: NoiseConvention) -> Result<Disc
     }
 }
 
+/// CETI histories one sample at a time (no allocation per sample), so a long history can be
+/// streamed to a file: the same numbers as [`generate`], which is built on it. Each channel
+/// keeps its own noise stream, so stepping the channels together changes nothing.
+#[derive(Debug, Clone)]
+pub struct CetiStream {
+    channels: Vec<(DiscreteChannel, rand_pcg::Pcg64)>,
+}
+
+impl CetiStream {
+    /// The channels of `tfs` at step `dt` (s), seed `seed`, each started in its stationary
+    /// distribution.
+    pub fn new(
+        tfs: &[TransferFunction],
+        dt: f64,
+        seed: u64,
+        conv: NoiseConvention,
+    ) -> Result<Self> {
+        positive("dt (s)", dt)?;
+        if tfs.is_empty() || tfs.len() > 8 {
+            return Err(CetiError::Mismatch(format!("1-8 channels, got {}", tfs.len())));
+        }
+        let mut channels = Vec::with_capacity(tfs.len());
+        for (c, tf) in tfs.iter().enumerate() {
+            let mut ch = channel(tf, dt, conv)?;
+            let mut rng = channel_rng(seed, 0, c as u64);
+            let nst = ch.n_states();
+            let l = ch.stationary_factor()?;
+            let eta: Vec<f64> = (0..nst).map(|_| rng.sample(StandardNormal)).collect();
+            let x0: Vec<f64> =
+                (0..nst).map(|i| (0..nst).map(|j| l[(i, j)] * eta[j]).sum()).collect();
+            ch.set_state(&x0);
+            channels.push((ch, rng));
+        }
+        Ok(Self { channels })
+    }
+
+    /// Number of channels.
+    pub fn n_channels(&self) -> usize {
+        self.channels.len()
+    }
+
+    /// Writes the next sample of every channel into `out` (`n_channels()` long).
+    pub fn step(&mut self, out: &mut [f64]) {
+        let mut e = [0.0; MAX_STATES];
+        let mut y = [0.0; 2];
+        for ((ch, rng), o) in self.channels.iter_mut().zip(out.iter_mut()) {
+            for v in e.iter_mut().take(ch.noise_dim()) {
+                *v = rng.sample(StandardNormal);
+            }
+            ch.step(&e, &mut y);
+            *o = y[0];
+        }
+    }
+}
+
 /// Generates `n` samples (time-major: `out[k][channel]`) of each transfer function's
 /// output at step `dt` (s), seed `seed`; channels start in their stationary distribution.
 pub fn generate(
@@ -68,28 +123,10 @@ pub fn generate(
     seed: u64,
     conv: NoiseConvention,
 ) -> Result<Vec<Vec<f64>>> {
-    positive("dt (s)", dt)?;
-    if tfs.is_empty() || tfs.len() > 8 {
-        return Err(CetiError::Mismatch(format!("1-8 channels, got {}", tfs.len())));
-    }
+    let mut stream = CetiStream::new(tfs, dt, seed, conv)?;
     let mut out = vec![vec![0.0; tfs.len()]; n];
-    for (c, tf) in tfs.iter().enumerate() {
-        let mut ch = channel(tf, dt, conv)?;
-        let mut rng = channel_rng(seed, 0, c as u64);
-        let nst = ch.n_states();
-        let l = ch.stationary_factor()?;
-        let eta: Vec<f64> = (0..nst).map(|_| rng.sample(StandardNormal)).collect();
-        let x0: Vec<f64> = (0..nst).map(|i| (0..nst).map(|j| l[(i, j)] * eta[j]).sum()).collect();
-        ch.set_state(&x0);
-        let mut e = [0.0; MAX_STATES];
-        let mut y = [0.0; 2];
-        for row in out.iter_mut() {
-            for v in e.iter_mut().take(ch.noise_dim()) {
-                *v = rng.sample(StandardNormal);
-            }
-            ch.step(&e, &mut y);
-            row[c] = y[0];
-        }
+    for row in out.iter_mut() {
+        stream.step(row);
     }
     Ok(out)
 }

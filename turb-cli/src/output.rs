@@ -10,7 +10,7 @@ use crate::error::{CliError, Result};
 use crate::limits::{TYPICAL_TEXT_BYTES_PER_VALUE, human};
 use std::io::Write;
 use std::path::Path;
-use turb_output::{FileTarget, TempFile};
+use turb_output::{FileTarget, Staged, TempFile};
 
 /// Table formats by extension.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -247,6 +247,16 @@ impl RecordWriter {
                 self.line = line;
                 r
             }
+        }
+    }
+
+    /// Ends the table into `staged`: standard output is flushed now, a file is synced and
+    /// handed to `staged`, to land with the command's other files.
+    pub fn finish_into(self, staged: &mut Staged) -> Result<()> {
+        debug_assert_eq!(self.written, self.rows, "rows announced and written");
+        match self.sink {
+            Sink::Stdout(mut w) => w.flush().map_err(stdout_error),
+            Sink::File(f) => Ok(staged.push(f)?),
         }
     }
 

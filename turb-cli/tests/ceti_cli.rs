@@ -123,3 +123,49 @@ fn iris_and_hybrid_sources() {
     h.extend(base);
     assert_fails(&h, "turb ade --ceti hybrid");
 }
+
+/// `turb ceti` streams its rows: CSV, NPY and JSON all equal `turb_ceti::generate` exactly,
+/// over more samples than any buffer.
+#[test]
+fn streamed_ceti_equals_the_library_in_every_format() {
+    use turb_ceti::{NoiseConvention, Uh60Ceti, Uh60Coefficients, generate};
+    let dir = tempfile::tempdir().unwrap();
+    let tfs = Uh60Ceti::new(Uh60Coefficients::default(), 3.0, 15.0, 26.83)
+        .unwrap()
+        .transfer_functions()
+        .unwrap()
+        .to_vec();
+    let n = 100_001;
+    let lib = generate(&tfs, 0.01, n, 9, NoiseConvention::UnitIntensity).unwrap();
+    let base = ["ceti", "--sigma", "3", "--u0", "15", "--dt", "0.01", "--duration", "1000"];
+    for ext in ["csv", "npy", "json"] {
+        let out = dir.path().join(format!("c.{ext}"));
+        let mut args = base.to_vec();
+        args.extend(["--seed", "9", "-o", out.to_str().unwrap()]);
+        let (code, _, err) = turb(&args);
+        assert_eq!(code, 0, "{err}");
+        let cols: Vec<Vec<f64>> = match ext {
+            "csv" => parse_csv(&std::fs::read_to_string(&out).unwrap()).1,
+            "npy" => {
+                let bytes = std::fs::read(&out).unwrap();
+                let flat: Vec<f64> = npyz::NpyFile::new(&bytes[..]).unwrap().into_vec().unwrap();
+                (0..5).map(|c| flat.iter().skip(c).step_by(5).copied().collect()).collect()
+            }
+            _ => {
+                let v: serde_json::Value =
+                    serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+                ["time", "lat", "lon", "ped", "col"]
+                    .iter()
+                    .map(|k| v[k].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect())
+                    .collect()
+            }
+        };
+        assert_eq!(cols[0].len(), n, "{ext}");
+        for k in 0..n {
+            assert_eq!(cols[0][k], k as f64 * 0.01, "{ext} time {k}");
+            for c in 0..4 {
+                assert_eq!(cols[c + 1][k], lib[k][c], "{ext} sample {k} channel {c}");
+            }
+        }
+    }
+}

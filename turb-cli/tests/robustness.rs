@@ -267,7 +267,12 @@ fn ceti_and_ade_refuse_bad_options_and_write_nothing_on_failure() {
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (ceti(&["--dt", "0", "--duration", "1"]), "--dt"),
         (ceti(&["--dt", "0.01", "--duration", "1e308"]), "--duration"),
-        (ceti(&["--dt", "0.01", "--duration", "1e9"]), "--max-memory"),
+        (ceti(&["--dt", "0.01", "--duration", "1e9", "-o", "c.csv"]), "free in its folder"),
+        (ceti(&["--dt", "0.01", "--duration", "1e9", "-o", "c.json"]), "free in its folder"),
+        (
+            ceti(&["--dt", "0.01", "--duration", "1000", "-o", "c.json", "--max-memory", "1MB"]),
+            "--max-memory",
+        ),
         (with(&ceti(&ok), &["--sigma", "NaN"]), "sigma"),
         (with(&ceti(&ok), &["--u0", "-1"]), "u0"),
         (with(&ceti(&ok), &["--length", "0"]), "length"),

@@ -3,13 +3,14 @@
 use super::vehicle::load;
 use crate::error::{CliError, Result};
 use crate::limits::{Limits, TEXT_BYTES_PER_VALUE, sample_count};
-use crate::output::{Output, TABLE_EXTENSIONS, number, stdout_bytes};
+use crate::output::{Format, Output, RecordWriter, TABLE_EXTENSIONS, number, stdout_bytes};
 use crate::table::Table;
 use clap::{Args, ValueEnum};
 use turb_ade::hybrid::{HybridModel, iris_mapping};
 use turb_ade::{BtVariant, vehicle_mapping};
 use turb_ceti::{
-    FirstOrderCeti, NoiseConvention, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients, generate,
+    CetiStream, FirstOrderCeti, NoiseConvention, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients,
+    generate,
 };
 use turb_output::{FileTarget, Staged};
 
@@ -138,47 +139,81 @@ fn convention(a: &CetiArgs) -> NoiseConvention {
     }
 }
 
-/// Time and control histories of `model` (`UH60_CHANNELS`, or `lon` for the Iris).
-fn histories(
-    model: CetiModelArg,
-    a: &CetiArgs,
-    limits: &Limits,
-) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
-    let n = steps(a, limits)?;
-    let tfs =
-        match model {
-            CetiModelArg::Uh60 => uh60_model(a)?
-                .transfer_functions()
-                .map_err(|e| CliError::Usage(e.to_string()))?
-                .to_vec(),
-            CetiModelArg::IrisPlus => vec![
-                FirstOrderCeti::iris_plus_derived()
-                    .transfer_function()
-                    .map_err(|e| CliError::Usage(e.to_string()))?,
-            ],
-            CetiModelArg::Hybrid => return Err(CliError::Usage(
+/// The control stream of `model` (`UH60_CHANNELS`, or `lon` for the Iris) and its sample
+/// count; validates dt, duration and (first) the UH-60 parameters.
+fn control_stream(model: CetiModelArg, a: &CetiArgs) -> Result<(usize, CetiStream)> {
+    uh60_model(a)?;
+    let n = sample_count(a.duration, a.dt, "--duration", "--dt")?;
+    let usage = |e: turb_ceti::CetiError| CliError::Usage(e.to_string());
+    let tfs = match model {
+        CetiModelArg::Uh60 => uh60_model(a)?.transfer_functions().map_err(usage)?.to_vec(),
+        CetiModelArg::IrisPlus => {
+            vec![FirstOrderCeti::iris_plus_derived().transfer_function().map_err(usage)?]
+        }
+        CetiModelArg::Hybrid => {
+            return Err(CliError::Usage(
                 "the hybrid model has no control history of its own: use turb ade --ceti hybrid"
                     .into(),
-            )),
-        };
-    let h = generate(&tfs, a.dt, n, a.seed, convention(a))
-        .map_err(|e| CliError::Usage(e.to_string()))?;
-    Ok(((0..n).map(|k| k as f64 * a.dt).collect(), h))
+            ));
+        }
+    };
+    let stream = CetiStream::new(&tfs, a.dt, a.seed, convention(a)).map_err(usage)?;
+    Ok((n, stream))
 }
 
-/// Runs `turb ceti`: `time,lat,lon,ped,col` (inches).
+/// Writes `n` rows `[time, values...]` (`time = k dt`; `next` fills the values of each row in
+/// turn) to `output`: streamed to CSV or NPY (or stdout) with no memory per sample, built
+/// whole for JSON within the memory cap; the file lands together with `staged`.
+fn write_rows(
+    output: &Output,
+    names: &[&str],
+    (n, dt): (usize, f64),
+    limits: &Limits,
+    mut staged: Staged,
+    mut next: impl FnMut(&mut [f64]) -> Result<()>,
+) -> Result<()> {
+    output.check_space(n, names.len())?;
+    let mut row = vec![0.0; names.len()];
+    if output.format() == Format::Json {
+        let what = format!("{n} samples x {} columns", names.len());
+        limits.check("the JSON table", Table::text_bytes(n, names.len()), &what)?;
+        let mut columns: Vec<Vec<f64>> = vec![Vec::with_capacity(n); names.len()];
+        for k in 0..n {
+            row[0] = k as f64 * dt;
+            next(&mut row[1..])?;
+            columns.iter_mut().zip(&row).for_each(|(c, v)| c.push(*v));
+        }
+        let names = names.iter().map(|s| s.to_string()).collect();
+        let bytes = Table::new(names, columns).encode(Format::Json)?;
+        if let Output::File(target) = output {
+            staged.add(target, &bytes)?;
+        }
+        return Ok(staged.commit()?);
+    }
+    let mut w = RecordWriter::new(output, names, n)?;
+    for k in 0..n {
+        row[0] = k as f64 * dt;
+        next(&mut row[1..])?;
+        w.row(&row)?;
+    }
+    w.finish_into(&mut staged)?;
+    Ok(staged.commit()?)
+}
+
+/// Runs `turb ceti`: `time,lat,lon,ped,col` (inches), streamed.
 pub fn run_ceti(args: &CetiCmd, limits: &Limits) -> Result<()> {
     let output = Output::check(args.common.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
-    let (time, h) = histories(args.model, &args.common, limits)?;
-    let mut names = vec!["time".to_string()];
+    let (n, mut stream) = control_stream(args.model, &args.common)?;
+    let mut names = vec!["time"];
     if args.model == CetiModelArg::Uh60 {
-        names.extend(UH60_CHANNELS.iter().map(|s| s.to_string()));
+        names.extend(UH60_CHANNELS);
     } else {
-        names.push("lon".into());
+        names.push("lon");
     }
-    let mut cols = vec![time];
-    cols.extend((0..names.len() - 1).map(|c| h.iter().map(|r| r[c]).collect::<Vec<f64>>()));
-    Table::new(names, cols).write(&output)
+    write_rows(&output, &names, (n, args.common.dt), limits, Staged::new(), |values| {
+        stream.step(values);
+        Ok(())
+    })
 }
 
 /// The outputs of `turb ade`, checked before any work.
@@ -312,13 +347,21 @@ pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
     };
     let map =
         vehicle_mapping(&vehicle, variant, None).map_err(|e| CliError::Usage(e.to_string()))?;
-    let (time, h) = histories(CetiModelArg::Uh60, &args.common, limits)?;
-    let gusts = map.map(&h).map_err(|e| CliError::Usage(e.to_string()))?;
-    let diagnostics = args.diagnostics.as_ref().map(|_| {
+    let (n, mut stream) = control_stream(CetiModelArg::Uh60, &args.common)?;
+    let mut staged = Staged::new();
+    if let Some(target) = &outputs.diagnostics {
         let mut d = mapping_json(&map, &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"], &UH60_CHANNELS);
         d["bt_variant"] = serde_json::json!(format!("{variant:?}"));
         d["vehicle"] = serde_json::json!(vehicle.name);
-        d
-    });
-    outputs.write(&gust_table(time, &gusts), diagnostics)
+        let text = serde_json::to_string_pretty(&d).expect("json") + "\n";
+        staged.add(target, text.as_bytes())?;
+    }
+    let mut delta = [0.0; 4];
+    let names = ["time", "u", "v", "w", "p", "q", "r"];
+    write_rows(&outputs.gusts, &names, (n, args.common.dt), limits, staged, |values| {
+        stream.step(&mut delta);
+        let x = map.map_one(&delta).map_err(|e| CliError::Usage(e.to_string()))?;
+        values.copy_from_slice(&x);
+        Ok(())
+    })
 }
