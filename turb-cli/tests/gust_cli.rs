@@ -3,18 +3,11 @@
 mod common;
 use common::{TABLE2, assert_fails, parse_csv, turb};
 use turb_filters::{GustConfig, Method};
-use turb_spectra::{Component, LengthUnit, Model, Specification, Spectra, TurbulenceParams};
+use turb_spectra::{Component, Model, Spectra};
 
 #[test]
 fn gust_equals_the_library_for_every_method() {
-    let p = TurbulenceParams::low_altitude(
-        Specification::MilF8785C,
-        20.0,
-        15.0,
-        26.0,
-        LengthUnit::Feet,
-    )
-    .unwrap();
+    let p = common::table2_params();
     for (name, m) in [
         ("zoh", Method::Zoh),
         ("exact", Method::Exact),
@@ -93,14 +86,7 @@ fn spectrum_equals_the_library() {
     assert_eq!(code, 0, "{err}");
     let (names, cols) = parse_csv(&out);
     assert_eq!(names, ["omega_rad_s", "psd"]);
-    let p = TurbulenceParams::low_altitude(
-        Specification::MilF8785C,
-        20.0,
-        15.0,
-        26.0,
-        LengthUnit::Feet,
-    )
-    .unwrap();
+    let p = common::table2_params();
     let s = Spectra::new(Model::VonKarman, p);
     for (w, v) in cols[0].iter().zip(&cols[1]) {
         assert_eq!(*v, s.temporal(Component::Q, *w, 15.0).unwrap());

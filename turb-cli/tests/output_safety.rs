@@ -214,18 +214,11 @@ fn a_closed_pipe_ends_quietly_and_a_full_disk_is_an_error() {
 #[test]
 fn streamed_records_equal_the_librarys_in_csv_and_npy() {
     use turb_filters::{GustConfig, Method};
-    use turb_spectra::{LengthUnit, Model, Specification, TurbulenceParams};
+    use turb_spectra::Model;
     let tmp = tempfile::tempdir().unwrap();
     // 200001 samples: more than three streaming blocks, the last one partial.
     let (dt, n) = (0.01, 200_001);
-    let p = TurbulenceParams::low_altitude(
-        Specification::MilF8785C,
-        20.0,
-        15.0,
-        26.0,
-        LengthUnit::Feet,
-    )
-    .unwrap();
+    let p = common::table2_params();
     let lib = GustConfig::new(Model::VonKarman, p, 15.0, dt)
         .method(Method::Tustin)
         .seed(4)

@@ -19,6 +19,14 @@ pub const TABLE2: [&str; 10] = [
     "von-karman",
 ];
 
+/// The turbulence parameters of [`TABLE2`] as the library takes them (MIL-F-8785C low
+/// altitude, h = 20 ft, W20 = 15 ft/s, b = 26 ft).
+pub fn table2_params() -> turb_spectra::TurbulenceParams {
+    use turb_spectra::{LengthUnit, Specification, TurbulenceParams};
+    TurbulenceParams::low_altitude(Specification::MilF8785C, 20.0, 15.0, 26.0, LengthUnit::Feet)
+        .unwrap()
+}
+
 /// Runs `turb` with `args`: (exit code, stdout, stderr).
 pub fn turb(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_turb")).args(args).output().unwrap();
