@@ -106,18 +106,24 @@ pub struct LsimStepper {
 }
 
 impl LsimStepper {
-    /// Prepares the simulation of `sys` on the uniform grid `time` (checked as
-    /// [`uniform_step`]) from `x0` (zero if `None`), whose first input sample is `u0`.
+    /// Prepares the simulation of `sys` on a uniform grid of step `dt` (s, as
+    /// [`uniform_step`] returns it: 0 for a single sample) from `x0` (zero if `None`), whose
+    /// first input sample is `u0`.
     pub fn new(
         sys: &StateSpace,
-        time: &[f64],
+        dt: f64,
         x0: Option<&[f64]>,
         u0: &[f64],
         interp: Interpolation,
     ) -> Result<Self> {
-        let dt = uniform_step(time)?;
+        if !(dt.is_finite() && dt >= 0.0) {
+            return Err(LtiError::InvalidParameter {
+                name: "time step",
+                requirement: "finite and >= 0 (0 for a single sample)",
+                value: dt,
+            });
+        }
         let (n, m) = (sys.n_states(), sys.n_inputs());
-        let steps = time.len();
         if u0.len() != m {
             return Err(LtiError::Dimension {
                 name: "u",
@@ -143,7 +149,7 @@ impl LsimStepper {
         // The discrete system, and for FOH the feedthrough G2 with x = x_shift + G2 u.
         let (dsys, g2) = match sys.dt() {
             Some(sys_dt) => {
-                if steps > 1 && (dt - sys_dt).abs() > 1e-8 + 1e-5 * sys_dt {
+                if dt > 0.0 && (dt - sys_dt).abs() > 1e-8 + 1e-5 * sys_dt {
                     return Err(LtiError::InvalidParameter {
                         name: "time step of a discrete system",
                         requirement: "equal to the system's dt",
@@ -154,7 +160,7 @@ impl LsimStepper {
             }
             None => {
                 // A single sample needs no step: any positive dt gives the same y[0].
-                let step = if steps > 1 { dt } else { 1.0 };
+                let step = if dt > 0.0 { dt } else { 1.0 };
                 match interp {
                     Interpolation::Zoh => (c2d(sys, step, Discretization::Zoh)?, None),
                     Interpolation::Foh => {
@@ -239,9 +245,9 @@ pub fn lsim(
             got: u.len().to_string(),
         });
     }
-    uniform_step(time)?;
+    let dt = uniform_step(time)?;
     check_finite_slice("u", u)?;
-    let mut sim = LsimStepper::new(sys, time, x0, &u[..m], interp)?;
+    let mut sim = LsimStepper::new(sys, dt, x0, &u[..m], interp)?;
     let mut outputs = vec![0.0; steps * p];
     let mut states = vec![0.0; steps * n];
     for k in 0..steps {

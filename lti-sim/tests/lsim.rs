@@ -190,3 +190,23 @@ fn models_without_states_or_outputs_are_gains_or_nothing() {
     let r = lsim(&none, &[], &t, None, Interpolation::Foh).unwrap();
     assert!(r.outputs.is_empty() && r.states.is_empty());
 }
+
+#[test]
+fn the_stepper_behind_lsim_streams_the_same_numbers_and_checks_its_step() {
+    use turb_lti_sim::LsimStepper;
+    // 2 states, FOH from a non-zero x0: the streamed outputs equal lsim's bit for bit.
+    let sys = tf(&[1.0, 2.0], &[1.0, 0.6, 4.0]);
+    let t = grid(500, 0.02);
+    let u: Vec<f64> = t.iter().map(|x| (3.0 * x).sin()).collect();
+    let x0 = [0.3, -0.1];
+    let r = lsim(&sys, &u, &t, Some(&x0), Interpolation::Foh).unwrap();
+    let mut s = LsimStepper::new(&sys, 0.02, Some(&x0), &u[..1], Interpolation::Foh).unwrap();
+    let mut y = [0.0];
+    for (k, uk) in u.iter().enumerate() {
+        s.step(&[*uk], &mut y);
+        assert_eq!(y[0], r.output(k, 0), "sample {k}");
+    }
+    for bad in [f64::NAN, -0.01, f64::INFINITY] {
+        assert!(LsimStepper::new(&sys, bad, None, &[0.0], Interpolation::Zoh).is_err(), "{bad}");
+    }
+}

@@ -72,7 +72,8 @@ pub struct GustArgs {
 /// Bytes held per sample by a whole record: the six components, the seven table columns
 /// and their text, and for `fft` its spectra and buffer.
 fn whole_record_bytes_per_sample(method: Method) -> u64 {
-    let fft = if method == Method::Fft { 2 * 16 / 2 + 8 } else { 0 };
+    // fft: two half-length complex spectra (2 x 16 B per 2 samples) and a real buffer (8 B)
+    let fft = if method == Method::Fft { 16 + 8 } else { 0 };
     48 + 7 * (8 + TEXT_BYTES_PER_VALUE) + fft
 }
 

@@ -128,7 +128,8 @@ impl Simulation<'_> {
         };
         let (mut u, mut row) = (vec![0.0; m], vec![0.0; p + 1]);
         input_row(0, &mut u);
-        let mut sim = LsimStepper::new(self.sys, self.time, self.x0, &u, self.interp)?;
+        let dt = turb_lti_sim::lsim::uniform_step(self.time)?;
+        let mut sim = LsimStepper::new(self.sys, dt, self.x0, &u, self.interp)?;
         let header: Vec<&str> = names.iter().map(String::as_str).collect();
         let mut w = RecordWriter::new(output, &header, rows)?;
         for (k, &t) in self.time.iter().enumerate() {

@@ -379,8 +379,10 @@ pub fn run(
     let mut psds: BTreeMap<String, Vec<Spectrum>> = BTreeMap::new();
     let mut rms = serde_json::Map::new();
     for (k, ser) in &series {
-        let (spectra, r) = series_files(k, ser, &wp, &s.analysis.welch, fs, out)
-            .context(|| format!("series '{k}'"))?;
+        let (spectra, r) = series_files(k, ser, &wp, &s.analysis.welch, fs, out).context(|| {
+            let table = if s.sources.contains_key(k) { "sources" } else { "simulations" };
+            format!("key '{table}.{k}'")
+        })?;
         rms.insert(k.clone(), r);
         psds.insert(k.clone(), spectra);
     }
