@@ -1,4 +1,4 @@
-//! CETI models as data (`../shared/spec/ceti-ade.md` sections 2-3).
+//! CETI models as data (`docs/ceti-ade.md` sections 2-3).
 //!
 //! UH-60 (Lusardi 2004, as given in the thesis, eqs. 13-15; outputs in inches of mixer input,
 //! sigma and U0 in ft/s, L in ft):

@@ -1,4 +1,4 @@
-//! The JSON / TOML model file of `../shared/spec/interfaces.md`:
+//! The JSON / TOML model file of `docs/model-files.md`:
 //! `{"a": [[..]], "b": [[..]], "c": [[..]], "d": [[..]], "dt": null, "state_names": [..],
 //! "input_names": [..], "output_names": [..]}`, matrices as row-major nested arrays,
 //! `dt` in seconds (`null` or absent for a continuous model). Unknown fields are an error.

@@ -57,6 +57,9 @@ pub enum CliError {
     /// A vehicle-model error.
     #[error(transparent)]
     Vehicle(#[from] turb_vehicles::VehicleError),
+    /// A study (scenario) error.
+    #[error(transparent)]
+    Study(#[from] turb_study::StudyError),
 }
 
 /// Result alias for commands.

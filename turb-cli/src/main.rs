@@ -5,8 +5,8 @@
 //! written whole or not at all.
 
 use turb_cli::error::CliError;
-use turb_cli::limits::Limits;
 use turb_cli::{commands, model_io};
+use turb_output::limits::Limits;
 
 use clap::{Parser, Subcommand};
 
@@ -110,22 +110,23 @@ fn main() {
             std::process::exit(2);
         }
     };
-    let result = Limits::new(cli.max_memory.as_deref()).and_then(|limits| {
-        let l = &limits;
-        match &cli.command {
-            Command::Psd(a) => commands::psd::run(a, l),
-            Command::Coherence(a) => commands::coherence::run(a, l),
-            Command::C2d(a) => commands::c2d::run(a),
-            Command::Lsim(a) => commands::lsim::run(a, l),
-            Command::Gust(a) => commands::gust::run(a, l),
-            Command::Ceti(a) => commands::ceti::run_ceti(a, l),
-            Command::Ade(a) => commands::ceti::run_ade(a, l),
-            Command::Vehicle(a) => commands::vehicle::run(a),
-            Command::Simulate(a) => commands::simulate::run(a, l),
-            Command::Spectrum(a) => commands::spectrum::run(a, l),
-            Command::Run(a) => commands::run::run(a, l),
-        }
-    });
+    let result =
+        Limits::new(cli.max_memory.as_deref()).map_err(CliError::from).and_then(|limits| {
+            let l = &limits;
+            match &cli.command {
+                Command::Psd(a) => commands::psd::run(a, l),
+                Command::Coherence(a) => commands::coherence::run(a, l),
+                Command::C2d(a) => commands::c2d::run(a),
+                Command::Lsim(a) => commands::lsim::run(a, l),
+                Command::Gust(a) => commands::gust::run(a, l),
+                Command::Ceti(a) => commands::ceti::run_ceti(a, l),
+                Command::Ade(a) => commands::ceti::run_ade(a, l),
+                Command::Vehicle(a) => commands::vehicle::run(a),
+                Command::Simulate(a) => commands::simulate::run(a, l),
+                Command::Spectrum(a) => commands::spectrum::run(a, l),
+                Command::Run(a) => commands::run::run(a, l),
+            }
+        });
     match result {
         Ok(()) => {}
         // A closed pipe ends quietly with the status of a process killed by SIGPIPE

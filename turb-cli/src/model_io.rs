@@ -1,10 +1,10 @@
 //! Reading and writing model files (JSON or TOML by extension).
 
 use crate::error::{CliError, Result};
-use crate::limits::{MAX_SMALL_FILE_BYTES, read_text};
+use crate::output::extension;
 use crate::output::{Output, stdout_bytes};
-use crate::table::extension;
 use turb_lti_sim::ModelFile;
+use turb_output::limits::{MAX_SMALL_FILE_BYTES, read_text};
 
 /// Reads a model file; unknown fields, wrong shapes and non-finite entries are errors that
 /// name the file and the field.

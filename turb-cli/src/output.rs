@@ -7,20 +7,33 @@
 //! error with exit status 2.
 
 use crate::error::{CliError, Result};
-use crate::limits::{TYPICAL_TEXT_BYTES_PER_VALUE, human};
 use std::io::Write;
 use std::path::Path;
+use turb_output::limits::{TYPICAL_TEXT_BYTES_PER_VALUE, human};
+use turb_output::number::push_number;
 use turb_output::{FileTarget, Staged, TempFile};
+use turb_output::{Format, Table};
 
-/// Table formats by extension.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Format {
-    /// Header row, then one row per sample (shortest round-trip decimals).
-    Csv,
-    /// A C-order `rows x columns` float64 array (`numpy.load`), columns in header order.
-    Npy,
-    /// An object of named arrays.
-    Json,
+/// Lower-case extension of a path.
+pub fn extension(path: &str) -> Option<String> {
+    Path::new(path).extension().map(|e| e.to_string_lossy().to_ascii_lowercase())
+}
+
+/// Writing a table to a command's destination.
+pub trait TableOutput {
+    /// Writes to the checked `output` in its format (CSV on standard output), whole or
+    /// not at all; a non-finite value is an error and nothing is written.
+    fn write(&self, output: &Output) -> Result<()>;
+}
+
+impl TableOutput for Table {
+    fn write(&self, output: &Output) -> Result<()> {
+        let bytes = self.encode(output.format())?;
+        match output {
+            Output::Stdout => stdout_bytes(&bytes),
+            Output::File(target) => Ok(turb_output::write_atomic(target, &bytes)?),
+        }
+    }
 }
 
 /// The extensions of table outputs.
@@ -121,32 +134,6 @@ pub fn npy_header(rows: usize, columns: usize) -> Vec<u8> {
     h.resize(total - 1, b' ');
     h.push(b'\n');
     h
-}
-
-/// Appends the finite `v` in Rust's shortest round-trip form: plain decimals (`Display`:
-/// `0`, `-3`, `0.0123`) for magnitudes in [1e-5, 1e16), exponent notation (`ryu`: `1e-320`,
-/// `2.5e20`) outside, where plain decimals would run to hundreds of digits. Both read back
-/// exactly.
-pub fn push_number(s: &mut String, v: f64) {
-    use std::fmt::Write as _;
-    let a = v.abs();
-    if v == 0.0 || (1e-5..1e16).contains(&a) {
-        let _ = write!(s, "{v}");
-    } else {
-        let mut buf = ryu::Buffer::new();
-        s.push_str(buf.format_finite(v));
-    }
-}
-
-/// `v` as [`push_number`] writes it (`inf` and `NaN` as themselves): for messages, where
-/// a user's `1e308` must not come back as 309 digits.
-pub fn number(v: f64) -> String {
-    if !v.is_finite() {
-        return v.to_string();
-    }
-    let mut s = String::new();
-    push_number(&mut s, v);
-    s
 }
 
 /// Where streamed rows go.

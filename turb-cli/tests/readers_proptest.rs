@@ -2,8 +2,8 @@
 //! bytes spliced in, give a value or an error (property tests).
 
 use proptest::prelude::*;
-use turb_cli::limits::Limits;
-use turb_cli::table::Table;
+use turb_output::Table;
+use turb_output::limits::Limits;
 
 const SCENARIO: &str = include_str!("../../scenarios/thesis/nasa_quad.toml");
 const CSV: &str = "time,u,w\n0,1,2\n0.01,-1.5,3e-3\n0.02,2,4\n";
@@ -67,7 +67,7 @@ proptest! {
 
     #[test]
     fn scenario_parser_never_panics(text in "\\PC{0,300}") {
-        let _ = turb_cli::scenario::parse(&text, "x.toml");
+        let _ = turb_study::parse(&text, "x.toml");
     }
 
     #[test]
@@ -77,7 +77,7 @@ proptest! {
     ) {
         let damaged = splice(SCENARIO.as_bytes(), at, cut, insert.as_bytes());
         if let Ok(text) = String::from_utf8(damaged) {
-            let _ = turb_cli::scenario::parse(&text, "x.toml");
+            let _ = turb_study::parse(&text, "x.toml");
         }
     }
 }

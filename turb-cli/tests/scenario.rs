@@ -23,15 +23,22 @@ fn thesis_files() -> Vec<PathBuf> {
     v
 }
 
+/// Resolves, executes and writes `s` into `dir`; its summary as JSON.
+fn run(s: &turb_study::Scenario, dir: &Path) -> turb_study::Result<serde_json::Value> {
+    let results = turb_study::Plan::resolve(s.clone(), &thesis_dir())?.execute(&mut |_| {})?;
+    results.write(dir)?;
+    Ok(serde_json::to_value(&results.summary).unwrap())
+}
+
 /// Runs every thesis scenario, shortened to 60 s, into one temporary folder per scenario.
 fn run_all(root: &Path) -> BTreeMap<String, (PathBuf, serde_json::Value)> {
     let mut out = BTreeMap::new();
     for f in thesis_files() {
-        let s = turb_cli::scenario::load(&f.to_string_lossy()).unwrap().quick(60.0);
+        let s = turb_study::load(&f.to_string_lossy()).unwrap().quick(60.0);
         let name = s.scenario.name.clone();
         let dir = root.join(&name);
-        let r = turb_cli::scenario::run(&s, &thesis_dir(), &dir, &mut |_| {}).unwrap();
-        out.insert(name, (dir, r.summary));
+        let summary = run(&s, &dir).unwrap();
+        out.insert(name, (dir, summary));
     }
     out
 }
@@ -273,16 +280,14 @@ fn malformed_scenarios_fail_with_one_line_naming_file_and_key() {
 /// A scenario changed in code is validated by `run` itself: an error, not a panic.
 #[test]
 fn run_validates_a_scenario_built_in_code() {
-    let mut s =
-        turb_cli::scenario::load(&thesis_dir().join("iris.toml").to_string_lossy()).unwrap();
+    let mut s = turb_study::load(&thesis_dir().join("iris.toml").to_string_lossy()).unwrap();
     s.vehicles.get_mut("iris_long").unwrap().preset = None;
     let tmp = tempfile::tempdir().unwrap();
-    let e = turb_cli::scenario::run(&s, &thesis_dir(), tmp.path(), &mut |_| {}).unwrap_err();
+    let e = run(&s, tmp.path()).unwrap_err();
     assert!(e.to_string().contains("vehicles.iris_long"), "{e}");
-    let mut s =
-        turb_cli::scenario::load(&thesis_dir().join("iris.toml").to_string_lossy()).unwrap();
+    let mut s = turb_study::load(&thesis_dir().join("iris.toml").to_string_lossy()).unwrap();
     s.scenario.dt_s = f64::NAN;
-    let e = turb_cli::scenario::run(&s, &thesis_dir(), tmp.path(), &mut |_| {}).unwrap_err();
+    let e = run(&s, tmp.path()).unwrap_err();
     assert!(e.to_string().contains("scenario.dt_s"), "{e}");
 }
 

@@ -31,6 +31,23 @@ pub enum OutputError {
         /// The lock file.
         lock: PathBuf,
     },
+    /// A resource limit refused the request (a sample count, the memory cap, a file bound).
+    #[error("{0}")]
+    Limit(String),
+    /// A value to write is not finite: where, and what it is.
+    #[error("{0}")]
+    NonFinite(String),
+    /// An option or size is invalid (a memory cap that is not a size, a step that is not > 0).
+    #[error("{0}")]
+    Invalid(String),
+    /// An input file's content is malformed (not UTF-8, a CSV cell that is not a number).
+    #[error("{path}: {message}")]
+    Format {
+        /// The file, as given.
+        path: String,
+        /// What is wrong and where.
+        message: String,
+    },
 }
 
 impl OutputError {

@@ -1,6 +1,6 @@
 //! # turb-output: outputs written whole or not at all, never over what the tool did not write
 //!
-//! Two jobs, for every command and study of the toolkit:
+//! The files of every command and study of the toolkit:
 //!
 //! - **Files** ([`FileTarget`], [`Staged`]): an output path is checked before any work (its
 //!   extension, a parent folder that exists, a target that is absent or a regular file: a
@@ -14,6 +14,10 @@
 //!   of files) and is swapped with the old output in one atomic `renameat2(RENAME_EXCHANGE)`,
 //!   after which the old one is deleted. At any moment — a `SIGKILL` included — `<out>` is the
 //!   old output whole or the new one whole; a later run removes what a killed one left.
+//! - **Limits** ([`limits`]): sample counts in checked arithmetic, a memory cap checked
+//!   against an estimate before a large allocation, text files read through a bound.
+//! - **Tables** ([`Table`]): named f64 columns read from CSV and encoded as CSV, NPY or JSON
+//!   in the shortest round-trip form of [`number`], never with a non-finite value.
 //!
 //! What is refused before any work, with a message that says how to proceed: `.`, `..`, the
 //! current folder or any folder above it, a folder that holds one of the run's input files, an
@@ -29,10 +33,14 @@
 mod error;
 mod file;
 mod folder;
+pub mod limits;
 mod lock;
+pub mod number;
 mod path;
+pub mod table;
 
 pub use error::{OutputError, Result};
 pub use file::{FileTarget, Staged, TempFile, free_space_bytes, write_atomic};
 pub use folder::{MARKER, Marker, OutputDir, PARTIAL_MARKER};
 pub use path::normalize;
+pub use table::{Format, Table, write_file};

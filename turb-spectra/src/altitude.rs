@@ -1,5 +1,5 @@
 //! Scale lengths and intensities from altitude (MIL-F-8785C section 3.7, as in
-//! `../shared/spec/turbulence.md` section 4). Altitude in feet internally; constructors take
+//! `docs/turbulence.md` section 4). Altitude in feet internally; constructors take
 //! the caller's unit.
 //!
 //! - Low altitude (`h < 1000 ft`, axes along the mean wind):

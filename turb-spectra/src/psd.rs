@@ -1,5 +1,5 @@
 //! One-sided power spectral densities of MIL-F-8785C and MIL-HDBK-1797
-//! (`../shared/spec/turbulence.md` section 2).
+//! (`docs/turbulence.md` section 2).
 //!
 //! Spatial form `Phi(Omega)`, Omega in rad/length, integral over `[0, inf)` equal to the
 //! variance. Temporal form (frozen field, airspeed V): `Phi_t(omega) = Phi(omega / V) / V`,

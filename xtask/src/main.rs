@@ -2,9 +2,10 @@
 //!
 //! - `cargo xtask reproduce [--out DIR] [--scenarios DIR] [--quick S]`: the thesis study of
 //!   `scenarios/thesis/` into `results/` (figures, CSV, JSON, `summary.json`,
-//!   `timings.json`, `REPORT.md`); the alias builds it in release.
+//!   `timings.json`, `REPORT.md`). The reproduction is timed, so an unoptimized xtask runs
+//!   itself again in release.
 //! - `cargo xtask ci`: what `.ci/run` runs (rustfmt check, clippy with warnings as errors,
-//!   the workspace tests).
+//!   the workspace tests), from the dev-profile xtask: nothing is built in release first.
 
 mod report;
 mod reproduce;
@@ -32,9 +33,27 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).parent().map(PathBuf::from).unwrap_or_default()
 }
 
+/// Runs this xtask again, optimized, with the same arguments (for the timed reproduction).
+fn rerun_in_release(args: &[String]) -> ExitCode {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let status = Command::new(cargo)
+        .args(["run", "--release", "--quiet", "--package", "xtask", "--"])
+        .args(args)
+        .status();
+    match status {
+        Ok(s) if s.success() => ExitCode::SUCCESS,
+        Ok(s) => ExitCode::from(s.code().map_or(2, |c| c.clamp(1, 255) as u8)),
+        Err(e) => {
+            eprintln!("xtask: cargo run --release: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
+        Some("reproduce") if cfg!(debug_assertions) => rerun_in_release(&args),
         Some("ci") => {
             for step in CI_STEPS {
                 if !cargo(step) {

@@ -5,7 +5,8 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::{Map, Value, json};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use turb_cli::scenario::Scenario;
+use turb_output::limits::Limits;
+use turb_study::{Plan, Scenario};
 
 /// Stages the scenario runner reports (for the progress bar's length).
 const STAGES: u64 = 6;
@@ -22,8 +23,7 @@ pub struct Options {
 }
 
 fn write(path: &Path, text: &str) -> Result<(), String> {
-    turb_cli::table::write_atomic(&path.to_string_lossy(), text.as_bytes())
-        .map_err(|e| e.to_string())
+    turb_output::write_file(path, text.as_bytes()).map_err(|e| e.to_string())
 }
 
 /// The scenario files of `folder`, sorted, parsed and (with `quick`) shortened, with the
@@ -38,16 +38,17 @@ fn scenarios(o: &Options) -> Result<Vec<(PathBuf, Scenario)>, String> {
     if files.is_empty() {
         return Err(format!("{}: no scenario files", o.scenarios.display()));
     }
-    let limits = turb_cli::limits::Limits::default();
+    let limits = Limits::default();
     files
         .into_iter()
         .map(|f| {
-            let s = turb_cli::scenario::load(&f.to_string_lossy()).map_err(|e| e.to_string())?;
+            let s = turb_study::load(&f.to_string_lossy()).map_err(|e| e.to_string())?;
             let s = match o.quick {
                 Some(q) => s.quick(q),
                 None => s,
             };
-            turb_cli::scenario::checks::check_memory(&s, &o.scenarios, &limits)
+            Plan::resolve(s.clone(), &o.scenarios)
+                .and_then(|p| p.check_memory(&limits))
                 .map_err(|e| format!("{}: {e}", f.display()))?;
             Ok((f, s))
         })
@@ -63,7 +64,7 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
     let template_path = o.scenarios.join("REPORT.template.md");
     let mut inputs: Vec<PathBuf> = vec![template_path.clone()];
     for (f, s) in &scenarios {
-        inputs.extend(turb_cli::scenario::inputs(s, f).map_err(|e| e.to_string())?);
+        inputs.extend(turb_study::inputs(s, f).map_err(|e| e.to_string())?);
     }
     let refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
     let dir = turb_output::OutputDir::prepare(&o.out, &refs).map_err(|e| e.to_string())?;
@@ -83,14 +84,18 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
         let name = s.scenario.name.clone();
         let t0 = Instant::now();
         let mut first = true;
-        let report = turb_cli::scenario::run(s, &o.scenarios, &staging.join(&name), &mut |stage| {
-            if !first {
-                bar.inc(1);
-            }
-            first = false;
-            bar.set_message(format!("{name}: {stage}"));
-        })
-        .map_err(|e| format!("{}: {e}", file.display()))?;
+        let report = Plan::resolve(s.clone(), &o.scenarios)
+            .and_then(|plan| {
+                plan.execute(&mut |stage| {
+                    if !first {
+                        bar.inc(1);
+                    }
+                    first = false;
+                    bar.set_message(format!("{name}: {stage}"));
+                })
+            })
+            .and_then(|r| r.write(&staging.join(&name)).map(|()| r))
+            .map_err(|e| format!("{}: {e}", file.display()))?;
         bar.inc(1);
         let mut t = Map::new();
         for (stage, secs) in &report.timings {
@@ -98,7 +103,8 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
         }
         t.insert("total".into(), json!(t0.elapsed().as_secs_f64()));
         timings.insert(name.clone(), Value::Object(t));
-        summary.insert(name, report.summary);
+        let value = serde_json::to_value(&report.summary).map_err(|e| e.to_string())?;
+        summary.insert(name, value);
     }
     bar.set_message("report");
     let summary_path = staging.join("summary.json");

@@ -2,9 +2,10 @@
 
 use crate::error::{CliError, Context, Result};
 use crate::model_io::{MODEL_EXTENSIONS, read_model, write_model};
-use crate::output::{Output, number};
+use crate::output::Output;
 use clap::{Args, ValueEnum};
 use turb_lti_sim::{Discretization, ModelFile, c2d};
+use turb_output::number::number;
 
 /// Discretization methods on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]

@@ -2,12 +2,14 @@
 
 use super::vehicle::load;
 use crate::error::{CliError, Result};
-use crate::limits::{Limits, TEXT_BYTES_PER_VALUE, sample_count};
-use crate::output::{Format, Output, RecordWriter, TABLE_EXTENSIONS, number, stdout_bytes};
-use crate::table::Table;
+use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS, stdout_bytes};
 use clap::{Args, ValueEnum};
 use turb_ade::hybrid::{HybridModel, iris_mapping};
 use turb_ade::{BtVariant, Weighting, vehicle_mapping_weighted};
+use turb_output::Format;
+use turb_output::Table;
+use turb_output::limits::{Limits, TEXT_BYTES_PER_VALUE, sample_count};
+use turb_output::number::number;
 
 /// Parses an ADE weighting for clap.
 fn parse_weighting(s: &str) -> std::result::Result<Weighting, String> {
@@ -272,28 +274,6 @@ impl AdeOutputs {
     }
 }
 
-/// The diagnostics of an ADE mapping as JSON (singular values, rank, tolerance, condition
-/// number, residual, the mapping with its row and column names, warnings); shared by
-/// `turb ade --diagnostics` and the scenario runner.
-pub fn mapping_json(map: &turb_ade::AdeMapping, rows: &[&str], cols: &[&str]) -> serde_json::Value {
-    let m: Vec<Vec<f64>> = (0..map.mapping.nrows())
-        .map(|i| (0..map.mapping.ncols()).map(|j| map.mapping[(i, j)]).collect())
-        .collect();
-    serde_json::json!({
-        "singular_values": map.pinv.singular_values,
-        "rank": map.pinv.rank,
-        "tolerance": map.pinv.tolerance,
-        "condition_number": map.condition_number,
-        "residual": map.residual,
-        "weighting": map.weighting.name(),
-        "row_weights": map.weights,
-        "mapping": m,
-        "mapping_rows": rows,
-        "mapping_columns": cols,
-        "warnings": map.warnings,
-    })
-}
-
 fn gust_table(time: Vec<f64>, gusts: &[[f64; 6]]) -> Table {
     let names = ["time", "u", "v", "w", "p", "q", "r"].map(String::from).to_vec();
     let mut cols = vec![time];
@@ -326,7 +306,7 @@ fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Resul
     let mut diagnostics = None;
     if args.diagnostics.is_some() {
         let map = iris_mapping(&iris).map_err(usage)?;
-        let mut d = mapping_json(&map, &["u_t", "q_t"], &["delta_lag"]);
+        let mut d = turb_study::sources::mapping_json(&map, &["u_t", "q_t"], &["delta_lag"]);
         d["vehicle"] = serde_json::json!(iris.name);
         d["iris_ceti"] = serde_json::json!({"gain": h.iris.gain, "break_rad_s": h.iris.break_rad_s, "lag_per_s": h.lag_per_s});
         if args.ceti == CetiModelArg::Hybrid {
@@ -364,7 +344,11 @@ pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
     let (n, mut stream) = control_stream(CetiModelArg::Uh60, &args.common)?;
     let mut staged = Staged::new();
     if let Some(target) = &outputs.diagnostics {
-        let mut d = mapping_json(&map, &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"], &UH60_CHANNELS);
+        let mut d = turb_study::sources::mapping_json(
+            &map,
+            &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"],
+            &UH60_CHANNELS,
+        );
         d["bt_variant"] = serde_json::json!(format!("{variant:?}"));
         d["vehicle"] = serde_json::json!(vehicle.name);
         let text = serde_json::to_string_pretty(&d).expect("json") + "\n";

@@ -2,10 +2,11 @@
 
 use super::welch_args::{WelchArgs, column};
 use crate::error::Result;
-use crate::limits::Limits;
+use crate::output::TableOutput;
 use crate::output::{Output, TABLE_EXTENSIONS};
-use crate::table::Table;
 use clap::Args;
+use turb_output::Table;
+use turb_output::limits::Limits;
 
 /// Options of `turb coherence`.
 #[derive(Debug, Args)]

@@ -2,12 +2,15 @@
 
 use super::turbulence_args::TurbulenceArgs;
 use crate::error::Result;
-use crate::limits::{Limits, TEXT_BYTES_PER_VALUE, sample_count};
-use crate::output::{Format, Output, RecordWriter, TABLE_EXTENSIONS, number};
-use crate::table::Table;
+use crate::output::TableOutput;
+use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS};
 use clap::{Args, ValueEnum};
 use std::io::IsTerminal;
 use turb_filters::{GustConfig, Method, RateSigns, SinusoidOptions};
+use turb_output::Format;
+use turb_output::Table;
+use turb_output::limits::{Limits, TEXT_BYTES_PER_VALUE, sample_count};
+use turb_output::number::number;
 
 /// Realization methods.
 #[derive(Debug, Clone, Copy, ValueEnum)]

@@ -1,12 +1,14 @@
 //! `turb lsim`: simulate a model file over inputs from a CSV file.
 
 use crate::error::{CliError, Result};
-use crate::limits::Limits;
 use crate::model_io::read_model;
-use crate::output::{Format, Output, RecordWriter, TABLE_EXTENSIONS};
-use crate::table::Table;
+use crate::output::TableOutput;
+use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS};
 use clap::{Args, ValueEnum};
 use turb_lti_sim::{Interpolation, LsimStepper, StateSpace, lsim};
+use turb_output::Format;
+use turb_output::Table;
+use turb_output::limits::Limits;
 
 /// Input interpolation on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -154,5 +156,6 @@ pub fn check_simulation_memory(limits: &Limits, rows: usize, sys: &StateSpace) -
         "the simulation",
         held + Table::text_bytes(rows, p + 1),
         &format!("{rows} samples x ({m} inputs + {n} states + {p} outputs)"),
-    )
+    )?;
+    Ok(())
 }

@@ -1,10 +1,11 @@
 //! `turb run SCENARIO.toml`: a whole study from a scenario file.
 
 use crate::error::{CliError, Context, Result};
-use crate::limits::Limits;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::path::{Path, PathBuf};
+use turb_output::limits::Limits;
+use turb_study::Plan;
 
 /// Options of `turb run`.
 #[derive(Debug, Args)]
@@ -21,23 +22,25 @@ pub struct RunArgs {
 
 /// Runs `turb run`: writes series, spectra, models, figures and `summary.json` to the output
 /// folder, which is checked and locked before any work and replaced whole, atomically, once
-/// the whole study has run (see [`crate::scenario::run_to_folder`]); a spinner names the
-/// stage on a terminal, nothing is printed otherwise.
+/// the whole study has run (see [`turb_study::run_to_folder`]); a spinner names the stage on
+/// a terminal, nothing is printed otherwise.
 pub fn run(args: &RunArgs, limits: &Limits) -> Result<()> {
-    let mut s = crate::scenario::load(&args.scenario)?;
+    let mut s = turb_study::load(&args.scenario)?;
     if let Some(q) = args.quick {
         if !(q.is_finite() && q > 0.0) {
             return Err(CliError::Usage(format!("--quick must be finite and > 0, got {q}")));
         }
         s = s.quick(q);
-        crate::scenario::validate(&s).map_err(|m| CliError::Format {
+        turb_study::validate(&s).map_err(|m| CliError::Format {
             path: args.scenario.clone(),
             message: format!("with --quick {q}: {m}"),
         })?;
     }
     let file = Path::new(&args.scenario);
     let base = file.parent().unwrap_or(Path::new("."));
-    crate::scenario::checks::check_memory(&s, base, limits).context(|| args.scenario.clone())?;
+    Plan::resolve(s.clone(), base)
+        .and_then(|p| p.check_memory(limits))
+        .context(|| args.scenario.clone())?;
     let out = args
         .out
         .as_ref()
@@ -47,9 +50,8 @@ pub fn run(args: &RunArgs, limits: &Limits) -> Result<()> {
         ProgressStyle::with_template("{spinner} {prefix}: {msg} [{elapsed}]").expect("template"),
     );
     bar.set_prefix(s.scenario.name.clone());
-    let report = crate::scenario::run_to_folder(&s, file, &out, &mut |stage| {
-        bar.set_message(stage.to_string())
-    });
+    let report =
+        turb_study::run_to_folder(s, file, &out, &mut |stage| bar.set_message(stage.to_string()));
     bar.finish_and_clear();
-    report.map(|_| ())
+    report.map(|_| ()).map_err(CliError::from)
 }

@@ -4,11 +4,11 @@ use super::lsim::{InterpArg, Simulation};
 use super::vehicle::{StabilizeArg, prepared};
 use super::welch_args::column;
 use crate::error::{CliError, Result};
-use crate::limits::Limits;
 use crate::output::{Output, TABLE_EXTENSIONS};
-use crate::table::Table;
 use clap::Args;
 use turb_lti_sim::Interpolation;
+use turb_output::Table;
+use turb_output::limits::Limits;
 
 /// Options of `turb simulate`.
 #[derive(Debug, Args)]

@@ -2,10 +2,11 @@
 
 use super::turbulence_args::TurbulenceArgs;
 use crate::error::{CliError, Context, Result};
-use crate::limits::Limits;
+use crate::output::TableOutput;
 use crate::output::{Output, TABLE_EXTENSIONS};
-use crate::table::Table;
 use clap::{Args, ValueEnum};
+use turb_output::Table;
+use turb_output::limits::Limits;
 use turb_spectra::{Component, Spectra};
 
 /// Component names.

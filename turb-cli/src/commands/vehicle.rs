@@ -2,10 +2,8 @@
 //! `turb simulate`.
 
 use crate::error::{CliError, Context, Result};
-use crate::limits::{MAX_SMALL_FILE_BYTES, read_text};
 use crate::model_io::MODEL_EXTENSIONS;
 use crate::output::{Output, stdout_bytes};
-use crate::table::extension;
 use clap::{Args, ValueEnum};
 use turb_vehicles::{Fidelity, LinearVehicle, modes, presets, stabilize_mirror};
 
@@ -56,29 +54,9 @@ pub fn load(spec: &str) -> Result<LinearVehicle> {
 }
 
 /// A vehicle from a preset name at a fidelity level (default quasi-static) or from a file
-/// (no level: a file is the model it holds).
+/// (no level: a file is the model it holds); see [`turb_study::vehicles::load`].
 pub fn load_at(spec: &str, fidelity: Option<Fidelity>) -> Result<LinearVehicle> {
-    let level = fidelity.unwrap_or_default();
-    if let Some(v) = presets::preset_at(spec, level) {
-        return v.map_err(|e| CliError::Usage(format!("preset {spec}: {e}")));
-    }
-    if fidelity.is_some() {
-        return Err(CliError::Usage(format!(
-            "{spec}: a fidelity level applies to presets (uh60, nasa-quad, nasa-quad-rpm, iris-plus), not to model files"
-        )));
-    }
-    let ext = extension(spec);
-    if !matches!(ext.as_deref(), Some("toml" | "json")) {
-        return Err(CliError::Usage(format!(
-            "{spec}: not a preset (uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal) nor a .json or .toml file"
-        )));
-    }
-    let text = read_text(spec, MAX_SMALL_FILE_BYTES, "the bound of a vehicle file")?;
-    let parsed = match ext.as_deref() {
-        Some("toml") => LinearVehicle::from_toml(&text),
-        _ => LinearVehicle::from_json(&text),
-    };
-    parsed.map_err(|e| CliError::Format { path: spec.into(), message: e.to_string() })
+    Ok(turb_study::vehicles::load(spec, fidelity)?)
 }
 
 /// The vehicle, closed-loop if asked.

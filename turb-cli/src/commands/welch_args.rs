@@ -1,9 +1,9 @@
 //! Welch options shared by `turb psd` and `turb coherence` (defaults: scipy.signal.welch).
 
 use crate::error::{CliError, Result};
-use crate::table::Table;
 use clap::{Args, ValueEnum};
 use turb_analysis::{Average, Detrend, Scaling, WelchParams, Window};
+use turb_output::Table;
 
 /// Window names as on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]

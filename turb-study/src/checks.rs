@@ -2,11 +2,10 @@
 //! arithmetic, the file names it writes (every derived name, so no two items write one file),
 //! the figure options, the input files it reads, and an estimate of the memory a run holds.
 
-use super::schema::{Scenario, Source, Study};
-use crate::error::{CliError, Result};
-use crate::limits::{Limits, MAX_SAMPLES, TEXT_BYTES_PER_VALUE, sample_count};
+use crate::schema::{Scenario, Source, Study};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use turb_output::limits::{MAX_SAMPLES, TEXT_BYTES_PER_VALUE, sample_count};
 
 /// Most realizations a variance study may ask for (each is one record per method and step).
 pub const MAX_REALIZATIONS: usize = 1_000_000;
@@ -229,24 +228,4 @@ pub fn memory_estimate(s: &Scenario, states_of: &dyn Fn(&str) -> usize) -> (f64,
         n.min(MAX_SAMPLES)
     );
     (bytes, detail)
-}
-
-/// Checks the memory estimate of a run against the cap.
-pub fn check_memory(s: &Scenario, base: &Path, limits: &Limits) -> Result<()> {
-    let states = |name: &str| -> usize {
-        let Some(v) = s.vehicles.get(name) else { return 0 };
-        let loaded = match (&v.preset, &v.file) {
-            (Some(p), _) => crate::commands::vehicle::load(p).ok(),
-            (None, Some(f)) => crate::commands::vehicle::load(&base.join(f).to_string_lossy()).ok(),
-            _ => None,
-        };
-        loaded.map_or(0, |v| v.state_names.len())
-    };
-    let (bytes, detail) = memory_estimate(s, &states);
-    limits.check(&format!("scenario '{}'", s.scenario.name), bytes, &detail).map_err(|e| match e {
-        CliError::Limit(m) => {
-            CliError::Limit(format!("{m}; lower scenario.duration_s or use --quick"))
-        }
-        other => other,
-    })
 }

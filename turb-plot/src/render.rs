@@ -1,17 +1,10 @@
-//! Figures as PNG and SVG through plotters, with DejaVu Sans embedded in the binary (so no
-//! system font is needed, and a figure renders the same on every machine).
-//!
-//! Two kinds of figure cover the study: [`LineFigure`] (a grid of panels of lines, each axis
-//! linear or logarithmic: time histories, PSDs, coherence, frequency responses, variance
-//! against step size) and [`BarFigure`] (grouped bars: RMS per axis, singular values).
-//! Every figure is written twice, `<base>.png` (raster, 100 % readable at its pixel size)
-//! and `<base>.svg` (vector). Both renderings are deterministic: the same data give the same
-//! bytes.
-//!
-//! What it is not for: interactive plotting, or data files (the CSV behind each figure is
-//! written by the scenario runner).
+//! Rendering through plotters (feature `render`): every figure written twice, `<base>.png`
+//! (raster, readable at its pixel size) and `<base>.svg` (vector), with DejaVu Sans
+//! embedded in the binary, so no system font is needed and a figure renders the same on
+//! every machine. Both renderings are deterministic: the same data give the same bytes.
 
-use crate::error::{CliError, Result};
+use crate::figure::{BarFigure, Figure, LineFigure, LineStyle, Panel};
+use crate::{PlotError, Result};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
@@ -47,82 +40,8 @@ fn colour(i: usize) -> RGBColor {
     COLOURS[i % COLOURS.len()]
 }
 
-/// How a line is drawn.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum LineStyle {
-    /// A solid line in the series colour.
-    #[default]
-    Solid,
-    /// A dashed line (reference curves: analytic spectra, slope marks).
-    Dashed,
-    /// Markers only (discrete points: variance against step size).
-    Points,
-}
-
-/// One line of a panel.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Line {
-    /// Legend text.
-    pub label: String,
-    /// Abscissae.
-    pub x: Vec<f64>,
-    /// Ordinates (same length as `x`).
-    pub y: Vec<f64>,
-    /// Drawing style.
-    pub style: LineStyle,
-    /// Colour index (lines with the same index share a colour across panels).
-    pub colour: usize,
-}
-
-/// One panel of a [`LineFigure`].
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Panel {
-    /// Panel caption.
-    pub title: String,
-    /// X-axis label with unit, e.g. `time, s`.
-    pub x_label: String,
-    /// Y-axis label with unit.
-    pub y_label: String,
-    /// Logarithmic x axis.
-    pub log_x: bool,
-    /// Logarithmic y axis.
-    pub log_y: bool,
-    /// The lines.
-    pub lines: Vec<Line>,
-    /// Lower limit of the y axis (default: the data's).
-    pub y_min: Option<f64>,
-    /// Legend in the lower-left corner instead of the upper right.
-    pub legend_lower_left: bool,
-}
-
-/// A grid of line panels under one title.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LineFigure {
-    /// Figure title.
-    pub title: String,
-    /// Panels, filled row by row.
-    pub panels: Vec<Panel>,
-    /// Number of panel columns.
-    pub columns: usize,
-}
-
-/// Grouped bars: one group per category, one bar per series.
-#[derive(Debug, Clone, PartialEq)]
-pub struct BarFigure {
-    /// Figure title.
-    pub title: String,
-    /// Y-axis label with unit.
-    pub y_label: String,
-    /// Category names (x axis).
-    pub categories: Vec<String>,
-    /// (legend text, one value per category).
-    pub series: Vec<(String, Vec<f64>)>,
-    /// Logarithmic y axis (values must be > 0).
-    pub log_y: bool,
-}
-
-fn plot_err<E: std::fmt::Display>(path: &str) -> impl Fn(E) -> CliError + '_ {
-    move |e| CliError::Format { path: path.to_string(), message: format!("plotting: {e}") }
+fn plot_err<E: std::fmt::Display>(path: &str) -> impl Fn(E) -> PlotError + '_ {
+    move |e| PlotError { path: path.to_string(), message: format!("plotting: {e}") }
 }
 
 /// Pixel size of a figure with `rows` rows of panels.
@@ -132,7 +51,7 @@ fn size(rows: usize, columns: usize) -> (u32, u32) {
 }
 
 /// A figure that draws itself on any plotters backend.
-trait Figure {
+trait Draw {
     /// Pixel size.
     fn dims(&self) -> (u32, u32);
     /// Draws on `root`.
@@ -143,7 +62,7 @@ trait Figure {
 }
 
 /// Writes `<base>.png` and `<base>.svg` of a figure.
-fn write_png_svg<F: Figure>(f: &F, base: &str) -> Result<()> {
+fn write_png_svg<F: Draw>(f: &F, base: &str) -> Result<()> {
     register_font();
     let dims = f.dims();
     let png = format!("{base}.png");
@@ -165,7 +84,7 @@ impl LineFigure {
     }
 }
 
-impl Figure for LineFigure {
+impl Draw for LineFigure {
     fn dims(&self) -> (u32, u32) {
         size(self.panels.len().div_ceil(self.columns.max(1)), self.columns)
     }
@@ -398,31 +317,23 @@ where
 }
 
 impl BarFigure {
-    /// Writes `<base>.png`, `<base>.svg` and the values as `<base>.csv` (a `category` column,
-    /// then one column per series, headed by its legend text).
+    /// Writes `<base>.png` and `<base>.svg` (the values behind them: [`BarFigure::to_csv`]).
     pub fn write(&self, base: &str) -> Result<()> {
-        let path = format!("{base}.csv");
-        let mut w = csv::Writer::from_writer(Vec::new());
-        let fail = |e: csv::Error| CliError::Format { path: path.clone(), message: e.to_string() };
-        let mut header = vec!["category".to_string()];
-        header.extend(self.series.iter().map(|(l, _)| l.clone()));
-        w.write_record(&header).map_err(fail)?;
-        for (i, c) in self.categories.iter().enumerate() {
-            let mut row = vec![c.clone()];
-            row.extend(
-                self.series.iter().map(|(_, v)| v.get(i).map_or(String::new(), |x| x.to_string())),
-            );
-            w.write_record(&row).map_err(fail)?;
-        }
-        let bytes = w
-            .into_inner()
-            .map_err(|e| CliError::Format { path: path.clone(), message: e.to_string() })?;
-        crate::table::write_atomic(&path, &bytes)?;
         write_png_svg(self, base)
     }
 }
 
-impl Figure for BarFigure {
+impl Figure {
+    /// Writes `<base>.png` and `<base>.svg` of either kind.
+    pub fn write(&self, base: &str) -> Result<()> {
+        match self {
+            Figure::Line(f) => f.write(base),
+            Figure::Bar(f) => f.write(base),
+        }
+    }
+}
+
+impl Draw for BarFigure {
     fn dims(&self) -> (u32, u32) {
         (1100, 620)
     }

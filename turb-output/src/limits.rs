@@ -7,8 +7,8 @@
 //! the buffers a command holds at once: 8 bytes for each f64 held, [`TEXT_BYTES_PER_VALUE`]
 //! for each number formatted as CSV or JSON text, and the records of the method.
 
-use crate::error::{CliError, Result};
-use crate::output::number;
+use crate::error::{OutputError, Result};
+use crate::number::number;
 
 /// Share of physical memory a command may use by default.
 pub const DEFAULT_FRACTION: f64 = 0.5;
@@ -64,7 +64,7 @@ impl Limits {
                 None => "the default; --max-memory to change it".to_string(),
             }
         };
-        Err(CliError::Limit(format!(
+        Err(OutputError::Limit(format!(
             "{what} needs about {} of memory ({detail}), above the cap of {} ({source})",
             human(bytes),
             human(self.max_memory_bytes as f64)
@@ -93,7 +93,7 @@ pub fn parse_size(s: &str) -> Result<u64> {
     };
     let value = num.trim().parse::<f64>().map(|v| v * scale).unwrap_or(f64::NAN);
     if !(value.is_finite() && value >= 1.0 && value < u64::MAX as f64) {
-        return Err(CliError::Usage(format!(
+        return Err(OutputError::Invalid(format!(
             "--max-memory {s}: expected a size such as 512MB, 4GiB or 2e9 (bytes), at least 1 byte"
         )));
     }
@@ -134,7 +134,7 @@ pub const MAX_SMALL_FILE_BYTES: u64 = 64 << 20;
 /// `what` set it, as is text that is not UTF-8.
 pub fn read_text(path: &str, max_bytes: u64, what: &str) -> Result<String> {
     use std::io::Read;
-    let io = |source| CliError::Io { path: path.into(), source };
+    let io = |source| OutputError::Io { path: path.into(), source };
     let mut bytes = Vec::new();
     std::fs::File::open(path)
         .map_err(io)?
@@ -142,12 +142,12 @@ pub fn read_text(path: &str, max_bytes: u64, what: &str) -> Result<String> {
         .read_to_end(&mut bytes)
         .map_err(io)?;
     if bytes.len() as u64 > max_bytes {
-        return Err(CliError::Limit(format!(
+        return Err(OutputError::Limit(format!(
             "{path}: more than {} ({what})",
             human(max_bytes as f64)
         )));
     }
-    String::from_utf8(bytes).map_err(|e| CliError::Format {
+    String::from_utf8(bytes).map_err(|e| OutputError::Format {
         path: path.into(),
         message: format!("not UTF-8 text (byte {})", e.utf8_error().valid_up_to()),
     })
@@ -172,7 +172,7 @@ pub fn sample_count(
 ) -> Result<usize> {
     for (name, v) in [(dt_name, dt_s), (duration_name, duration_s)] {
         if !(v.is_finite() && v > 0.0) {
-            return Err(CliError::Usage(format!(
+            return Err(OutputError::Invalid(format!(
                 "{name} must be finite and > 0, got {}",
                 number(v)
             )));
@@ -180,7 +180,7 @@ pub fn sample_count(
     }
     let steps = (duration_s / dt_s).round();
     if !(steps.is_finite() && steps < MAX_SAMPLES && steps < usize::MAX as f64) {
-        return Err(CliError::Limit(format!(
+        return Err(OutputError::Limit(format!(
             "{duration_name} {} s at {dt_name} {} s is {steps:.3e} samples, more than a time grid can count (2^53)",
             number(duration_s),
             number(dt_s)

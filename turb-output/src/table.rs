@@ -1,11 +1,23 @@
-//! Tables of named f64 columns: read from CSV, written as CSV, NPY or JSON, whole or not at
-//! all (a temporary file in the target directory, renamed into place), never with a
+//! Tables of named f64 columns: read from CSV, encoded as CSV, NPY or JSON, written whole or
+//! not at all (a temporary file in the target directory, renamed into place), never with a
 //! non-finite value.
 
-use crate::error::{CliError, Context, Result};
+use crate::error::{OutputError, Result};
+use crate::file::{FileTarget, write_atomic};
 use crate::limits::{Limits, TEXT_BYTES_PER_VALUE, read_text};
-use crate::output::{Format, Output, push_number, stdout_bytes};
+use crate::number::push_number;
 use std::path::Path;
+
+/// Table formats by extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// Header row, then one row per sample (shortest round-trip decimals).
+    Csv,
+    /// A C-order `rows x columns` float64 array (`numpy.load`), columns in header order.
+    Npy,
+    /// An object of named arrays.
+    Json,
+}
 
 /// Named columns of equal length.
 #[derive(Debug, Clone, PartialEq)]
@@ -43,7 +55,7 @@ impl Table {
         let cap = limits.max_memory_bytes / 5;
         let text = read_text(path, cap, "a fifth of the memory cap: --max-memory to change it")?;
         let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
-        let fmt = |message: String| CliError::Format { path: path.into(), message };
+        let fmt = |message: String| OutputError::Format { path: path.into(), message };
         let names: Vec<String> =
             rdr.headers().map_err(|e| fmt(e.to_string()))?.iter().map(str::to_string).collect();
         if names.is_empty() || names.iter().all(String::is_empty) {
@@ -89,7 +101,7 @@ impl Table {
                     (0, _) | (_, None) => format!("row {r}"),
                     (_, Some(first)) => format!("row {r} ({} = {})", self.names[0], first[r]),
                 };
-                return Err(CliError::NonFinite(format!(
+                return Err(OutputError::NonFinite(format!(
                     "column '{}' {at} is {}",
                     self.names[c], col[r]
                 )));
@@ -152,22 +164,15 @@ impl Table {
         buf
     }
 
-    /// Writes to the checked `output` in its format (CSV on standard output), whole or
-    /// not at all; a non-finite value is an error and nothing is written.
-    pub fn write(&self, output: &Output) -> Result<()> {
-        let bytes = self.encode(output.format())?;
-        match output {
-            Output::Stdout => stdout_bytes(&bytes),
-            Output::File(target) => Ok(turb_output::write_atomic(target, &bytes)?),
-        }
-    }
-
-    /// Writes the table as CSV to `path` (a file of a study's folder); a non-finite value is
-    /// an error naming the file.
+    /// Writes the table as CSV to `path` (a file of a study's folder), whole or not at
+    /// all; a non-finite value is an error naming the file.
     pub fn write_csv_file(&self, path: &Path) -> Result<()> {
         let name = path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-        let bytes = self.encode(Format::Csv).context(|| name)?;
-        write_atomic(&path.to_string_lossy(), &bytes)
+        let bytes = self.encode(Format::Csv).map_err(|e| match e {
+            OutputError::NonFinite(m) => OutputError::NonFinite(format!("{name}: {m}")),
+            other => other,
+        })?;
+        write_file(path, &bytes)
     }
 
     /// The bytes of the table in `format`; a non-finite value is an error.
@@ -193,8 +198,8 @@ pub fn extension(path: &str) -> Option<String> {
 }
 
 /// Writes `bytes` to `path` whole or not at all (a file of a study's staging folder),
-/// after checking the target as [`turb_output::FileTarget::check`] does.
-pub fn write_atomic(path: &str, bytes: &[u8]) -> Result<()> {
-    let target = turb_output::FileTarget::check(Path::new(path), &[])?;
-    Ok(turb_output::write_atomic(&target, bytes)?)
+/// after checking the target as [`FileTarget::check`] does.
+pub fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
+    let target = FileTarget::check(path, &[])?;
+    write_atomic(&target, bytes)
 }

@@ -1,30 +1,41 @@
-//! Studies beyond the thesis's figures: each writes `<name>.csv`, a figure `<name>.png/svg`
-//! and returns its summary.
+//! Studies beyond the thesis's figures: variance against step size, PSD by realization
+//! method, CETI extraction and fit, the Iris frequency response. Each gives a table
+//! (`<name>.csv`), a figure (`<name>.png/svg`) and its summary.
 
-use super::GUST_CHANNELS;
-use super::run::{
-    analytic_psd_hz, component, model, theoretical_series, turbulence_params, welch_params,
+use crate::convert::{
+    COMPONENTS, analytic_psd_hz, component, gust_config, method, spectra, theoretical_series,
+    welch_params,
 };
-use super::schema::{
+use crate::error::{Result, StudyError};
+use crate::schema::{
     CetiFitStudy, IrisFrequencyStudy, MethodPsdStudy, Scenario, Source, Study, TheoreticalSource,
     VarianceStudy,
 };
-use crate::error::{CliError, Result};
-use crate::plot::{Line, LineFigure, LineStyle, Panel};
-use crate::table::Table;
+use crate::series::GUST_CHANNELS;
 use rayon::prelude::*;
 use serde_json::{Value, json};
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
-use std::path::Path;
 use turb_ceti::FirstOrderCeti;
-use turb_filters::{GustConfig, Method};
 use turb_lti_sim::Matrix;
-use turb_spectra::{Component, Spectra};
+use turb_output::Table;
+use turb_plot::{Line, LineFigure, LineStyle, Panel};
 use turb_vehicles::LinearVehicle;
 
-const COMPONENTS: [Component; 6] =
-    [Component::U, Component::V, Component::W, Component::P, Component::Q, Component::R];
+/// What a study gives: its table, its figure and its record in `summary.json`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyResult {
+    /// The numbers behind the figure (`<name>.csv`).
+    pub table: Table,
+    /// The figure (`<name>.png`, `<name>.svg`).
+    pub figure: LineFigure,
+    /// The study's entry in `summary.json`.
+    pub summary: Value,
+}
+
+fn usage(e: impl std::fmt::Display) -> StudyError {
+    StudyError::Invalid(e.to_string())
+}
 
 fn source<'a>(s: &'a Scenario, name: &str) -> &'a TheoreticalSource {
     match &s.sources[name] {
@@ -33,28 +44,26 @@ fn source<'a>(s: &'a Scenario, name: &str) -> &'a TheoreticalSource {
     }
 }
 
-/// Runs one study.
+/// Runs one study (named `k`) of the scenario `s`; `vehicles` are the open-loop models.
 pub fn run_study(
     k: &str,
     study: &Study,
     s: &Scenario,
     vehicles: &BTreeMap<String, LinearVehicle>,
-    out: &Path,
-) -> Result<Value> {
-    let base = out.join(k).to_string_lossy().to_string();
+) -> Result<StudyResult> {
     match study {
-        Study::VarianceVsDt(v) => variance_vs_dt(k, v, s, &base),
-        Study::MethodPsd(m) => method_psd(m, s, &base),
-        Study::CetiFit(c) => ceti_fit(c, s, vehicles, &base),
-        Study::IrisFrequencyResponse(f) => iris_frequency(f, vehicles, &base),
+        Study::VarianceVsDt(v) => variance_vs_dt(k, v, s),
+        Study::MethodPsd(m) => method_psd(m, s),
+        Study::CetiFit(c) => ceti_fit(c, s, vehicles),
+        Study::IrisFrequencyResponse(f) => iris_frequency(f, vehicles),
     }
 }
 
 /// Realized variance / analytic variance for each method and step (mean over realizations),
 /// beside the method's own predicted variance for that record length.
-fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario, base: &str) -> Result<Value> {
+fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario) -> Result<StudyResult> {
     let t = source(s, &v.source);
-    let analytic = Spectra::new(model(t)?, turbulence_params(t)?);
+    let analytic = spectra(t)?;
     let var_a: Vec<f64> = COMPONENTS.iter().map(|c| analytic.variance(*c)).collect();
     let mut names = vec!["dt_s".to_string()];
     let mut cols = vec![v.dt_s.clone()];
@@ -63,14 +72,10 @@ fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario, base: &str) -> Resul
     // sums run in a fixed order afterwards, so the numbers do not depend on the thread count.
     let mut cfgs = Vec::new();
     for m in &v.methods {
-        let method = Method::parse(m).expect("validated");
+        let me = method(m)?;
         for dt in &v.dt_s {
-            let cfg = GustConfig::new(model(t)?, turbulence_params(t)?, t.airspeed_ft_s, *dt)
-                .method(method)
-                .signs(super::run::rate_signs(t)?)
-                .seed(s.scenario.seed)
-                .check()
-                .map_err(|e| CliError::Usage(format!("studies.{k}: {m} at dt {dt} s: {e}")))?;
+            let cfg = gust_config(t, me, *dt, s.scenario.seed)
+                .map_err(|e| StudyError::Invalid(format!("studies.{k}: {m} at dt {dt} s: {e}")))?;
             cfgs.push((cfg, (v.duration_s / dt).round() as usize));
         }
     }
@@ -118,8 +123,16 @@ fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario, base: &str) -> Resul
         }
         sum.insert(m.clone(), Value::Object(ms));
     }
-    Table::new(names.clone(), cols.clone())
-        .write_csv_file(std::path::Path::new(&format!("{base}.csv")))?;
+    let figure = variance_figure(v, &names, &cols);
+    Ok(StudyResult {
+        table: Table::new(names, cols),
+        figure,
+        summary: json!({"analytic_variance": var_a, "dt_s": v.dt_s, "methods": sum}),
+    })
+}
+
+/// Realized and predicted variance ratios of `u w p r` against the step, one colour a method.
+fn variance_figure(v: &VarianceStudy, names: &[String], cols: &[Vec<f64>]) -> LineFigure {
     let panels = [0usize, 2, 3, 5]
         .iter()
         .map(|&c| {
@@ -166,12 +179,10 @@ fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario, base: &str) -> Resul
         panels,
         columns: 2,
     }
-    .write(base)?;
-    Ok(json!({"analytic_variance": var_a, "dt_s": v.dt_s, "methods": sum}))
 }
 
 /// Each method's PSD of one component against the analytic spectrum, with slope fits.
-fn method_psd(m: &MethodPsdStudy, s: &Scenario, base: &str) -> Result<Value> {
+fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
     let t = source(s, &m.source);
     let dt = s.scenario.dt_s;
     let n = (m.duration_s / dt).round() as usize;
@@ -184,14 +195,7 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario, base: &str) -> Result<Value> {
     let mut sum = serde_json::Map::new();
     let (lo, hi) = (m.slope_band_hz[0], m.slope_band_hz[1]);
     for (i, me) in m.methods.iter().enumerate() {
-        let g = theoretical_series(
-            t,
-            Method::parse(me).expect("validated"),
-            dt,
-            n,
-            s.scenario.seed,
-            0,
-        )?;
+        let g = theoretical_series(t, method(me)?, dt, n, s.scenario.seed, 0)?;
         let x: Vec<f64> = g.iter().map(|r| r[ci]).collect();
         let p = wp.psd(&x)?;
         if cols.is_empty() {
@@ -217,7 +221,7 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario, base: &str) -> Result<Value> {
     let afit = turb_analysis::spectral_slope(&f, &analytic, lo, hi)?;
     names.push("analytic".into());
     cols.push(analytic.clone());
-    Table::new(names, cols).write_csv_file(std::path::Path::new(&format!("{base}.csv")))?;
+    let table = Table::new(names, cols);
     lines.push(Line {
         label: format!("analytic {} (slope {:.2})", t.model, afit.slope),
         x: f[1..].to_vec(),
@@ -234,8 +238,11 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario, base: &str) -> Result<Value> {
         let ys: Vec<f64> = xs.iter().map(|x| analytic[j] * 3.0 * (x / f[j]).powf(slope)).collect();
         lines.push(Line { label: label.into(), x: xs, y: ys, style: LineStyle::Dashed, colour });
     }
-    LineFigure {
-        title: format!("{}-component PSD by realization method ({} s at dt {} s) against the analytic spectrum", m.component, m.duration_s, dt),
+    let figure = LineFigure {
+        title: format!(
+            "{}-component PSD by realization method ({} s at dt {} s) against the analytic spectrum",
+            m.component, m.duration_s, dt
+        ),
         panels: vec![Panel {
             title: format!("{} PSD; slopes fitted over {lo}-{hi} Hz", m.component),
             x_label: "frequency, Hz".into(),
@@ -245,17 +252,18 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario, base: &str) -> Result<Value> {
             lines,
             // The analytic spectrum's range, a decade below: Tustin's zero at Nyquist and
             // ZOH's roll-off would otherwise take the axis.
-            y_min: analytic[1..].iter().copied().fold(f64::INFINITY, f64::min).is_finite().then(|| {
-                analytic[1..].iter().copied().fold(f64::INFINITY, f64::min) / 10.0
-            }),
+            y_min: analytic[1..]
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min)
+                .is_finite()
+                .then(|| analytic[1..].iter().copied().fold(f64::INFINITY, f64::min) / 10.0),
             legend_lower_left: true,
         }],
         columns: 1,
-    }
-    .write(base)?;
-    Ok(
-        json!({"component": m.component, "band_hz": m.slope_band_hz, "methods": sum, "analytic_slope": afit.slope}),
-    )
+    };
+    let summary = json!({"component": m.component, "band_hz": m.slope_band_hz, "methods": sum, "analytic_slope": afit.slope});
+    Ok(StudyResult { table, figure, summary })
 }
 
 /// CETI extraction delta = B+ Bt x_g from a physics vehicle's response to gusts, and its
@@ -264,28 +272,22 @@ fn ceti_fit(
     c: &CetiFitStudy,
     s: &Scenario,
     vehicles: &BTreeMap<String, LinearVehicle>,
-    base: &str,
-) -> Result<Value> {
+) -> Result<StudyResult> {
     let t = source(s, &c.source);
     let v = &vehicles[&c.vehicle];
     let j = v.input_names.iter().position(|n| *n == c.channel).ok_or_else(|| {
-        CliError::Usage(format!("ceti-fit: vehicle '{}' has no input '{}'", c.vehicle, c.channel))
+        StudyError::Invalid(format!(
+            "ceti-fit: vehicle '{}' has no input '{}'",
+            c.vehicle, c.channel
+        ))
     })?;
     let dt = s.scenario.dt_s;
     let n = (s.scenario.duration_s / dt).round() as usize + 1;
-    let g = theoretical_series(
-        t,
-        Method::parse(&t.method).expect("validated"),
-        dt,
-        n,
-        s.scenario.seed,
-        0,
-    )?;
-    let d = turb_ade::ceti_equivalent(v, &g).map_err(|e| CliError::Usage(e.to_string()))?;
+    let g = theoretical_series(t, method(&t.method)?, dt, n, s.scenario.seed, 0)?;
+    let d = turb_ade::ceti_equivalent(v, &g).map_err(usage)?;
     let x: Vec<f64> = d.iter().map(|r| r[j]).collect();
     let p = welch_params(&s.analysis.welch, 1.0 / dt)?.check(n)?.psd(&x)?;
-    let fit = turb_ceti::fit_first_order(&p, c.band_hz[0], c.band_hz[1])
-        .map_err(|e| CliError::Usage(e.to_string()))?;
+    let fit = turb_ceti::fit_first_order(&p, c.band_hz[0], c.band_hz[1]).map_err(usage)?;
     let model: Vec<f64> = p
         .frequency_hz
         .iter()
@@ -295,13 +297,12 @@ fn ceti_fit(
         })
         .collect();
     let shipped = FirstOrderCeti::iris_plus_derived();
-    Table::new(
+    let table = Table::new(
         vec!["frequency_hz".into(), "extracted".into(), "fit".into()],
         vec![p.frequency_hz.clone(), p.values.clone(), model.clone()],
-    )
-    .write_csv_file(std::path::Path::new(&format!("{base}.csv")))?;
+    );
     let unit = v.input_units[j].clone();
-    LineFigure {
+    let figure = LineFigure {
         title: format!(
             "CETI extraction on {} ({}), first-order fit over {}-{} Hz",
             v.name, c.channel, c.band_hz[0], c.band_hz[1]
@@ -334,13 +335,13 @@ fn ceti_fit(
             ..Default::default()
         }],
         columns: 1,
-    }
-    .write(base)?;
-    Ok(json!({
+    };
+    let summary = json!({
         "gain": fit.gain, "break_rad_s": fit.break_rad_s, "gain_rel_std": fit.gain_rel_std,
         "break_rel_std": fit.break_rel_std, "rms_error_db": fit.rms_error_db, "n_bins": fit.n_bins,
         "shipped_gain": shipped.gain, "shipped_break_rad_s": shipped.break_rad_s,
-    }))
+    });
+    Ok(StudyResult { table, figure, summary })
 }
 
 /// `W_noise -> q` of the Iris CETI path `G(s) H_q,lon(s)` and of the ADE path
@@ -349,16 +350,13 @@ fn ceti_fit(
 fn iris_frequency(
     f: &IrisFrequencyStudy,
     vehicles: &BTreeMap<String, LinearVehicle>,
-    base: &str,
-) -> Result<Value> {
+) -> Result<StudyResult> {
     let hover = &vehicles[&f.hover_vehicle];
-    let err = |e: turb_vehicles::VehicleError| CliError::Usage(e.to_string());
+    let err = usage;
     let n = 200;
     let (w0, w1) = (f.omega_rad_s[0].ln(), f.omega_rad_s[1].ln());
     let w: Vec<f64> = (0..n).map(|i| (w0 + (w1 - w0) * i as f64 / (n - 1) as f64).exp()).collect();
-    let g = FirstOrderCeti::iris_plus_derived()
-        .transfer_function()
-        .map_err(|e| CliError::Usage(e.to_string()))?;
+    let g = FirstOrderCeti::iris_plus_derived().transfer_function().map_err(usage)?;
     let gw = g.freq_response(&w);
     let mut cols = vec![w.clone()];
     let mut names = vec!["omega_rad_s".to_string()];
@@ -376,8 +374,7 @@ fn iris_frequency(
             _ => 0.0,
         });
         let b = Matrix::from_fn(3, 1, |i, _| a[i][3]);
-        let map =
-            turb_ade::AdeMapping::new(&bt, &b, None).map_err(|e| CliError::Usage(e.to_string()))?;
+        let map = turb_ade::AdeMapping::new(&bt, &b, None).map_err(usage)?;
         let (mu, mqg) = (map.mapping[(0, 0)], map.mapping[(1, 0)]);
         let hc = long.state_space().map_err(err)?.freq_response(&w)?;
         let hg = long.gust_system().map_err(err)?.freq_response(&w)?;
@@ -428,12 +425,10 @@ fn iris_frequency(
             ..Default::default()
         });
     }
-    Table::new(names, cols).write_csv_file(std::path::Path::new(&format!("{base}.csv")))?;
-    LineFigure {
+    let figure = LineFigure {
         title: "Iris W_noise → q frequency response, CETI and CETI-ADE (open loop)".into(),
         panels: panels_mag,
         columns: 2,
-    }
-    .write(base)?;
-    Ok(Value::Object(sum))
+    };
+    Ok(StudyResult { table: Table::new(names, cols), figure, summary: Value::Object(sum) })
 }

@@ -1,0 +1,70 @@
+//! The errors of a study: each names the scenario key, the file or the option it is about.
+
+/// Why a scenario cannot be resolved, run or written.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    /// A scenario or vehicle file is malformed or refers to something that is not there.
+    #[error("{path}: {message}")]
+    Format {
+        /// The file, as given.
+        path: String,
+        /// What is wrong and where (line, key).
+        message: String,
+    },
+    /// A value is invalid (a preset that does not exist, channels that do not match).
+    #[error("{0}")]
+    Invalid(String),
+    /// A run would need more memory than the cap allows.
+    #[error("{0}")]
+    Limit(String),
+    /// An error with the place it arose: a file, a key of a scenario, a model.
+    #[error("{context}: {source}")]
+    Context {
+        /// Where (for example `iris.toml: key 'sources.gust'`).
+        context: String,
+        /// What went wrong there.
+        source: Box<StudyError>,
+    },
+    /// A file or folder could not be read or written.
+    #[error(transparent)]
+    Output(#[from] turb_output::OutputError),
+    /// A figure could not be rendered.
+    #[error(transparent)]
+    Plot(#[from] turb_plot::PlotError),
+    /// A linear-systems error.
+    #[error(transparent)]
+    Lti(#[from] turb_lti_sim::LtiError),
+    /// A turbulence-parameter error.
+    #[error(transparent)]
+    Spectra(#[from] turb_spectra::SpectraError),
+    /// A gust-generator error.
+    #[error(transparent)]
+    Filters(#[from] turb_filters::FilterError),
+    /// A spectral-analysis error.
+    #[error(transparent)]
+    Analysis(#[from] turb_analysis::AnalysisError),
+    /// A vehicle-model error.
+    #[error(transparent)]
+    Vehicle(#[from] turb_vehicles::VehicleError),
+    /// An ADE-mapping error (a pseudo-inverse, a gust matrix).
+    #[error(transparent)]
+    Ade(#[from] turb_ade::AdeError),
+    /// A CETI-model error.
+    #[error(transparent)]
+    Ceti(#[from] turb_ceti::CetiError),
+}
+
+/// Result alias of this crate.
+pub type Result<T> = std::result::Result<T, StudyError>;
+
+/// Adds the place of an error: `result.context(|| format!("key 'sources.{k}'"))`.
+pub trait Context<T> {
+    /// Wraps the error with `context()`.
+    fn context(self, context: impl FnOnce() -> String) -> Result<T>;
+}
+
+impl<T, E: Into<StudyError>> Context<T> for std::result::Result<T, E> {
+    fn context(self, context: impl FnOnce() -> String) -> Result<T> {
+        self.map_err(|e| StudyError::Context { context: context(), source: Box::new(e.into()) })
+    }
+}

@@ -1,0 +1,263 @@
+//! The figures a scenario asks for, built from a run's typed results: time histories, PSDs
+//! (with the analytic spectrum of a theoretical source), both side by side, RMS bars,
+//! coherence, and the singular values of ADE gust matrices.
+
+use crate::convert::{analytic_psd_hz, component};
+use crate::error::{Result, StudyError};
+use crate::schema::{Figure as FigureSpec, Scenario, Source};
+use crate::series::Series;
+use crate::spectra::PairCoherence;
+use std::collections::BTreeMap;
+use turb_analysis::Spectrum;
+use turb_plot::{BarFigure, Figure, Line, LineFigure, LineStyle, Panel};
+
+/// What the figures of a run are drawn from.
+#[derive(Debug, Clone, Copy)]
+pub struct FigureData<'a> {
+    /// The scenario (for the analytic spectra of theoretical sources).
+    pub scenario: &'a Scenario,
+    /// Every series by name.
+    pub series: &'a BTreeMap<String, Series>,
+    /// The Welch PSD of every channel of every series.
+    pub psds: &'a BTreeMap<String, Vec<Spectrum>>,
+    /// The RMS of every channel of every series.
+    pub rms: &'a BTreeMap<String, BTreeMap<String, f64>>,
+    /// The coherence pairs.
+    pub coherences: &'a [PairCoherence],
+    /// The singular values of the gust matrix of each ADE source.
+    pub singular_values: &'a BTreeMap<String, Vec<f64>>,
+}
+
+/// Builds figure `k` from `f`.
+pub fn build(k: &str, f: &FigureSpec, d: &FigureData) -> Result<Figure> {
+    let first = &d.series[&f.series[0]];
+    let channels: Vec<String> = f.channels.clone().unwrap_or_else(|| first.names.clone());
+    if f.kind != "singular-values" {
+        check_channels(k, f, &channels, d.series)?;
+    }
+    let grid = |panels: Vec<Panel>| {
+        let columns = if panels.len() > 3 { 2 } else { 1 };
+        Figure::Line(LineFigure { title: f.title.clone(), panels, columns })
+    };
+    Ok(match f.kind.as_str() {
+        "time" => grid(channels.iter().map(|c| time_panel(f, c, d.series)).collect()),
+        "psd" => grid(channels.iter().map(|c| psd_panel(f, c, d)).collect::<Result<_>>()?),
+        "time-psd" => {
+            let mut panels = Vec::new();
+            for c in &channels {
+                panels.push(time_panel(f, c, d.series));
+                panels.push(psd_panel(f, c, d)?);
+            }
+            Figure::Line(LineFigure { title: f.title.clone(), panels, columns: 2 })
+        }
+        "rms" => Figure::Bar(rms_figure(k, f, &channels, first, d.rms)?),
+        "coherence" => grid(channels.iter().map(|c| coherence_panel(f, c, d.coherences)).collect()),
+        "singular-values" => Figure::Bar(singular_value_figure(k, f, d.singular_values)?),
+        other => return Err(StudyError::Invalid(format!("figures.{k}: unknown kind '{other}'"))),
+    })
+}
+
+fn check_channels(
+    k: &str,
+    f: &FigureSpec,
+    channels: &[String],
+    series: &BTreeMap<String, Series>,
+) -> Result<()> {
+    for ch in channels {
+        for name in &f.series {
+            if series[name].channel(ch).is_none() {
+                return Err(StudyError::Invalid(format!(
+                    "figures.{k}: series '{name}' has no channel '{ch}'"
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn label_of(f: &FigureSpec, i: usize) -> String {
+    f.labels.as_ref().map_or_else(|| f.series[i].clone(), |l| l[i].clone())
+}
+
+fn y_label(name: &str, unit: &str) -> String {
+    if unit.is_empty() { name.to_string() } else { format!("{name}, {unit}") }
+}
+
+fn psd_unit(unit: &str) -> String {
+    if unit.is_empty() { "1/Hz".into() } else { format!("({unit})²/Hz") }
+}
+
+/// Channel `ch` of every series up to `t_max_s` (default 60 s).
+fn time_panel(f: &FigureSpec, ch: &str, series: &BTreeMap<String, Series>) -> Panel {
+    let t_max = f.t_max_s.unwrap_or(60.0);
+    let first = &series[&f.series[0]];
+    let lines = f
+        .series
+        .iter()
+        .enumerate()
+        .map(|(i, name)| {
+            let ser = &series[name];
+            let m = ser.time.iter().take_while(|t| **t <= t_max + 1e-9).count();
+            Line {
+                label: label_of(f, i),
+                x: ser.time[..m].to_vec(),
+                y: ser.channel(ch).expect("checked")[..m].to_vec(),
+                style: LineStyle::Solid,
+                colour: i,
+            }
+        })
+        .collect();
+    Panel {
+        title: format!("{ch}: time history"),
+        x_label: "time, s".into(),
+        y_label: y_label(ch, first.unit(ch)),
+        log_x: false,
+        log_y: false,
+        lines,
+        ..Default::default()
+    }
+}
+
+/// The Welch PSD of channel `ch` of every series (the zero-frequency bin left out of the
+/// log axis), with the analytic spectrum of `f.analytic` dashed.
+fn psd_panel(f: &FigureSpec, ch: &str, d: &FigureData) -> Result<Panel> {
+    let first = &d.series[&f.series[0]];
+    let mut lines: Vec<Line> = f
+        .series
+        .iter()
+        .enumerate()
+        .map(|(i, name)| {
+            let j = d.series[name].names.iter().position(|n| n == ch).expect("checked");
+            let p = &d.psds[name][j];
+            Line {
+                label: label_of(f, i),
+                x: p.frequency_hz[1..].to_vec(),
+                y: p.values[1..].to_vec(),
+                style: LineStyle::Solid,
+                colour: i,
+            }
+        })
+        .collect();
+    if let (Some(a), Some(c)) = (&f.analytic, component(ch))
+        && let Source::Theoretical(t) = &d.scenario.sources[a]
+    {
+        let fx = lines[0].x.clone();
+        lines.push(Line {
+            label: format!("analytic {}", t.model),
+            y: analytic_psd_hz(t, c, &fx)?,
+            x: fx,
+            style: LineStyle::Dashed,
+            colour: 6,
+        });
+    }
+    Ok(Panel {
+        title: format!("{ch}: PSD (Welch)"),
+        x_label: "frequency, Hz".into(),
+        y_label: psd_unit(first.unit(ch)),
+        log_x: true,
+        log_y: true,
+        lines,
+        ..Default::default()
+    })
+}
+
+/// RMS bars: one unit, or the channels of each unit (`u v w: ft/s; p q r: rad/s`) on a log
+/// axis.
+fn rms_figure(
+    k: &str,
+    f: &FigureSpec,
+    channels: &[String],
+    first: &Series,
+    rms: &BTreeMap<String, BTreeMap<String, f64>>,
+) -> Result<BarFigure> {
+    let mut by_unit: Vec<(String, Vec<String>)> = Vec::new();
+    for c in channels {
+        let u = first.unit(c).to_string();
+        match by_unit.iter_mut().find(|(x, _)| *x == u) {
+            Some((_, cs)) => cs.push(c.clone()),
+            None => by_unit.push((u, vec![c.clone()])),
+        }
+    }
+    let mixed = by_unit.len() > 1;
+    let y_label = if mixed {
+        let parts: Vec<String> =
+            by_unit.iter().map(|(u, cs)| format!("{}: {u}", cs.join(" "))).collect();
+        format!("RMS ({})", parts.join("; "))
+    } else {
+        format!("RMS, {}", by_unit[0].0)
+    };
+    let mut series = Vec::new();
+    for (i, name) in f.series.iter().enumerate() {
+        let values = channels
+            .iter()
+            .map(|c| {
+                rms.get(name).and_then(|r| r.get(c)).copied().ok_or_else(|| {
+                    StudyError::Invalid(format!("figures.{k}: no RMS of '{name}' channel '{c}'"))
+                })
+            })
+            .collect::<Result<Vec<f64>>>()?;
+        series.push((label_of(f, i), values));
+    }
+    Ok(BarFigure {
+        title: f.title.clone(),
+        y_label,
+        categories: channels.to_vec(),
+        series,
+        log_y: mixed,
+    })
+}
+
+/// The coherence of channel `ch` of each series with its reference (the last pair that
+/// tests the series).
+fn coherence_panel(f: &FigureSpec, ch: &str, coherences: &[PairCoherence]) -> Panel {
+    let lines = f
+        .series
+        .iter()
+        .enumerate()
+        .filter_map(|(i, name)| {
+            let pair = coherences.iter().rev().find(|p| &p.test == name)?;
+            let j = pair.names.iter().position(|n| n == ch)?;
+            Some(Line {
+                label: label_of(f, i),
+                x: pair.spectra[j].frequency_hz[1..].to_vec(),
+                y: pair.spectra[j].values[1..].to_vec(),
+                style: LineStyle::Solid,
+                colour: i,
+            })
+        })
+        .collect();
+    Panel {
+        title: format!("{ch}: magnitude-squared coherence"),
+        x_label: "frequency, Hz".into(),
+        y_label: "coherence".into(),
+        log_x: true,
+        log_y: false,
+        lines,
+        ..Default::default()
+    }
+}
+
+/// The singular values of each ADE source's gust matrix, largest first, on a log axis.
+fn singular_value_figure(
+    k: &str,
+    f: &FigureSpec,
+    singular_values: &BTreeMap<String, Vec<f64>>,
+) -> Result<BarFigure> {
+    let sv: Vec<Vec<f64>> = f
+        .series
+        .iter()
+        .map(|name| {
+            singular_values.get(name).cloned().ok_or_else(|| {
+                StudyError::Invalid(format!("figures.{k}: '{name}' is not an ade source"))
+            })
+        })
+        .collect::<Result<_>>()?;
+    let m = sv.iter().map(Vec::len).max().unwrap_or(0);
+    Ok(BarFigure {
+        title: f.title.clone(),
+        y_label: "singular value of Bt (1/s, mixed units)".into(),
+        categories: (1..=m).map(|i| format!("σ{i}")).collect(),
+        series: sv.into_iter().enumerate().map(|(i, v)| (label_of(f, i), v)).collect(),
+        log_y: true,
+    })
+}

@@ -1,0 +1,127 @@
+//! # turb-study: turbulence studies as data
+//!
+//! A scenario names turbulence **sources** (theoretical Dryden / von Karman, CETI, ADE, Iris
+//! ADE, Hybrid), **vehicles** (presets at a fidelity level or model files, stabilized by
+//! default), **simulations** (a vehicle driven by a source), an **analysis** (Welch options,
+//! RMS comparisons, coherences), **studies** (variance against step size, method PSDs, CETI
+//! fit, the Iris frequency response) and **figures**. A run goes one way:
+//!
+//! ```text
+//! TOML ──parse──▶ Scenario ──Plan::resolve──▶ Plan ──execute──▶ Results ──write──▶ folder
+//!        (schema)           (all checks, no I/O)     (in memory)          (files, figures)
+//! ```
+//!
+//! - [`parse`] / [`load`]: the schema ([`schema`]; every table rejects unknown keys, and an
+//!   error names the file, the line, the key and the problem in one line) and its checks.
+//! - [`Plan::resolve`]: every check that needs no run (names, options, sizes in checked
+//!   arithmetic, file names that do not collide, the files it will read);
+//!   [`Plan::check_memory`] the memory estimate against a cap.
+//! - [`Plan::execute`]: series ([`Series`]), spectra, studies, figures ([`turb_plot`]) and a
+//!   typed [`Summary`], in memory: a library user needs no file.
+//! - [`Results::write`]: the files (see [`results`]); [`run_to_folder`] writes them through
+//!   [`turb_output::OutputDir`], so a failed run leaves the output folder as it was and
+//!   nothing the tool did not write is ever deleted.
+//!
+//! The feature `plot` (default) renders figures to PNG and SVG; without it a run writes every
+//! data file and no image. Every number is a function of the scenario alone: same scenario,
+//! same bytes, whatever the thread count.
+
+#![warn(missing_docs)]
+
+pub mod checks;
+pub mod convert;
+pub mod error;
+pub mod figures;
+pub mod plan;
+pub mod results;
+pub mod schema;
+pub mod series;
+pub mod simulate;
+pub mod sources;
+pub mod spectra;
+pub mod studies;
+pub mod summary;
+mod validate;
+pub mod vehicles;
+
+pub use error::{Context, Result, StudyError};
+pub use plan::Plan;
+pub use results::Results;
+pub use schema::Scenario;
+pub use series::{GUST_CHANNELS, Series};
+pub use summary::Summary;
+pub use validate::validate;
+
+use std::path::{Path, PathBuf};
+use turb_output::limits::{MAX_SMALL_FILE_BYTES, read_text};
+
+/// Line (1-based) of a byte offset.
+fn line_of(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].bytes().filter(|b| *b == b'\n').count() + 1
+}
+
+/// Parses a scenario from TOML text and checks it ([`validate`]); `path` names it in errors.
+pub fn parse(text: &str, path: &str) -> Result<Scenario> {
+    let fmt = |message: String| StudyError::Format { path: path.into(), message };
+    let de = toml::Deserializer::parse(text).map_err(|e| {
+        let line =
+            e.span().map(|s| format!("line {}: ", line_of(text, s.start))).unwrap_or_default();
+        fmt(format!("{line}{}", e.message()))
+    })?;
+    let s: Scenario = serde_path_to_error::deserialize(de).map_err(|e| {
+        let key = e.path().to_string();
+        let inner = e.into_inner();
+        let line =
+            inner.span().map(|s| format!("line {}: ", line_of(text, s.start))).unwrap_or_default();
+        let key = if key == "." { String::new() } else { format!("key '{key}': ") };
+        fmt(format!("{line}{key}{}", inner.message().trim()))
+    })?;
+    validate(&s).map_err(fmt)?;
+    Ok(s)
+}
+
+/// The files a run of `s` reads: the scenario file itself and its vehicle files (relative
+/// to the scenario's folder); a vehicle that is neither a preset nor an existing model file
+/// is an error naming the key.
+pub fn inputs(s: &Scenario, scenario_file: &Path) -> Result<Vec<PathBuf>> {
+    let base = scenario_file.parent().unwrap_or(Path::new("."));
+    let fmt =
+        |message: String| StudyError::Format { path: scenario_file.display().to_string(), message };
+    let mut files = vec![scenario_file.to_path_buf()];
+    files.extend(checks::input_files(s, base).map_err(fmt)?);
+    Ok(files)
+}
+
+/// Reads (through [`MAX_SMALL_FILE_BYTES`]) and parses a scenario file, and checks the files
+/// it names.
+pub fn load(path: &str) -> Result<Scenario> {
+    let text = read_text(path, MAX_SMALL_FILE_BYTES, "the bound of a scenario file")?;
+    let s = parse(&text, path)?;
+    inputs(&s, Path::new(path))?;
+    Ok(s)
+}
+
+/// Resolves `s` (read from `scenario_file`), runs it and writes it into the output folder
+/// `out` through [`turb_output::OutputDir`]: `out` is checked and locked before any work
+/// (never the current folder or one above it, one holding an input, or a folder turb did not
+/// write), the results are written into a staging folder, and only a complete result is
+/// swapped into place, atomically. A failure leaves `out` as it was; errors name the scenario
+/// file and the key.
+pub fn run_to_folder(
+    s: Scenario,
+    scenario_file: &Path,
+    out: &Path,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Results> {
+    let base = scenario_file.parent().unwrap_or(Path::new("."));
+    let inputs = inputs(&s, scenario_file)?;
+    let refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
+    let name = s.scenario.name.clone();
+    let context = || scenario_file.display().to_string();
+    let plan = Plan::resolve(s, base).context(context)?;
+    let dir = turb_output::OutputDir::prepare(out, &refs)?;
+    let results = plan.execute(progress).context(context)?;
+    results.write(dir.staging()).context(context)?;
+    dir.commit(&name)?;
+    Ok(results)
+}

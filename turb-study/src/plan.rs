@@ -1,0 +1,294 @@
+//! A scenario resolved into a plan (every check that needs no run), and its execution in
+//! memory: vehicles, sources in dependency order, simulations, spectra and comparisons,
+//! studies, figures.
+
+use crate::checks::{input_files, memory_estimate};
+use crate::convert::welch_params;
+use crate::error::{Context, Result, StudyError};
+use crate::figures::{self, FigureData};
+use crate::results::Results;
+use crate::schema::{Scenario, Source};
+use crate::series::Series;
+use crate::spectra::{self, PairCoherence};
+use crate::summary::{FigureFiles, Summary};
+use crate::vehicles::StudyVehicle;
+use crate::{simulate, sources, studies, vehicles};
+use serde_json::Value;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+use turb_analysis::ValidWelch;
+use turb_output::limits::Limits;
+
+/// A checked scenario, ready to run: its record length, Welch options and input files.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    scenario: Scenario,
+    base: PathBuf,
+    samples: usize,
+    welch: ValidWelch,
+    inputs: Vec<PathBuf>,
+}
+
+/// Stage timings of a run.
+struct Stages {
+    timings: Vec<(String, f64)>,
+}
+
+impl Stages {
+    fn time<T>(&mut self, name: &str, f: impl FnOnce() -> Result<T>) -> Result<T> {
+        let t0 = Instant::now();
+        let out = f()?;
+        self.timings.push((name.to_string(), t0.elapsed().as_secs_f64()));
+        Ok(out)
+    }
+}
+
+impl Plan {
+    /// Checks `scenario` as [`crate::parse`] does (a scenario built in code has not been
+    /// through it) and the files it names, relative to `base` (the scenario file's folder).
+    /// No file is read.
+    pub fn resolve(scenario: Scenario, base: &Path) -> Result<Self> {
+        let invalid =
+            |m: String| StudyError::Invalid(format!("scenario '{}': {m}", scenario.scenario.name));
+        crate::validate::validate(&scenario).map_err(invalid)?;
+        let inputs = input_files(&scenario, base).map_err(invalid)?;
+        let samples = crate::checks::samples(&scenario).map_err(invalid)?;
+        let welch =
+            welch_params(&scenario.analysis.welch, 1.0 / scenario.scenario.dt_s)?.check(samples)?;
+        Ok(Plan { scenario, base: base.to_path_buf(), samples, welch, inputs })
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The files a run reads besides the scenario file (vehicle model files).
+    pub fn inputs(&self) -> &[PathBuf] {
+        &self.inputs
+    }
+
+    /// Refuses a run whose memory estimate (see [`memory_estimate`]) is above the cap.
+    pub fn check_memory(&self, limits: &Limits) -> Result<()> {
+        let states = |name: &str| -> usize {
+            let Some(v) = self.scenario.vehicles.get(name) else { return 0 };
+            let loaded = match (&v.preset, &v.file) {
+                (Some(p), _) => vehicles::load(p, None).ok(),
+                (None, Some(f)) => vehicles::load(&self.base.join(f).to_string_lossy(), None).ok(),
+                _ => None,
+            };
+            loaded.map_or(0, |v| v.state_names.len())
+        };
+        let (bytes, detail) = memory_estimate(&self.scenario, &states);
+        let what = format!("scenario '{}'", self.scenario.scenario.name);
+        limits.check(&what, bytes, &detail).map_err(|e| match e {
+            turb_output::OutputError::Limit(m) => {
+                StudyError::Limit(format!("{m}; lower scenario.duration_s or use --quick"))
+            }
+            other => other.into(),
+        })
+    }
+
+    /// Runs the plan in memory; `progress` is told each stage as it starts.
+    pub fn execute(&self, progress: &mut dyn FnMut(&str)) -> Result<Results> {
+        let s = &self.scenario;
+        let mut stages = Stages { timings: Vec::new() };
+        progress("vehicles");
+        let vehicles = stages.time("vehicles", || self.vehicles())?;
+        progress("sources");
+        let SourceOutputs { mut series, info: source_info, ade } =
+            stages.time("sources", || self.sources(&vehicles))?;
+        progress("simulations");
+        stages.time("simulations", || self.simulations(&vehicles, &mut series))?;
+        progress("spectra");
+        let spectra = stages.time("spectra", || self.spectra(&series))?;
+        progress("studies");
+        let open: BTreeMap<String, turb_vehicles::LinearVehicle> =
+            vehicles.iter().map(|(k, v)| (k.clone(), v.open.clone())).collect();
+        let studies = stages.time("studies", || {
+            let mut out = BTreeMap::new();
+            for (k, study) in &s.studies {
+                let r = studies::run_study(k, study, s, &open)
+                    .context(|| format!("key 'studies.{k}'"))?;
+                out.insert(k.clone(), r);
+            }
+            Ok(out)
+        })?;
+        progress("figures");
+        let data = FigureData {
+            scenario: s,
+            series: &series,
+            psds: &spectra.psds,
+            rms: &spectra.rms,
+            coherences: &spectra.coherences,
+            singular_values: &ade.singular_values,
+        };
+        let figures = stages.time("figures", || {
+            let mut out = BTreeMap::new();
+            for (k, f) in &s.figures {
+                let fig = figures::build(k, f, &data).context(|| format!("key 'figures.{k}'"))?;
+                out.insert(k.clone(), fig);
+            }
+            Ok(out)
+        })?;
+        let summary = Summary {
+            name: s.scenario.name.clone(),
+            title: s.scenario.title.clone(),
+            dt_s: s.scenario.dt_s,
+            duration_s: s.scenario.duration_s,
+            samples: self.samples,
+            seed: s.scenario.seed,
+            vehicles: vehicles.iter().map(|(k, v)| (k.clone(), v.summary.clone())).collect(),
+            sources: source_info,
+            rms: spectra.rms,
+            compare: spectra.compare,
+            coherence: spectra.coherences.iter().map(|p| (p.key(), p.band.clone())).collect(),
+            studies: studies.iter().map(|(k, r)| (k.clone(), r.summary.clone())).collect(),
+            figures: s
+                .figures
+                .iter()
+                .map(|(k, f)| {
+                    let files = FigureFiles {
+                        title: f.title.clone(),
+                        png: format!("{k}.png"),
+                        svg: format!("{k}.svg"),
+                    };
+                    (k.clone(), files)
+                })
+                .collect(),
+        };
+        Ok(Results {
+            summary,
+            timings: stages.timings,
+            series,
+            psds: spectra.psds,
+            psd_records: spectra.records,
+            vehicles,
+            ade_diagnostics: ade.diagnostics,
+            coherences: spectra.coherences,
+            studies,
+            figures,
+        })
+    }
+
+    fn vehicles(&self) -> Result<BTreeMap<String, StudyVehicle>> {
+        let mut out = BTreeMap::new();
+        for (k, spec) in &self.scenario.vehicles {
+            let v =
+                vehicles::prepare(spec, &self.base).context(|| format!("key 'vehicles.{k}'"))?;
+            out.insert(k.clone(), v);
+        }
+        Ok(out)
+    }
+
+    /// Independent sources first, then the mappings of CETI sources.
+    fn sources(
+        &self,
+        vehicles: &BTreeMap<String, StudyVehicle>,
+    ) -> Result<SourceOutputs> {
+        let s = &self.scenario;
+        let (dt, n) = (s.scenario.dt_s, self.samples);
+        let seed_of = |o: Option<u64>| o.unwrap_or(s.scenario.seed);
+        let mut series = BTreeMap::new();
+        let mut info = BTreeMap::new();
+        for (k, src) in &s.sources {
+            let made = match src {
+                Source::Theoretical(t) => sources::theoretical(t, dt, n, seed_of(t.seed)),
+                Source::Ceti(c) => sources::ceti(c, dt, n, seed_of(c.seed)),
+                Source::Hybrid(h) => sources::hybrid(k, h, dt, n, seed_of(h.seed)),
+                Source::Ade(_) | Source::IrisAde(_) => continue,
+            };
+            let (ser, i) = made.context(|| format!("key 'sources.{k}'"))?;
+            series.insert(k.clone(), ser);
+            info.insert(k.clone(), i);
+        }
+        let mut ade = AdeOutputs::default();
+        for (k, src) in &s.sources {
+            let (ser, i) = match src {
+                Source::Ade(a) => {
+                    let v = &vehicles[&a.vehicle].open;
+                    let (ser, i, sv) = sources::ade(k, a, &series[&a.ceti], v)
+                        .context(|| format!("key 'sources.{k}'"))?;
+                    ade.diagnostics.insert(k.clone(), i.clone());
+                    ade.singular_values.insert(k.clone(), sv);
+                    (ser, i)
+                }
+                Source::IrisAde(a) => {
+                    let v = &vehicles[&a.vehicle].open;
+                    sources::iris_ade(k, &a.ceti, &series[&a.ceti], v)
+                        .context(|| format!("key 'sources.{k}'"))?
+                }
+                _ => continue,
+            };
+            series.insert(k.clone(), ser);
+            info.insert(k.clone(), i);
+        }
+        Ok(SourceOutputs { series, info, ade })
+    }
+
+    fn simulations(
+        &self,
+        vehicles: &BTreeMap<String, StudyVehicle>,
+        series: &mut BTreeMap<String, Series>,
+    ) -> Result<()> {
+        let s = &self.scenario;
+        for (k, sim) in &s.simulations {
+            let is_ceti = matches!(s.sources[&sim.source], Source::Ceti(_));
+            let out =
+                simulate::simulate(k, sim, &series[&sim.source], is_ceti, &vehicles[&sim.vehicle])
+                    .context(|| format!("key 'simulations.{k}'"))?;
+            series.insert(k.clone(), out);
+        }
+        Ok(())
+    }
+
+    fn spectra(&self, series: &BTreeMap<String, Series>) -> Result<SpectraOutputs> {
+        let s = &self.scenario;
+        let fs = 1.0 / s.scenario.dt_s;
+        let mut out = SpectraOutputs::default();
+        for (k, ser) in series {
+            let table = if s.sources.contains_key(k) { "sources" } else { "simulations" };
+            let psds = spectra::psds(ser, &self.welch).context(|| format!("key '{table}.{k}'"))?;
+            out.psds.insert(k.clone(), psds);
+            out.rms.insert(k.clone(), spectra::rms(ser).context(|| format!("key '{table}.{k}'"))?);
+            let record = crate::convert::PsdRecord::new(&s.analysis.welch, fs, format!("{k}.csv"));
+            out.records.insert(k.clone(), record);
+        }
+        for p in &s.analysis.compare {
+            let c = spectra::compare(&series[&p.reference], &series[&p.test])?;
+            out.compare.insert(format!("{}_vs_{}", p.test, p.reference), c);
+        }
+        for (i, p) in s.analysis.coherence.iter().enumerate() {
+            let (a, b) = (&series[&p.reference], &series[&p.test]);
+            let c = spectra::coherence(&p.reference, &p.test, a, b, &self.welch)
+                .context(|| format!("key 'analysis.coherence[{i}]'"))?;
+            out.coherences.push(c);
+        }
+        Ok(out)
+    }
+}
+
+/// The sources stage's results: every source series, its record, and the ADE outputs.
+struct SourceOutputs {
+    series: BTreeMap<String, Series>,
+    info: BTreeMap<String, Value>,
+    ade: AdeOutputs,
+}
+
+/// The ADE sources' diagnostics and gust-matrix singular values.
+#[derive(Default)]
+struct AdeOutputs {
+    diagnostics: BTreeMap<String, Value>,
+    singular_values: BTreeMap<String, Vec<f64>>,
+}
+
+/// The spectra stage's results.
+#[derive(Default)]
+struct SpectraOutputs {
+    psds: BTreeMap<String, Vec<turb_analysis::Spectrum>>,
+    records: BTreeMap<String, crate::convert::PsdRecord>,
+    rms: BTreeMap<String, BTreeMap<String, f64>>,
+    compare: BTreeMap<String, BTreeMap<String, crate::summary::RmsComparison>>,
+    coherences: Vec<PairCoherence>,
+}

@@ -1,0 +1,121 @@
+//! The spectra of a study's series: the Welch PSD and RMS of every channel, RMS comparisons
+//! of pairs, and the coherence of pairs with its mean over the thesis's band of interest.
+
+use crate::error::{Result, StudyError};
+use crate::series::Series;
+use crate::summary::{BandCoherence, RmsComparison};
+use std::collections::BTreeMap;
+use std::f64::consts::PI;
+use turb_analysis::{Spectrum, ValidWelch};
+use turb_output::Table;
+
+/// The Welch PSD of every channel of `ser`, in channel order.
+pub fn psds(ser: &Series, wp: &ValidWelch) -> Result<Vec<Spectrum>> {
+    Ok(ser.columns.iter().map(|c| wp.psd(c)).collect::<std::result::Result<_, _>>()?)
+}
+
+/// The PSDs as a table: `frequency_hz`, then one column per channel.
+pub fn psd_table(names: &[String], spectra: &[Spectrum]) -> Table {
+    let mut header = vec!["frequency_hz".to_string()];
+    header.extend(names.iter().cloned());
+    let mut cols = vec![spectra[0].frequency_hz.clone()];
+    cols.extend(spectra.iter().map(|p| p.values.clone()));
+    Table::new(header, cols)
+}
+
+/// The RMS of every channel of `ser`.
+pub fn rms(ser: &Series) -> Result<BTreeMap<String, f64>> {
+    let mut r = BTreeMap::new();
+    for (name, c) in ser.names.iter().zip(&ser.columns) {
+        r.insert(name.clone(), turb_analysis::rms(c)?);
+    }
+    Ok(r)
+}
+
+/// The RMS of each channel two series share.
+pub fn compare(reference: &Series, test: &Series) -> Result<BTreeMap<String, RmsComparison>> {
+    let mut c = BTreeMap::new();
+    for name in reference.shared_channels(test) {
+        let ra = turb_analysis::rms(reference.channel(&name).expect("shared"))?;
+        let rb = turb_analysis::rms(test.channel(&name).expect("shared"))?;
+        let diff = rb - ra;
+        c.insert(
+            name,
+            RmsComparison {
+                reference_rms: ra,
+                test_rms: rb,
+                abs_diff: diff.abs(),
+                rel_diff: diff / ra,
+            },
+        );
+    }
+    Ok(c)
+}
+
+/// The coherence of each channel a (reference, test) pair shares.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PairCoherence {
+    /// The reference series.
+    pub reference: String,
+    /// The test series.
+    pub test: String,
+    /// The shared channels.
+    pub names: Vec<String>,
+    /// Magnitude-squared coherence of each shared channel.
+    pub spectra: Vec<Spectrum>,
+    /// Its mean over 0.1-10 rad/s, by channel.
+    pub band: BTreeMap<String, BandCoherence>,
+}
+
+impl PairCoherence {
+    /// `<test>_vs_<reference>`: the pair's key in `summary.json` and its file name.
+    pub fn key(&self) -> String {
+        format!("{}_vs_{}", self.test, self.reference)
+    }
+
+    /// The coherences as a table: `frequency_hz`, then one column per shared channel.
+    pub fn table(&self) -> Table {
+        psd_table(&self.names, &self.spectra)
+    }
+}
+
+/// The coherence of every channel `a` (reference) and `b` (test) share, with its mean over
+/// the thesis's band of interest, 0.1-10 rad/s.
+pub fn coherence(
+    reference: &str,
+    test: &str,
+    a: &Series,
+    b: &Series,
+    wp: &ValidWelch,
+) -> Result<PairCoherence> {
+    let names = a.shared_channels(b);
+    if names.is_empty() {
+        return Err(StudyError::Invalid(format!("'{reference}' and '{test}' share no channel")));
+    }
+    let (lo, hi) = (0.1 / (2.0 * PI), 10.0 / (2.0 * PI));
+    let mut spectra = Vec::new();
+    let mut band = BTreeMap::new();
+    for name in &names {
+        let coh =
+            wp.coherence(a.channel(name).expect("shared"), b.channel(name).expect("shared"))?;
+        let in_band: Vec<f64> = coh
+            .frequency_hz
+            .iter()
+            .zip(&coh.values)
+            .filter(|(f, _)| **f >= lo && **f <= hi)
+            .map(|(_, v)| *v)
+            .collect();
+        if in_band.is_empty() {
+            return Err(StudyError::Invalid(format!(
+                "no frequency bin of the Welch PSD lies in 0.1-10 rad/s (bin width {:.3} Hz): the record or nperseg is too short",
+                coh.frequency_hz.get(1).copied().unwrap_or(f64::NAN)
+            )));
+        }
+        band.insert(
+            name.clone(),
+            BandCoherence { mean_0p1_10_rad_s: turb_analysis::mean(&in_band)? },
+        );
+        spectra.push(coh);
+    }
+    Ok(PairCoherence { reference: reference.into(), test: test.into(), names, spectra, band })
+}
