@@ -19,8 +19,8 @@
 pub mod hybrid;
 
 use serde::{Deserialize, Serialize};
-use turb_lti_sim::Matrix;
-use turb_vehicles::{LinearVehicle, crude_bt, crude_bt_without};
+use turb_lti_sim::{Matrix, Signals};
+use turb_vehicles::LinearVehicle;
 
 /// Errors of the ADE mapping.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -95,14 +95,6 @@ pub enum Weighting {
 }
 
 impl Weighting {
-    /// The kebab-case name (`none`, `row-norm`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Weighting::None => "none",
-            Weighting::RowNorm => "row-norm",
-        }
-    }
-
     /// The row weights for `bt` and `b_ceti` (same row count).
     pub fn weights(self, bt: &Matrix, b_ceti: &Matrix) -> Vec<f64> {
         let n = bt.nrows();
@@ -146,16 +138,7 @@ impl Weighting {
     }
 }
 
-impl std::str::FromStr for Weighting {
-    type Err = AdeError;
-    fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "none" => Ok(Weighting::None),
-            "row-norm" => Ok(Weighting::RowNorm),
-            _ => Err(AdeError::Mismatch(format!("unknown weighting '{s}' (none, row-norm)"))),
-        }
-    }
-}
+turb_names::names!(Weighting, "weighting", { None => "none", RowNorm => "row-norm" });
 
 /// The ADE mapping `x_t = M delta`, `M = (W Bt)+ W B_CETI`, with diagnostics.
 #[derive(Debug, Clone, PartialEq)]
@@ -242,6 +225,30 @@ impl AdeMapping {
         deltas.iter().map(|d| self.map_one(d)).collect()
     }
 
+    /// [`AdeMapping::map`] of control signals: the gusts `u v w p q r` (in `gust_units`,
+    /// those of the vehicle the mapping was made for: its velocity unit and rad/s) of the
+    /// control channels of `controls`, which must be as many as the mapping takes.
+    pub fn map_signals(&self, controls: &Signals, gust_units: [&str; 6]) -> Result<Signals> {
+        let m = self.mapping.ncols();
+        if controls.n_channels() != m {
+            return Err(AdeError::Mismatch(format!(
+                "{} control signals ({}), the mapping takes {m}",
+                controls.n_channels(),
+                controls.names().join(", ")
+            )));
+        }
+        let mut delta = vec![0.0; m];
+        let mut frames = Vec::with_capacity(controls.len());
+        for k in 0..controls.len() {
+            controls.frame(k, &mut delta);
+            frames.push(self.map_one(&delta)?);
+        }
+        let names = turb_vehicles::GUST_SIGNALS.map(String::from).to_vec();
+        let units = gust_units.map(String::from).to_vec();
+        Signals::from_frames(controls.dt_s(), names, units, &frames)
+            .map_err(|e| AdeError::Mismatch(e.to_string()))
+    }
+
     /// The gust equivalent `x_t = M delta` of one control sample (the same sums as
     /// [`AdeMapping::map`], so a streamed history equals the whole one bit for bit).
     pub fn map_one(&self, delta: &[f64]) -> Result<[f64; 6]> {
@@ -273,6 +280,53 @@ pub enum BtVariant {
     ColumnsNoPhiTheta,
     /// The vehicle's physics-derived Bt (aerodynamic derivatives only).
     Physics,
+}
+
+turb_names::names!(BtVariant, "gust matrix", {
+    Columns => "columns",
+    ColumnsNoKinematics => "columns-no-kinematics",
+    ColumnsNoPhiTheta => "columns-no-phi-theta",
+    Physics => "physics",
+});
+
+/// The turbulence models whose gusts this crate gives from control inputs: the ADE of the
+/// UH-60 and Iris+ CETI models, and the Hybrid model (section 5 of `docs/ceti-ade.md`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AdeModel {
+    /// The UH-60 CETI model (Lusardi 2004): channels `lat lon ped col`, in.
+    Uh60,
+    /// The Iris+ first-order CETI model: channel `lon`.
+    IrisPlus,
+    /// The thesis's Hybrid model: u, v from the Iris ADE x 0.2, w from the UH-60 collective.
+    Hybrid,
+}
+
+turb_names::names!(AdeModel, "model", { Uh60 => "uh60", IrisPlus => "iris-plus", Hybrid => "hybrid" });
+
+/// The thesis's crude gust matrices: the columns of A of the states `u v w p q r` (a zero
+/// column for any of them the model lacks, as the 4-state Iris model lacks v, w, p, r), with
+/// the kinematic rows (`phi' = p`, `theta' = q`, `psi' = r`) kept (`with_kinematics = true`,
+/// thesis variant a) or zeroed (all three; [`crude_bt_without`] zeroes a chosen set, such as
+/// the thesis's variant b, `phi` and `theta` only).
+pub fn crude_bt(vehicle: &LinearVehicle, with_kinematics: bool) -> Matrix {
+    let rows: &[&str] = if with_kinematics { &[] } else { &["phi", "theta", "psi"] };
+    crude_bt_without(vehicle, rows)
+}
+
+/// The u..r columns of A (by state name, zero where a state is missing) with the rows of the
+/// states named in `zeroed` set to zero.
+pub fn crude_bt_without(vehicle: &LinearVehicle, zeroed: &[&str]) -> Matrix {
+    let n = vehicle.n_states();
+    let drop: Vec<bool> =
+        vehicle.state_names.iter().map(|s| zeroed.contains(&s.as_str())).collect();
+    let cols: Vec<Option<usize>> = ["u", "v", "w", "p", "q", "r"]
+        .iter()
+        .map(|g| vehicle.state_names.iter().position(|s| s == g))
+        .collect();
+    Matrix::from_fn(n, 6, |i, j| match cols[j] {
+        Some(c) if !drop[i] => vehicle.a[i][c],
+        _ => 0.0,
+    })
 }
 
 /// The gust matrix of `vehicle` for a variant.

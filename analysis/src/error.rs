@@ -43,6 +43,9 @@ pub enum AnalysisError {
         /// Given count.
         got: usize,
     },
+    /// Signals that lack a channel.
+    #[error(transparent)]
+    Signal(#[from] turb_signals::SignalError),
 }
 
 /// Result alias of this crate.

@@ -35,6 +35,7 @@ pub mod window;
 pub use error::{AnalysisError, Result};
 pub use slope::{SlopeFit, spectral_slope};
 pub use stats::{band_power, band_rms, mean, rms, std, variance};
+pub use turb_signals::{SignalError, Signals};
 pub use uncertainty::{BatchMeans, Estimate, ValidBatchMeans};
 pub use welch::{
     Average, ComplexSpectrum, Detrend, MAX_NFFT, Scaling, Spectrum, ValidWelch, WelchParams,

@@ -30,6 +30,7 @@ use num_complex::Complex;
 use realfft::{RealFftPlanner, RealToComplex};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
+use turb_signals::Signals;
 
 /// Detrending applied to each segment before windowing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -65,6 +66,10 @@ pub enum Average {
     /// Median, bias-corrected as SciPy does; robust to transients.
     Median,
 }
+
+turb_names::names!(Detrend, "detrend", { Constant => "constant", Linear => "linear", None => "none" });
+turb_names::names!(Scaling, "scaling", { Density => "density", Spectrum => "spectrum" });
+turb_names::names!(Average, "average", { Mean => "mean", Median => "median" });
 
 /// Welch parameters, as a builder (defaults equal `scipy.signal.welch`'s). Validate them
 /// against a record length with [`WelchParams::check`].
@@ -330,6 +335,17 @@ impl ValidWelch {
         } else {
             2.0
         }
+    }
+
+    /// Welch PSD of channel `name` of `signals` (its unit squared per Hz with density
+    /// scaling).
+    pub fn psd_of(&self, signals: &Signals, name: &str) -> Result<Spectrum> {
+        self.psd(signals.channel(name)?)
+    }
+
+    /// Magnitude-squared coherence of channel `name` of `x` and of `y`.
+    pub fn coherence_of(&self, x: &Signals, y: &Signals, name: &str) -> Result<Spectrum> {
+        self.coherence(x.channel(name)?, y.channel(name)?)
     }
 
     /// Welch PSD of `x` (whose length must give the checked number of segments).

@@ -40,15 +40,11 @@ impl Window {
             })
             .collect()
     }
-
-    /// Parses `hann`, `hamming`, `blackman`, `boxcar` (also `rect`, `rectangular`).
-    pub fn parse(s: &str) -> Option<Self> {
-        match s {
-            "hann" | "hanning" => Some(Window::Hann),
-            "hamming" => Some(Window::Hamming),
-            "blackman" => Some(Window::Blackman),
-            "boxcar" | "rect" | "rectangular" => Some(Window::Boxcar),
-            _ => None,
-        }
-    }
 }
+
+turb_names::names!(Window, "window", {
+    Hann => "hann" | "hanning",
+    Hamming => "hamming",
+    Blackman => "blackman",
+    Boxcar => "boxcar" | "rect" | "rectangular",
+});

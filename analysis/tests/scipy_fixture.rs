@@ -9,7 +9,7 @@ fn params(fs: f64, kw: &serde_json::Map<String, serde_json::Value>) -> WelchPara
     let mut p = WelchParams::new(fs);
     for (k, v) in kw {
         match k.as_str() {
-            "window" => p.window = Window::parse(v.as_str().unwrap()).unwrap(),
+            "window" => p.window = v.as_str().unwrap().parse::<Window>().unwrap(),
             "nperseg" => p.nperseg = v.as_u64().unwrap() as usize,
             "noverlap" => p.noverlap = Some(v.as_u64().unwrap() as usize),
             "nfft" => p.nfft = Some(v.as_u64().unwrap() as usize),

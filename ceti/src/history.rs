@@ -19,6 +19,7 @@ use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
 use turb_filters::channel::{DiscreteChannel, MAX_STATES};
 use turb_filters::noise::channel_rng;
+use turb_lti_sim::Signals;
 use turb_lti_sim::{Matrix, TransferFunction, covariance_factor, discretize_noise, zoh_matrices};
 
 /// How the white noise is scaled.
@@ -31,6 +32,11 @@ pub enum NoiseConvention {
     /// Unit-variance samples held over each step (output scales with sqrt(T)).
     UnitVarianceSamples,
 }
+
+turb_names::names!(NoiseConvention, "noise convention", {
+    UnitIntensity => "unit-intensity",
+    UnitVarianceSamples => "unit-variance-samples" | "unit-variance",
+});
 
 fn channel(tf: &TransferFunction, dt: f64, conv: NoiseConvention) -> Result<DiscreteChannel> {
     let ss = tf.to_state_space()?;
@@ -129,6 +135,29 @@ pub fn generate(
         stream.step(row);
     }
     Ok(out)
+}
+
+/// [`generate`] as [`Signals`]: channel `j` is the output of `tfs[j]`, named and in the
+/// unit of `channels[j]` (`(name, unit)`), at step `dt` (s).
+pub fn record(
+    tfs: &[TransferFunction],
+    channels: &[(&str, &str)],
+    dt: f64,
+    n: usize,
+    seed: u64,
+    conv: NoiseConvention,
+) -> Result<Signals> {
+    if channels.len() != tfs.len() {
+        return Err(CetiError::Mismatch(format!(
+            "{} channel names for {} transfer functions",
+            channels.len(),
+            tfs.len()
+        )));
+    }
+    let rows = generate(tfs, dt, n, seed, conv)?;
+    let names = channels.iter().map(|(n, _)| n.to_string()).collect();
+    let units = channels.iter().map(|(_, u)| u.to_string()).collect();
+    Ok(Signals::from_frames(dt, names, units, &rows).map_err(turb_lti_sim::LtiError::from)?)
 }
 
 /// Predicted variance of each channel's samples under the convention.

@@ -18,5 +18,7 @@ pub use error::{CetiError, Result};
 pub use extract::{
     FirstOrderFit, SecondOrderFit, ceti_from_states, fit_first_order, fit_second_order,
 };
-pub use history::{CetiStream, NoiseConvention, generate, predicted_variance};
-pub use model::{FirstOrderCeti, SecondOrderCeti, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients};
+pub use history::{CetiStream, NoiseConvention, generate, predicted_variance, record};
+pub use model::{
+    CetiKind, FirstOrderCeti, SecondOrderCeti, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients,
+};

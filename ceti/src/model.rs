@@ -221,3 +221,14 @@ impl SecondOrderCeti {
         Ok(TransferFunction::new(&[self.gain, self.gain * self.zero_rad_s], &[1.0, a + b, a * b])?)
     }
 }
+
+/// The CETI models this crate ships.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CetiKind {
+    /// The UH-60 model of Lusardi (2004), four channels `lat lon ped col` (in).
+    Uh60,
+    /// The Iris+ first-order longitudinal model, one channel `lon` (rad/s).
+    IrisPlus,
+}
+
+turb_names::names!(CetiKind, "CETI model", { Uh60 => "uh60", IrisPlus => "iris-plus" });

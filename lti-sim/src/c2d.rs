@@ -40,6 +40,12 @@ pub enum Discretization {
     },
 }
 
+turb_names::names_with!(Discretization, "method", {
+    Discretization::Zoh = Discretization::Zoh => "zoh",
+    Discretization::Foh = Discretization::Foh => "foh",
+    Discretization::Tustin { .. } = Discretization::Tustin { prewarp_rad_s: None } => "tustin" | "bilinear",
+});
+
 /// `(e^{AT}, int_0^T e^{As} ds B)`: the ZOH pair from `exp([[A, B], [0, 0]] T)`.
 pub fn zoh_matrices(a: &Matrix, b: &Matrix, dt: f64) -> Result<(Matrix, Matrix)> {
     check_positive("dt", dt)?;

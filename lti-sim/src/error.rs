@@ -81,6 +81,9 @@ pub enum LtiError {
     /// unstable eigenvalue, or an eigenvalue on the imaginary axis within tolerance).
     #[error("cannot mirror the unstable poles: {0}")]
     Mirror(String),
+    /// Signals that cannot be built or lack a channel.
+    #[error(transparent)]
+    Signal(#[from] turb_signals::SignalError),
 }
 
 /// Result alias of this crate.

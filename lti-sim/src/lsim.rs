@@ -17,6 +17,7 @@ use crate::error::{LtiError, Result};
 use crate::matrix::check_finite_slice;
 use crate::state_space::StateSpace;
 use crate::stepper::DiscreteStepper;
+use turb_signals::Signals;
 
 /// Input interpolation between samples for a continuous system.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -26,6 +27,43 @@ pub enum Interpolation {
     /// Linear between samples (first-order hold), SciPy's default.
     #[default]
     Foh,
+}
+
+turb_names::names!(Interpolation, "interpolation", { Zoh => "zoh", Foh => "foh" | "linear" });
+
+/// [`lsim`] of signals: the channels of `inputs`, in order, drive the inputs of `sys` (their
+/// count must match), on the grid of `inputs`; the outputs are the signals `outputs`
+/// (`(name, unit)` per output of `sys`). The transposes are done here.
+pub fn lsim_signals(
+    sys: &StateSpace,
+    inputs: &Signals,
+    x0: Option<&[f64]>,
+    interp: Interpolation,
+    outputs: &[(String, String)],
+) -> Result<Signals> {
+    let m = inputs.n_channels();
+    if m != sys.n_inputs() {
+        return Err(LtiError::Dimension {
+            name: "inputs",
+            expected: format!("{} input signals", sys.n_inputs()),
+            got: format!("{m} ({})", inputs.names().join(", ")),
+        });
+    }
+    if outputs.len() != sys.n_outputs() {
+        return Err(LtiError::Dimension {
+            name: "outputs",
+            expected: format!("{} output names", sys.n_outputs()),
+            got: outputs.len().to_string(),
+        });
+    }
+    let mut u = vec![0.0; inputs.len() * m];
+    for (k, row) in u.chunks_exact_mut(m.max(1)).enumerate().take(inputs.len()) {
+        inputs.frame(k, row);
+    }
+    let r = lsim(sys, &u, &inputs.time_s(), x0, interp)?;
+    let frames: Vec<&[f64]> = r.outputs.chunks_exact(r.n_outputs.max(1)).collect();
+    let (names, units) = outputs.iter().cloned().unzip();
+    Ok(Signals::from_frames(inputs.dt_s(), names, units, &frames)?)
 }
 
 /// The result of [`lsim`]: time, outputs and states, time-major.

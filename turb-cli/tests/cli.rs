@@ -231,3 +231,51 @@ fn bad_input_exits_2_with_one_line_and_no_output_file() {
         .collect();
     assert!(leftovers.is_empty());
 }
+
+/// The command line takes the library enums' own names and aliases (no mirror enums): an
+/// alias gives the same bytes as the name, and a wrong name is refused with the names.
+#[test]
+fn options_take_the_library_names_and_aliases() {
+    let dir = tempfile::tempdir().unwrap();
+    let (path, _, _) = signal_csv(dir.path());
+    let by_name = turb(&["psd", "--input", &path, "--fs", "100", "--window", "boxcar"]);
+    let by_alias = turb(&["psd", "--input", &path, "--fs", "100", "--window", "rect"]);
+    assert_eq!(by_name.0, 0, "{}", by_name.2);
+    assert_eq!(by_name, by_alias);
+    let hann = turb(&["psd", "--input", &path, "--fs", "100"]);
+    assert_ne!(hann.1, by_name.1, "the window is applied");
+    assert_fails(&["psd", "--input", &path, "--window", "kaiser"], "hamming");
+    let gust = |model: &str| {
+        turb(&[
+            "gust",
+            "--model",
+            model,
+            "--altitude",
+            "1500",
+            "--severity",
+            "light",
+            "--airspeed",
+            "60",
+            "--span",
+            "26",
+            "--dt",
+            "0.05",
+            "--duration",
+            "5",
+            "--method",
+            "exact",
+        ])
+    };
+    // the transition band (1000-2000 ft), as scenarios take it too
+    let (code, vk, err) = gust("von-karman");
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(gust("karman").1, vk);
+    let scenario = "[scenario]\nname = \"s\"\ntitle = \"t\"\ndt_s = 0.05\nduration_s = 5.0\nseed = 0\n\n\
+        [sources.gust]\nkind = \"theoretical\"\nmodel = \"von-karman\"\nmethod = \"exact\"\n\
+        altitude_ft = 1500.0\nseverity = \"light\"\nairspeed_ft_s = 60.0\nspan_ft = 26.0\n\n\
+        [analysis.welch]\nnperseg = 64\n";
+    let s = turb_study::parse(scenario, "s.toml").unwrap();
+    let r = turb_study::Plan::resolve(s, Path::new(".")).unwrap().execute(&mut |_| {}).unwrap();
+    let series = turb_study::series::table(&r.series["gust"]).to_csv();
+    assert_eq!(series, vk, "turb gust and a scenario: one description, the same record");
+}

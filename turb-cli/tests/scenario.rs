@@ -227,7 +227,7 @@ fn malformed_scenarios_fail_with_one_line_naming_file_and_key() {
         (
             "bad_kind.toml",
             good.replace("kind = \"ade\"", "kind = \"adx\""),
-            "unknown variant `adx`",
+            "key 'sources.ade_columns.kind': 'adx' is not one of",
         ),
         ("bad_syntax.toml", good.replace("[scenario]", "[scenario"), "line 3"),
         ("bad_sigma.toml", good.replace("sigma_ft_s = 3.0", "sigma_ft_s = -3.0"), "sources.ceti"),

@@ -55,16 +55,11 @@ impl RateSigns {
             RateSigns::MinusQPlusR => (-1.0, 1.0),
         }
     }
-    /// Parses `+q-r`, `+q+r`, `-q+r`.
-    pub fn parse(s: &str) -> Option<Self> {
-        match s {
-            "+q-r" => Some(RateSigns::PlusQMinusR),
-            "+q+r" => Some(RateSigns::PlusQPlusR),
-            "-q+r" => Some(RateSigns::MinusQPlusR),
-            _ => None,
-        }
-    }
 }
+
+turb_names::names!(RateSigns, "signs", {
+    PlusQMinusR => "+q-r", PlusQPlusR => "+q+r", MinusQPlusR => "-q+r",
+});
 
 /// The four noise channels, in generator order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

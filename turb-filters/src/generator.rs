@@ -19,7 +19,17 @@ use rand_distr::StandardNormal;
 use rand_pcg::Pcg64;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use turb_lti_sim::Signals;
 use turb_spectra::{Model, Spectra, TurbulenceParams, VonKarmanConstant};
+
+turb_names::names_with!(Method, "method", {
+    Method::Zoh = Method::Zoh => "zoh",
+    Method::Tustin = Method::Tustin => "tustin",
+    Method::Recursive = Method::Recursive => "recursive",
+    Method::Exact = Method::Exact => "exact",
+    Method::Sinusoids(_) = Method::Sinusoids(SinusoidOptions::DEFAULT) => "sinusoids",
+    Method::Fft = Method::Fft => "fft",
+});
 
 /// Realization method.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -40,29 +50,6 @@ pub enum Method {
 }
 
 impl Method {
-    /// Parses `zoh`, `tustin`, `recursive`, `exact`, `sinusoids` (default options), `fft`.
-    pub fn parse(s: &str) -> Option<Self> {
-        Some(match s {
-            "zoh" => Method::Zoh,
-            "tustin" => Method::Tustin,
-            "recursive" => Method::Recursive,
-            "exact" => Method::Exact,
-            "sinusoids" => Method::Sinusoids(SinusoidOptions::default()),
-            "fft" => Method::Fft,
-            _ => return None,
-        })
-    }
-    /// Name as on the command line.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Method::Zoh => "zoh",
-            Method::Tustin => "tustin",
-            Method::Recursive => "recursive",
-            Method::Exact => "exact",
-            Method::Sinusoids(_) => "sinusoids",
-            Method::Fft => "fft",
-        }
-    }
     fn state_space(&self) -> Option<StateSpaceMethod> {
         match self {
             Method::Zoh => Some(StateSpaceMethod::Zoh),
@@ -191,6 +178,17 @@ pub struct GustSeries {
 }
 
 impl GustSeries {
+    /// The record as [`Signals`]: channels `u v w p q r`, the velocities in `units` per
+    /// second, the rates in rad/s.
+    pub fn signals(&self, units: turb_spectra::LengthUnit) -> Result<Signals> {
+        let speed = format!("{}/s", units.symbol());
+        let names = ["u", "v", "w", "p", "q", "r"].map(String::from).to_vec();
+        let mut unit_names = vec![speed; 3];
+        unit_names.extend(["rad/s"; 3].map(String::from));
+        Ok(Signals::from_frames(self.dt, names, unit_names, &self.samples)
+            .map_err(turb_lti_sim::LtiError::from)?)
+    }
+
     /// One component's history (index in `u v w p q r` order).
     pub fn component(&self, i: usize) -> Vec<f64> {
         self.samples.iter().map(|s| s[i]).collect()
@@ -246,6 +244,12 @@ impl ValidGustConfig {
         let mut samples = crate::error::filled(n_steps, [0.0; 6], "gust record (n_steps)")?;
         g.fill(&mut samples);
         Ok(GustSeries { dt: self.cfg.dt, samples })
+    }
+
+    /// [`ValidGustConfig::generate`] as [`Signals`]: channels `u v w p q r` in the unit of the
+    /// turbulence parameters (`ft/s` or `m/s`) and `rad/s`.
+    pub fn record(&self, n_steps: usize, realization: u64) -> Result<Signals> {
+        self.generate(n_steps, realization)?.signals(self.cfg.params.units())
     }
 
     /// `realizations` independent records (realizations `0..realizations`), in parallel

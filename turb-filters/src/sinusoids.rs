@@ -47,14 +47,19 @@ pub struct SinusoidOptions {
     pub spacing: Spacing,
 }
 
+impl SinusoidOptions {
+    /// The defaults: 2048 jittered terms per channel from 0 to the Nyquist frequency.
+    pub const DEFAULT: SinusoidOptions = SinusoidOptions {
+        n_terms: 2048,
+        omega_min_rad_s: 0.0,
+        omega_max_rad_s: None,
+        spacing: Spacing::Jittered,
+    };
+}
+
 impl Default for SinusoidOptions {
     fn default() -> Self {
-        Self {
-            n_terms: 2048,
-            omega_min_rad_s: 0.0,
-            omega_max_rad_s: None,
-            spacing: Spacing::Jittered,
-        }
+        Self::DEFAULT
     }
 }
 

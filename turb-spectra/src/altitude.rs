@@ -38,6 +38,16 @@ pub enum Exceedance {
     P1e6,
 }
 
+turb_names::names!(Exceedance, "exceedance", {
+    P2e1 => "2e-1" | "0.2",
+    P1e1 => "1e-1" | "0.1",
+    P1e2 => "1e-2" | "0.01",
+    P1e3 => "1e-3" | "0.001",
+    P1e4 => "1e-4",
+    P1e5 => "1e-5",
+    P1e6 => "1e-6",
+});
+
 /// The MIL-F-8785C table altitudes, ft.
 pub const TABLE_ALTITUDE_FT: [f64; 12] = [
     500.0, 1750.0, 3750.0, 7500.0, 15000.0, 25000.0, 35000.0, 45000.0, 55000.0, 65000.0, 75000.0,
@@ -96,20 +106,11 @@ impl Severity {
             Severity::Severe => Exceedance::P1e5,
         }
     }
-    /// Parses `light`, `moderate`, `severe`.
-    pub fn parse(s: &str) -> Result<Self> {
-        match s {
-            "light" => Ok(Severity::Light),
-            "moderate" => Ok(Severity::Moderate),
-            "severe" => Ok(Severity::Severe),
-            _ => Err(SpectraError::UnknownName {
-                what: "severity",
-                given: s.into(),
-                expected: "light, moderate, severe",
-            }),
-        }
-    }
 }
+
+turb_names::names!(Severity, "severity", {
+    Light => "light", Moderate => "moderate", Severe => "severe",
+});
 
 fn bracket(h_ft: f64) -> f64 {
     0.177 + 0.000823 * h_ft

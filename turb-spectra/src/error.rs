@@ -13,16 +13,9 @@ pub enum SpectraError {
         /// The offending value.
         value: f64,
     },
-    /// A name (model, specification, component, severity) was not recognised.
-    #[error("unknown {what} '{given}' (expected one of: {expected})")]
-    UnknownName {
-        /// What kind of name.
-        what: &'static str,
-        /// What was given.
-        given: String,
-        /// The accepted names.
-        expected: &'static str,
-    },
+    /// A turbulence description is incomplete or contradictory: what to give.
+    #[error("{0}")]
+    Description(&'static str),
 }
 
 /// Result alias of this crate.

@@ -29,6 +29,7 @@
 #![warn(missing_docs)]
 
 pub mod altitude;
+pub mod description;
 pub mod error;
 pub mod model;
 pub mod params;
@@ -36,6 +37,7 @@ pub mod psd;
 pub mod units;
 
 pub use altitude::{Exceedance, Severity};
+pub use description::TurbulenceSpec;
 pub use error::{Result, SpectraError};
 pub use model::{Component, Model, Specification};
 pub use params::TurbulenceParams;

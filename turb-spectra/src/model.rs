@@ -1,6 +1,5 @@
 //! Names: turbulence model, specification and component.
 
-use crate::error::{Result, SpectraError};
 use serde::{Deserialize, Serialize};
 
 /// The spectral form.
@@ -14,10 +13,11 @@ pub enum Model {
 }
 
 /// Which document's conventions (scale lengths) are used.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Specification {
-    /// MIL-F-8785C: `Phi_v = sigma^2 (L_v / pi) ...` with the full scale lengths.
+    /// MIL-F-8785C: `Phi_v = sigma^2 (L_v / pi) ...` with the full scale lengths (default).
+    #[default]
     MilF8785C,
     /// MIL-HDBK-1797: writes v and w with `2 L`, so its `L_v`, `L_w` are half the 8785C
     /// values; the physical spectra are the same.
@@ -48,18 +48,6 @@ impl Component {
     pub const ALL: [Component; 6] =
         [Component::U, Component::V, Component::W, Component::P, Component::Q, Component::R];
 
-    /// Lower-case name (`u` .. `r`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Component::U => "u",
-            Component::V => "v",
-            Component::W => "w",
-            Component::P => "p",
-            Component::Q => "q",
-            Component::R => "r",
-        }
-    }
-
     /// Index in `u, v, w, p, q, r` order.
     pub fn index(self) -> usize {
         self as usize
@@ -69,59 +57,18 @@ impl Component {
     pub fn is_rate(self) -> bool {
         matches!(self, Component::P | Component::Q | Component::R)
     }
-
-    /// Parses `u`, `v`, `w`, `p`, `q`, `r`.
-    pub fn parse(s: &str) -> Result<Self> {
-        Component::ALL.into_iter().find(|c| c.name() == s).ok_or_else(|| {
-            SpectraError::UnknownName {
-                what: "component",
-                given: s.into(),
-                expected: "u, v, w, p, q, r",
-            }
-        })
-    }
 }
 
-impl Model {
-    /// Parses `dryden`, `von-karman` (also `vonkarman`, `von_karman`).
-    pub fn parse(s: &str) -> Result<Self> {
-        match s {
-            "dryden" => Ok(Model::Dryden),
-            "von-karman" | "vonkarman" | "von_karman" | "karman" => Ok(Model::VonKarman),
-            _ => Err(SpectraError::UnknownName {
-                what: "model",
-                given: s.into(),
-                expected: "dryden, von-karman",
-            }),
-        }
-    }
-    /// Name as on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Model::Dryden => "dryden",
-            Model::VonKarman => "von-karman",
-        }
-    }
-}
+turb_names::names!(Component, "component", {
+    U => "u", V => "v", W => "w", P => "p", Q => "q", R => "r",
+});
 
-impl Specification {
-    /// Parses `mil-f-8785c`, `mil-hdbk-1797` (also `8785c`, `1797`).
-    pub fn parse(s: &str) -> Result<Self> {
-        match s.to_ascii_lowercase().as_str() {
-            "mil-f-8785c" | "8785c" | "milf8785c" => Ok(Specification::MilF8785C),
-            "mil-hdbk-1797" | "1797" | "milhdbk1797" => Ok(Specification::MilHdbk1797),
-            _ => Err(SpectraError::UnknownName {
-                what: "specification",
-                given: s.into(),
-                expected: "mil-f-8785c, mil-hdbk-1797",
-            }),
-        }
-    }
-    /// Name as on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Specification::MilF8785C => "mil-f-8785c",
-            Specification::MilHdbk1797 => "mil-hdbk-1797",
-        }
-    }
-}
+turb_names::names!(Model, "model", {
+    Dryden => "dryden",
+    VonKarman => "von-karman" | "vonkarman" | "von_karman" | "karman",
+});
+
+turb_names::names!(Specification, "specification", {
+    MilF8785C => "mil-f-8785c" | "MIL-F-8785C" | "8785c" | "milf8785c",
+    MilHdbk1797 => "mil-hdbk-1797" | "MIL-HDBK-1797" | "1797" | "milhdbk1797",
+});

@@ -11,14 +11,17 @@ pub const FT_S_PER_KNOT: f64 = 1852.0 / 3600.0 / M_PER_FT;
 
 /// The length unit of a parameter set: lengths in this unit, speeds in this unit per second.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
 pub enum LengthUnit {
     /// Feet (ft, ft/s): the unit of the MIL specifications and of the thesis.
     #[default]
+    #[serde(rename = "ft", alias = "feet")]
     Feet,
     /// Metres (m, m/s).
+    #[serde(rename = "m", alias = "meters")]
     Meters,
 }
+
+turb_names::names!(LengthUnit, "units", { Feet => "ft" | "feet", Meters => "m" | "meters" });
 
 impl LengthUnit {
     /// Feet per unit: 1 for feet, 1 / 0.3048 for metres.

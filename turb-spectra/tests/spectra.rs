@@ -239,6 +239,6 @@ fn invalid_parameters_are_typed_errors() {
             Err(SpectraError::InvalidParameter { name: "airspeed", .. })
         ));
     }
-    assert!(Model::parse("kolmogorov").is_err());
-    assert_eq!(Specification::parse("MIL-HDBK-1797").unwrap(), Specification::MilHdbk1797);
+    assert!("kolmogorov".parse::<Model>().is_err());
+    assert_eq!("MIL-HDBK-1797".parse::<Specification>().unwrap(), Specification::MilHdbk1797);
 }

@@ -131,7 +131,7 @@ pub fn output_files(s: &Scenario) -> Vec<(String, String)> {
         }
     }
     for (k, f) in &s.figures {
-        let bar = matches!(f.kind.as_str(), "rms" | "singular-values");
+        let bar = f.kind.is_bar();
         let exts: &[&str] = if bar { &["png", "svg", "csv"] } else { &["png", "svg"] };
         for ext in exts {
             files.push((format!("{k}.{ext}"), format!("figures.{k}")));
@@ -192,7 +192,7 @@ pub fn memory_estimate(s: &Scenario, states_of: &dyn Fn(&str) -> usize) -> (f64,
     let n = s.scenario.duration_s / s.scenario.dt_s + 1.0;
     let channels = |src: &Source| -> f64 {
         match src {
-            Source::Ceti(c) if c.model == "iris-plus" => 1.0,
+            Source::Ceti(c) if c.model == turb_ceti::CetiKind::IrisPlus => 1.0,
             Source::Ceti(_) => 4.0,
             _ => 6.0,
         }

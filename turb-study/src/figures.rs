@@ -2,14 +2,15 @@
 //! (with the analytic spectrum of a theoretical source), both side by side, RMS bars,
 //! coherence, and the singular values of ADE gust matrices.
 
-use crate::convert::{analytic_psd_hz, component};
+use crate::convert::analytic_psd_hz;
 use crate::error::{Result, StudyError};
-use crate::schema::{Figure as FigureSpec, Scenario, Source};
-use crate::series::Series;
+use crate::schema::{Figure as FigureSpec, FigureKind, Scenario, Source};
+use crate::series::Signals;
 use crate::spectra::PairCoherence;
 use std::collections::BTreeMap;
 use turb_analysis::Spectrum;
 use turb_plot::{BarFigure, Figure, Line, LineFigure, LineStyle, Panel};
+use turb_spectra::Component;
 
 /// What the figures of a run are drawn from.
 #[derive(Debug, Clone, Copy)]
@@ -17,7 +18,7 @@ pub struct FigureData<'a> {
     /// The scenario (for the analytic spectra of theoretical sources).
     pub scenario: &'a Scenario,
     /// Every series by name.
-    pub series: &'a BTreeMap<String, Series>,
+    pub series: &'a BTreeMap<String, Signals>,
     /// The Welch PSD of every channel of every series.
     pub psds: &'a BTreeMap<String, Vec<Spectrum>>,
     /// The RMS of every channel of every series.
@@ -31,18 +32,20 @@ pub struct FigureData<'a> {
 /// Builds figure `k` from `f`.
 pub fn build(k: &str, f: &FigureSpec, d: &FigureData) -> Result<Figure> {
     let first = &d.series[&f.series[0]];
-    let channels: Vec<String> = f.channels.clone().unwrap_or_else(|| first.names.clone());
-    if f.kind != "singular-values" {
+    let channels: Vec<String> = f.channels.clone().unwrap_or_else(|| first.names().to_vec());
+    if f.kind != FigureKind::SingularValues {
         check_channels(k, f, &channels, d.series)?;
     }
     let grid = |panels: Vec<Panel>| {
         let columns = if panels.len() > 3 { 2 } else { 1 };
         Figure::Line(LineFigure { title: f.title.clone(), panels, columns })
     };
-    Ok(match f.kind.as_str() {
-        "time" => grid(channels.iter().map(|c| time_panel(f, c, d.series)).collect()),
-        "psd" => grid(channels.iter().map(|c| psd_panel(f, c, d)).collect::<Result<_>>()?),
-        "time-psd" => {
+    Ok(match f.kind {
+        FigureKind::Time => grid(channels.iter().map(|c| time_panel(f, c, d.series)).collect()),
+        FigureKind::Psd => {
+            grid(channels.iter().map(|c| psd_panel(f, c, d)).collect::<Result<_>>()?)
+        }
+        FigureKind::TimePsd => {
             let mut panels = Vec::new();
             for c in &channels {
                 panels.push(time_panel(f, c, d.series));
@@ -50,10 +53,11 @@ pub fn build(k: &str, f: &FigureSpec, d: &FigureData) -> Result<Figure> {
             }
             Figure::Line(LineFigure { title: f.title.clone(), panels, columns: 2 })
         }
-        "rms" => Figure::Bar(rms_figure(k, f, &channels, first, d.rms)?),
-        "coherence" => grid(channels.iter().map(|c| coherence_panel(f, c, d.coherences)).collect()),
-        "singular-values" => Figure::Bar(singular_value_figure(k, f, d.singular_values)?),
-        other => return Err(StudyError::Invalid(format!("figures.{k}: unknown kind '{other}'"))),
+        FigureKind::Rms => Figure::Bar(rms_figure(k, f, &channels, first, d.rms)?),
+        FigureKind::Coherence => {
+            grid(channels.iter().map(|c| coherence_panel(f, c, d.coherences)).collect())
+        }
+        FigureKind::SingularValues => Figure::Bar(singular_value_figure(k, f, d.singular_values)?),
     })
 }
 
@@ -61,11 +65,11 @@ fn check_channels(
     k: &str,
     f: &FigureSpec,
     channels: &[String],
-    series: &BTreeMap<String, Series>,
+    series: &BTreeMap<String, Signals>,
 ) -> Result<()> {
     for ch in channels {
         for name in &f.series {
-            if series[name].channel(ch).is_none() {
+            if series[name].channel(ch).is_err() {
                 return Err(StudyError::Invalid(format!(
                     "figures.{k}: series '{name}' has no channel '{ch}'"
                 )));
@@ -88,7 +92,7 @@ fn psd_unit(unit: &str) -> String {
 }
 
 /// Channel `ch` of every series up to `t_max_s` (default 60 s).
-fn time_panel(f: &FigureSpec, ch: &str, series: &BTreeMap<String, Series>) -> Panel {
+fn time_panel(f: &FigureSpec, ch: &str, series: &BTreeMap<String, Signals>) -> Panel {
     let t_max = f.t_max_s.unwrap_or(60.0);
     let first = &series[&f.series[0]];
     let lines = f
@@ -97,10 +101,11 @@ fn time_panel(f: &FigureSpec, ch: &str, series: &BTreeMap<String, Series>) -> Pa
         .enumerate()
         .map(|(i, name)| {
             let ser = &series[name];
-            let m = ser.time.iter().take_while(|t| **t <= t_max + 1e-9).count();
+            let time = ser.time_s();
+            let m = time.iter().take_while(|t| **t <= t_max + 1e-9).count();
             Line {
                 label: label_of(f, i),
-                x: ser.time[..m].to_vec(),
+                x: time[..m].to_vec(),
                 y: ser.channel(ch).expect("checked")[..m].to_vec(),
                 style: LineStyle::Solid,
                 colour: i,
@@ -110,7 +115,7 @@ fn time_panel(f: &FigureSpec, ch: &str, series: &BTreeMap<String, Series>) -> Pa
     Panel {
         title: format!("{ch}: time history"),
         x_label: "time, s".into(),
-        y_label: y_label(ch, first.unit(ch)),
+        y_label: y_label(ch, first.unit(ch).unwrap_or("")),
         log_x: false,
         log_y: false,
         lines,
@@ -127,7 +132,7 @@ fn psd_panel(f: &FigureSpec, ch: &str, d: &FigureData) -> Result<Panel> {
         .iter()
         .enumerate()
         .map(|(i, name)| {
-            let j = d.series[name].names.iter().position(|n| n == ch).expect("checked");
+            let j = d.series[name].index(ch).expect("checked");
             let p = &d.psds[name][j];
             Line {
                 label: label_of(f, i),
@@ -138,7 +143,7 @@ fn psd_panel(f: &FigureSpec, ch: &str, d: &FigureData) -> Result<Panel> {
             }
         })
         .collect();
-    if let (Some(a), Some(c)) = (&f.analytic, component(ch))
+    if let (Some(a), Some(c)) = (&f.analytic, ch.parse::<Component>().ok())
         && let Source::Theoretical(t) = &d.scenario.sources[a]
     {
         let fx = lines[0].x.clone();
@@ -153,7 +158,7 @@ fn psd_panel(f: &FigureSpec, ch: &str, d: &FigureData) -> Result<Panel> {
     Ok(Panel {
         title: format!("{ch}: PSD (Welch)"),
         x_label: "frequency, Hz".into(),
-        y_label: psd_unit(first.unit(ch)),
+        y_label: psd_unit(first.unit(ch).unwrap_or("")),
         log_x: true,
         log_y: true,
         lines,
@@ -167,12 +172,12 @@ fn rms_figure(
     k: &str,
     f: &FigureSpec,
     channels: &[String],
-    first: &Series,
+    first: &Signals,
     rms: &BTreeMap<String, BTreeMap<String, f64>>,
 ) -> Result<BarFigure> {
     let mut by_unit: Vec<(String, Vec<String>)> = Vec::new();
     for c in channels {
-        let u = first.unit(c).to_string();
+        let u = first.unit(c).unwrap_or("").to_string();
         match by_unit.iter_mut().find(|(x, _)| *x == u) {
             Some((_, cs)) => cs.push(c.clone()),
             None => by_unit.push((u, vec![c.clone()])),

@@ -16,7 +16,7 @@
 //! - [`Plan::resolve`]: every check that needs no run (names, options, sizes in checked
 //!   arithmetic, file names that do not collide, the files it will read);
 //!   [`Plan::check_memory`] the memory estimate against a cap.
-//! - [`Plan::execute`]: series ([`Series`]), spectra, studies, figures ([`turb_plot`]) and a
+//! - [`Plan::execute`]: series ([`Signals`]), spectra, studies, figures ([`turb_plot`]) and a
 //!   typed [`Summary`], in memory: a library user needs no file.
 //! - [`Results::write`]: the files (see [`results`]); [`run_to_folder`] writes them through
 //!   [`turb_output::OutputDir`], so a failed run leaves the output folder as it was and
@@ -48,7 +48,7 @@ pub use error::{Context, Result, StudyError};
 pub use plan::Plan;
 pub use results::Results;
 pub use schema::Scenario;
-pub use series::{GUST_CHANNELS, Series};
+pub use series::{GUST_CHANNELS, Signals};
 pub use summary::Summary;
 pub use validate::validate;
 
@@ -73,8 +73,14 @@ pub fn parse(text: &str, path: &str) -> Result<Scenario> {
         let inner = e.into_inner();
         let line =
             inner.span().map(|s| format!("line {}: ", line_of(text, s.start))).unwrap_or_default();
-        let key = if key == "." { String::new() } else { format!("key '{key}': ") };
-        fmt(format!("{line}{key}{}", inner.message().trim()))
+        let message = inner.message().trim();
+        // An error of a `kind` table names its whole key itself.
+        let key = if key == "." || message.starts_with("key '") {
+            String::new()
+        } else {
+            format!("key '{key}': ")
+        };
+        fmt(format!("{line}{key}{message}"))
     })?;
     validate(&s).map_err(fmt)?;
     Ok(s)

@@ -8,7 +8,7 @@ use crate::error::{Context, Result, StudyError};
 use crate::figures::{self, FigureData};
 use crate::results::Results;
 use crate::schema::{Scenario, Source};
-use crate::series::Series;
+use crate::series::Signals;
 use crate::spectra::{self, PairCoherence};
 use crate::summary::{FigureFiles, Summary};
 use crate::vehicles::StudyVehicle;
@@ -55,7 +55,7 @@ impl Plan {
         let inputs = input_files(&scenario, base).map_err(invalid)?;
         let samples = crate::checks::samples(&scenario).map_err(invalid)?;
         let welch =
-            welch_params(&scenario.analysis.welch, 1.0 / scenario.scenario.dt_s)?.check(samples)?;
+            welch_params(&scenario.analysis.welch, 1.0 / scenario.scenario.dt_s).check(samples)?;
         Ok(Plan { scenario, base: base.to_path_buf(), samples, welch, inputs })
     }
 
@@ -183,10 +183,7 @@ impl Plan {
     }
 
     /// Independent sources first, then the mappings of CETI sources.
-    fn sources(
-        &self,
-        vehicles: &BTreeMap<String, StudyVehicle>,
-    ) -> Result<SourceOutputs> {
+    fn sources(&self, vehicles: &BTreeMap<String, StudyVehicle>) -> Result<SourceOutputs> {
         let s = &self.scenario;
         let (dt, n) = (s.scenario.dt_s, self.samples);
         let seed_of = |o: Option<u64>| o.unwrap_or(s.scenario.seed);
@@ -230,7 +227,7 @@ impl Plan {
     fn simulations(
         &self,
         vehicles: &BTreeMap<String, StudyVehicle>,
-        series: &mut BTreeMap<String, Series>,
+        series: &mut BTreeMap<String, Signals>,
     ) -> Result<()> {
         let s = &self.scenario;
         for (k, sim) in &s.simulations {
@@ -243,7 +240,7 @@ impl Plan {
         Ok(())
     }
 
-    fn spectra(&self, series: &BTreeMap<String, Series>) -> Result<SpectraOutputs> {
+    fn spectra(&self, series: &BTreeMap<String, Signals>) -> Result<SpectraOutputs> {
         let s = &self.scenario;
         let fs = 1.0 / s.scenario.dt_s;
         let mut out = SpectraOutputs::default();
@@ -271,7 +268,7 @@ impl Plan {
 
 /// The sources stage's results: every source series, its record, and the ADE outputs.
 struct SourceOutputs {
-    series: BTreeMap<String, Series>,
+    series: BTreeMap<String, Signals>,
     info: BTreeMap<String, Value>,
     ade: AdeOutputs,
 }

@@ -9,7 +9,7 @@
 
 use crate::convert::PsdRecord;
 use crate::error::{Context, Result};
-use crate::series::Series;
+use crate::series::Signals;
 use crate::spectra::{PairCoherence, psd_table};
 use crate::studies::StudyResult;
 use crate::summary::Summary;
@@ -29,7 +29,7 @@ pub struct Results {
     /// Wall time per stage, s (not deterministic: kept out of `summary.json`).
     pub timings: Vec<(String, f64)>,
     /// Every source and simulation series by name.
-    pub series: BTreeMap<String, Series>,
+    pub series: BTreeMap<String, Signals>,
     /// The Welch PSD of every channel of every series, in channel order.
     pub psds: BTreeMap<String, Vec<Spectrum>>,
     /// The Welch options of the PSDs of each series.
@@ -92,9 +92,9 @@ impl Results {
     }
 
     /// `<k>.csv`, `<k>_psd.csv` and `<k>_psd.json`.
-    fn write_series(&self, k: &str, ser: &Series, out: &Path) -> Result<()> {
-        ser.table().write_csv_file(&out.join(format!("{k}.csv")))?;
-        psd_table(&ser.names, &self.psds[k]).write_csv_file(&out.join(format!("{k}_psd.csv")))?;
+    fn write_series(&self, k: &str, ser: &Signals, out: &Path) -> Result<()> {
+        crate::series::table(ser).write_csv_file(&out.join(format!("{k}.csv")))?;
+        psd_table(ser.names(), &self.psds[k]).write_csv_file(&out.join(format!("{k}_psd.csv")))?;
         write_file(&out.join(format!("{k}_psd.json")), json_text(&self.psd_records[k]).as_bytes())?;
         Ok(())
     }

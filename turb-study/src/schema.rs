@@ -1,9 +1,114 @@
 //! The scenario file schema (TOML). Every table rejects unknown keys; units are in the key
 //! names (feet, seconds, as the thesis). See `scenarios/README.md` for a worked example.
 
-use serde::Deserialize;
+use serde::{Deserialize, Deserializer};
 use std::collections::BTreeMap;
+use std::str::FromStr;
 use turb_ade::BtVariant;
+use turb_analysis::{Detrend, Window};
+use turb_ceti::CetiKind;
+use turb_filters::{Method, RateSigns};
+use turb_names::ParseNameError;
+use turb_spectra::{
+    Component, Exceedance, LengthUnit, Model, Severity, Specification, TurbulenceSpec,
+};
+use turb_vehicles::Stabilization;
+
+/// The variant structs of a table whose entries pick their variant with `kind`.
+trait Kinded: Sized {
+    /// The table (`sources`, `studies`).
+    const TABLE: &'static str;
+    /// The kinds, in order.
+    const KINDS: &'static [&'static str];
+    /// The entry `v` (its `kind` removed) as the variant `kind`; `None` for an unknown kind.
+    fn from_kind(kind: &str, v: toml::Value) -> Option<Result<Self, VariantError>>;
+}
+
+/// Where in an entry a variant failed (the path below the entry, `.` for the entry) and why.
+type VariantError = (String, String);
+
+fn variant<T: serde::de::DeserializeOwned>(v: toml::Value) -> Result<T, VariantError> {
+    serde_path_to_error::deserialize(v)
+        .map_err(|e| (e.path().to_string(), e.into_inner().message().trim().to_string()))
+}
+
+impl Kinded for Source {
+    const TABLE: &'static str = "sources";
+    const KINDS: &'static [&'static str] = &["theoretical", "ceti", "ade", "iris-ade", "hybrid"];
+    fn from_kind(kind: &str, v: toml::Value) -> Option<Result<Self, VariantError>> {
+        Some(match kind {
+            "theoretical" => variant(v).map(Source::Theoretical),
+            "ceti" => variant(v).map(Source::Ceti),
+            "ade" => variant(v).map(Source::Ade),
+            "iris-ade" => variant(v).map(Source::IrisAde),
+            "hybrid" => variant(v).map(Source::Hybrid),
+            _ => return None,
+        })
+    }
+}
+
+impl Kinded for Study {
+    const TABLE: &'static str = "studies";
+    const KINDS: &'static [&'static str] =
+        &["variance-vs-dt", "method-psd", "ceti-fit", "iris-frequency-response"];
+    fn from_kind(kind: &str, v: toml::Value) -> Option<Result<Self, VariantError>> {
+        Some(match kind {
+            "variance-vs-dt" => variant(v).map(Study::VarianceVsDt),
+            "method-psd" => variant(v).map(Study::MethodPsd),
+            "ceti-fit" => variant(v).map(Study::CetiFit),
+            "iris-frequency-response" => variant(v).map(Study::IrisFrequencyResponse),
+            _ => return None,
+        })
+    }
+}
+
+/// A table of `[TABLE.NAME]` entries whose `kind` selects a variant. Each entry is read into
+/// its variant's struct directly, not through serde's internally tagged enums (which buffer
+/// the entry and lose the path), so an error names the whole key: `sources.NAME.method`.
+fn kinded<'de, D: Deserializer<'de>, T: Kinded>(d: D) -> Result<BTreeMap<String, T>, D::Error> {
+    use serde::de::Error;
+    let raw = BTreeMap::<String, toml::Table>::deserialize(d)?;
+    let mut out = BTreeMap::new();
+    for (name, mut table) in raw {
+        let key = format!("{}.{name}", T::TABLE);
+        let kinds = T::KINDS.join(", ");
+        let kind = match table.remove("kind") {
+            Some(toml::Value::String(k)) => k,
+            Some(_) => return Err(D::Error::custom(format!("key '{key}.kind': not a string"))),
+            None => return Err(D::Error::custom(format!("key '{key}.kind': missing ({kinds})"))),
+        };
+        let entry = T::from_kind(&kind, toml::Value::Table(table)).ok_or_else(|| {
+            D::Error::custom(format!("key '{key}.kind': '{kind}' is not one of {kinds}"))
+        })?;
+        let entry = entry.map_err(|(path, message)| {
+            let at = if path == "." { key.clone() } else { format!("{key}.{path}") };
+            D::Error::custom(format!("key '{at}': {message}"))
+        })?;
+        out.insert(name, entry);
+    }
+    Ok(out)
+}
+
+/// A name of a library enum, parsed by its `FromStr` (the command line's spelling, aliases
+/// included, and its error).
+fn named<'de, D: Deserializer<'de>, T: FromStr<Err = ParseNameError>>(d: D) -> Result<T, D::Error> {
+    let s = String::deserialize(d)?;
+    s.parse().map_err(serde::de::Error::custom)
+}
+
+fn named_opt<'de, D: Deserializer<'de>, T: FromStr<Err = ParseNameError>>(
+    d: D,
+) -> Result<Option<T>, D::Error> {
+    let s = Option::<String>::deserialize(d)?;
+    s.map(|s| s.parse().map_err(serde::de::Error::custom)).transpose()
+}
+
+fn named_vec<'de, D: Deserializer<'de>, T: FromStr<Err = ParseNameError>>(
+    d: D,
+) -> Result<Vec<T>, D::Error> {
+    let v = Vec::<String>::deserialize(d)?;
+    v.iter().map(|s| s.parse().map_err(serde::de::Error::custom)).collect()
+}
 
 /// A whole study: named turbulence sources, vehicles, simulations, analyses, studies and
 /// figures. Names (the table keys) become file names in the output folder.
@@ -13,7 +118,7 @@ pub struct Scenario {
     /// Name, time base and seed.
     pub scenario: Header,
     /// Turbulence sources by name.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "kinded")]
     pub sources: BTreeMap<String, Source>,
     /// Vehicles by name.
     #[serde(default)]
@@ -25,7 +130,7 @@ pub struct Scenario {
     #[serde(default)]
     pub analysis: Analysis,
     /// Studies beyond series and spectra (each writes its own CSV and figure).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "kinded")]
     pub studies: BTreeMap<String, Study>,
     /// Figures by name.
     #[serde(default)]
@@ -72,8 +177,7 @@ pub struct Header {
 }
 
 /// A turbulence source (`kind` selects the variant).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case")]
+#[derive(Debug, Clone)]
 pub enum Source {
     /// Dryden or von Karman gusts u v w p q r (ft/s, rad/s).
     Theoretical(TheoreticalSource),
@@ -92,43 +196,109 @@ pub enum Source {
 #[serde(deny_unknown_fields)]
 pub struct TheoreticalSource {
     /// `dryden` or `von-karman`.
-    pub model: String,
+    #[serde(deserialize_with = "named")]
+    pub model: Model,
     /// `mil-f-8785c` (default) or `mil-hdbk-1797`.
-    #[serde(default = "default_spec")]
-    pub spec: String,
-    /// Realization: zoh, tustin, recursive, exact, sinusoids, fft.
-    #[serde(default = "default_method")]
-    pub method: String,
-    /// Altitude above ground, ft (with `w20_ft_s` or `severity`).
+    #[serde(default = "default_spec", deserialize_with = "named")]
+    pub spec: Specification,
+    /// Realization: zoh (default), tustin, recursive, exact, sinusoids, fft.
+    #[serde(default = "default_method", deserialize_with = "named")]
+    pub method: Method,
+    /// Altitude above ground, ft (with `w20_ft_s` or `severity` below 2000 ft; the
+    /// low-altitude model below 1000 ft, the exceedance table above 2000 ft, both
+    /// interpolated between).
     pub altitude_ft: Option<f64>,
+    /// Altitude above ground, m (instead of `altitude_ft`).
+    pub altitude_m: Option<f64>,
     /// Wind speed at 20 ft, ft/s.
     pub w20_ft_s: Option<f64>,
-    /// `light`, `moderate` or `severe`.
-    pub severity: Option<String>,
+    /// Wind speed at 20 ft (6 m), m/s.
+    pub w20_m_s: Option<f64>,
+    /// `light`, `moderate` or `severe` (its W20 and exceedance probability).
+    #[serde(default, deserialize_with = "named_opt")]
+    pub severity: Option<Severity>,
+    /// Exceedance row of the medium/high-altitude table: 2e-1, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5,
+    /// 1e-6 (default 1e-2, or the severity's).
+    #[serde(default, deserialize_with = "named_opt")]
+    pub exceedance: Option<Exceedance>,
     /// Isotropic intensity, ft/s (with `length_ft`, instead of altitude).
     pub sigma_ft_s: Option<f64>,
+    /// Isotropic intensity, m/s (with `length_m`).
+    pub sigma_m_s: Option<f64>,
     /// Isotropic scale length, ft.
     pub length_ft: Option<f64>,
+    /// Isotropic scale length, m.
+    pub length_m: Option<f64>,
     /// Airspeed (the thesis hovers in wind: V = W20), ft/s.
-    pub airspeed_ft_s: f64,
+    pub airspeed_ft_s: Option<f64>,
+    /// Airspeed, m/s (instead of `airspeed_ft_s`).
+    pub airspeed_m_s: Option<f64>,
     /// Span (rotorcraft: 4 R), ft.
-    pub span_ft: f64,
+    pub span_ft: Option<f64>,
+    /// Span, m (instead of `span_ft`).
+    pub span_m: Option<f64>,
     /// Rate-gust signs: `+q-r` (default, MIL-F-8785C upper signs), `+q+r` (JSBSim), `-q+r`.
-    #[serde(default = "default_signs")]
-    pub signs: String,
+    #[serde(default, deserialize_with = "named")]
+    pub signs: RateSigns,
     /// Seed (default: the scenario's).
     pub seed: Option<u64>,
 }
 
-fn default_signs() -> String {
-    "+q-r".into()
+impl TheoreticalSource {
+    /// The unit the source is given in: every length and speed key in feet (`_ft`, `_ft_s`)
+    /// or every one in metres (`_m`, `_m_s`), never a mix.
+    pub fn units(&self) -> Result<LengthUnit, String> {
+        let feet = [self.altitude_ft, self.w20_ft_s, self.sigma_ft_s, self.length_ft]
+            .into_iter()
+            .chain([self.airspeed_ft_s, self.span_ft])
+            .any(|v| v.is_some());
+        let metres = [self.altitude_m, self.w20_m_s, self.sigma_m_s, self.length_m]
+            .into_iter()
+            .chain([self.airspeed_m_s, self.span_m])
+            .any(|v| v.is_some());
+        match (feet, metres) {
+            (true, true) => {
+                Err("give every length and speed in ft or every one in m, not both".into())
+            }
+            (false, true) => Ok(LengthUnit::Meters),
+            _ => Ok(LengthUnit::Feet),
+        }
+    }
+
+    fn pick(&self, ft: Option<f64>, m: Option<f64>) -> Result<Option<f64>, String> {
+        Ok(if self.units()? == LengthUnit::Meters { m } else { ft })
+    }
+
+    /// The turbulence description, in the source's unit ([`Self::units`]).
+    pub fn description(&self) -> Result<TurbulenceSpec, String> {
+        let span = self.pick(self.span_ft, self.span_m)?.ok_or("give span_ft (or span_m)")?;
+        Ok(TurbulenceSpec {
+            spec: self.spec,
+            altitude: self.pick(self.altitude_ft, self.altitude_m)?,
+            w20: self.pick(self.w20_ft_s, self.w20_m_s)?,
+            severity: self.severity,
+            exceedance: self.exceedance,
+            sigma: self.pick(self.sigma_ft_s, self.sigma_m_s)?,
+            length: self.pick(self.length_ft, self.length_m)?,
+            span,
+            units: self.units()?,
+        })
+    }
+
+    /// The airspeed, ft/s (given as `airspeed_ft_s` or `airspeed_m_s`).
+    pub fn airspeed_ft_s(&self) -> Result<f64, String> {
+        let v = self
+            .pick(self.airspeed_ft_s, self.airspeed_m_s)?
+            .ok_or("give airspeed_ft_s (or airspeed_m_s)")?;
+        Ok(self.units()?.to_feet(v))
+    }
 }
 
-fn default_spec() -> String {
-    "mil-f-8785c".into()
+fn default_spec() -> Specification {
+    Specification::MilF8785C
 }
-fn default_method() -> String {
-    "zoh".into()
+fn default_method() -> Method {
+    Method::Zoh
 }
 
 /// `kind = "ceti"`.
@@ -136,7 +306,8 @@ fn default_method() -> String {
 #[serde(deny_unknown_fields)]
 pub struct CetiSource {
     /// `uh60` or `iris-plus`.
-    pub model: String,
+    #[serde(deserialize_with = "named")]
+    pub model: CetiKind,
     /// sigma_v = sigma_w, ft/s (UH-60).
     pub sigma_ft_s: Option<f64>,
     /// Mean wind U0, ft/s (UH-60).
@@ -209,12 +380,12 @@ pub struct VehicleSpec {
     #[serde(default)]
     pub fidelity: Option<turb_vehicles::Fidelity>,
     /// `mirror` (default: the thesis closes the loop) or `none`.
-    #[serde(default = "default_stabilize")]
-    pub stabilize: String,
+    #[serde(default = "default_stabilize", deserialize_with = "named")]
+    pub stabilize: Stabilization,
 }
 
-fn default_stabilize() -> String {
-    "mirror".into()
+fn default_stabilize() -> Stabilization {
+    Stabilization::Mirror
 }
 
 /// A simulation: a vehicle driven by a source. CETI sources drive the control inputs (their
@@ -246,7 +417,7 @@ pub struct Analysis {
 }
 
 /// Welch options (as `turb psd`).
-#[derive(Debug, Clone, Deserialize, serde::Serialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct WelchSpec {
     /// Segment length.
@@ -256,22 +427,16 @@ pub struct WelchSpec {
     pub noverlap: Option<usize>,
     /// FFT length (default nperseg).
     pub nfft: Option<usize>,
-    /// hann, hamming, blackman, boxcar.
-    #[serde(default = "default_window")]
-    pub window: String,
-    /// constant, linear, none.
-    #[serde(default = "default_detrend")]
-    pub detrend: String,
+    /// hann (default), hamming, blackman, boxcar.
+    #[serde(default, deserialize_with = "named")]
+    pub window: Window,
+    /// constant (default), linear, none.
+    #[serde(default, deserialize_with = "named")]
+    pub detrend: Detrend,
 }
 
 fn default_nperseg() -> usize {
     4096
-}
-fn default_window() -> String {
-    "hann".into()
-}
-fn default_detrend() -> String {
-    "constant".into()
 }
 
 impl Default for WelchSpec {
@@ -280,8 +445,8 @@ impl Default for WelchSpec {
             nperseg: default_nperseg(),
             noverlap: None,
             nfft: None,
-            window: default_window(),
-            detrend: default_detrend(),
+            window: Window::Hann,
+            detrend: Detrend::Constant,
         }
     }
 }
@@ -297,8 +462,7 @@ pub struct Pair {
 }
 
 /// A study beyond series and spectra (`kind` selects it).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case")]
+#[derive(Debug, Clone)]
 pub enum Study {
     /// Realized variance of each method against step size, relative to the analytic variance.
     VarianceVsDt(VarianceStudy),
@@ -317,7 +481,8 @@ pub struct VarianceStudy {
     /// A theoretical source (its parameters; its method is replaced by each of `methods`).
     pub source: String,
     /// Methods compared.
-    pub methods: Vec<String>,
+    #[serde(deserialize_with = "named_vec")]
+    pub methods: Vec<Method>,
     /// Step sizes, s.
     pub dt_s: Vec<f64>,
     /// Length of each realization, s.
@@ -333,9 +498,11 @@ pub struct MethodPsdStudy {
     /// A theoretical source.
     pub source: String,
     /// Methods compared.
-    pub methods: Vec<String>,
+    #[serde(deserialize_with = "named_vec")]
+    pub methods: Vec<Method>,
     /// Component shown: u, v, w, p, q, r.
-    pub component: String,
+    #[serde(deserialize_with = "named")]
+    pub component: Component,
     /// Duration of each series, s.
     pub duration_s: f64,
     /// Band of the slope fit, Hz.
@@ -366,12 +533,46 @@ pub struct IrisFrequencyStudy {
     pub omega_rad_s: [f64; 2],
 }
 
+/// What a figure shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FigureKind {
+    /// Time histories of each channel.
+    Time,
+    /// The Welch PSD of each channel (with an analytic spectrum if asked).
+    Psd,
+    /// Time history and PSD side by side.
+    TimePsd,
+    /// RMS bars per channel.
+    Rms,
+    /// Magnitude-squared coherence of `[[analysis.coherence]]` pairs.
+    Coherence,
+    /// Singular values of ADE gust matrices.
+    SingularValues,
+}
+
+turb_names::names!(FigureKind, "figure kind", {
+    Time => "time",
+    Psd => "psd",
+    TimePsd => "time-psd",
+    Rms => "rms",
+    Coherence => "coherence",
+    SingularValues => "singular-values",
+});
+
+impl FigureKind {
+    /// Bar figures (RMS, singular values) also write their values as CSV.
+    pub fn is_bar(self) -> bool {
+        matches!(self, FigureKind::Rms | FigureKind::SingularValues)
+    }
+}
+
 /// A figure of series already computed.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Figure {
     /// `time`, `psd`, `time-psd`, `rms`, `coherence` or `singular-values`.
-    pub kind: String,
+    #[serde(deserialize_with = "named")]
+    pub kind: FigureKind,
     /// Title.
     pub title: String,
     /// Series (sources or simulations; ADE sources for `singular-values`; for `coherence`

@@ -7,49 +7,34 @@
 
 use crate::error::{Context, Result, StudyError};
 use crate::schema::Simulation;
-use crate::series::Series;
+use crate::series::Signals;
 use crate::vehicles::StudyVehicle;
-use turb_lti_sim::{Interpolation, lsim, matrix::to_rows};
+use turb_lti_sim::matrix::to_rows;
 
 /// The outputs of vehicle `veh` (closed loop) driven by `input`: through its control inputs
-/// when the source is a CETI (`is_ceti`), else through the open loop's gust matrix of the
-/// simulation's variant (feedback changes A and C, not Bt).
+/// when the source is a CETI (`is_ceti`; channels and units must be the vehicle's inputs),
+/// else through the open loop's gust matrix of the simulation's variant (feedback changes A
+/// and C, not Bt; channels `u v w p q r` in the vehicle's gust units).
 pub fn simulate(
     k: &str,
     sim: &Simulation,
-    input: &Series,
+    input: &Signals,
     is_ceti: bool,
     veh: &StudyVehicle,
-) -> Result<Series> {
-    let sys = if is_ceti {
-        if input.names != veh.closed.input_names {
+) -> Result<Signals> {
+    if is_ceti {
+        if input.names() != veh.closed.input_names.as_slice() {
             return Err(StudyError::Invalid(format!(
                 "simulations.{k}: the CETI channels ({}) are not the inputs of vehicle '{}' ({})",
-                input.names.join(", "),
+                input.names().join(", "),
                 sim.vehicle,
                 veh.closed.input_names.join(", ")
             )));
         }
-        veh.closed.state_space().context(|| k.into())?
-    } else {
-        let mut v = veh.closed.clone();
-        let variant = sim.bt.unwrap_or(turb_ade::BtVariant::Physics);
-        v.bt = to_rows(&turb_ade::gust_matrix(&veh.open, variant));
-        v.gust_system().context(|| k.into())?
-    };
-    let m = input.columns.len();
-    let nt = input.time.len();
-    let mut u = vec![0.0; nt * m];
-    for (j, c) in input.columns.iter().enumerate() {
-        for (i, x) in c.iter().enumerate() {
-            u[i * m + j] = *x;
-        }
+        return veh.closed.control_response(input).context(|| k.into());
     }
-    let r = lsim(&sys, &u, &input.time, None, Interpolation::Foh)?;
-    Ok(Series {
-        time: input.time.clone(),
-        names: veh.closed.output_names.clone(),
-        units: veh.closed.output_units.clone(),
-        columns: (0..sys.n_outputs()).map(|j| r.output_column(j)).collect(),
-    })
+    let mut v = veh.closed.clone();
+    let variant = sim.bt.unwrap_or(turb_ade::BtVariant::Physics);
+    v.bt = to_rows(&turb_ade::gust_matrix(&veh.open, variant));
+    v.gust_response(input).context(|| k.into())
 }

@@ -2,12 +2,14 @@
 //! histories (UH-60, Iris+), the Hybrid model, and the ADE mappings of CETI histories through
 //! a vehicle. Each returns its series and its record in `summary.json`.
 
-use crate::convert::{COMPONENTS, gust_config, method, spectra, uh60_ceti};
+use crate::convert::{COMPONENTS, gust_config, spectra, uh60_ceti};
 use crate::error::{Context, Result, StudyError};
 use crate::schema::{AdeSource, CetiSource, HybridSource, TheoreticalSource};
-use crate::series::Series;
+use crate::series::{Signals, gusts};
 use serde_json::{Value, json};
-use turb_ceti::{FirstOrderCeti, NoiseConvention, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients};
+use turb_ceti::{
+    CetiKind, FirstOrderCeti, NoiseConvention, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients,
+};
 use turb_lti_sim::{Interpolation, TransferFunction, lsim};
 use turb_spectra::TurbulenceParams;
 use turb_vehicles::LinearVehicle;
@@ -19,8 +21,8 @@ pub fn theoretical(
     dt_s: f64,
     n: usize,
     seed: u64,
-) -> Result<(Series, Value)> {
-    let cfg = gust_config(t, method(&t.method)?, dt_s, seed)?;
+) -> Result<(Signals, Value)> {
+    let cfg = gust_config(t, t.method, dt_s, seed)?;
     let g = cfg.generate(n, 0)?.samples;
     let p = TurbulenceParams::try_from(t)?;
     let sp = spectra(t)?;
@@ -29,40 +31,37 @@ pub fn theoretical(
     // with time tau = L / V the variance estimate has relative variance 2 tau / T (T >> tau),
     // so sigma has relative standard error sqrt(tau / (2 T)).
     let record_s = (n - 1) as f64 * dt_s;
-    let tau: Vec<f64> = p.length().iter().map(|l| l / t.airspeed_ft_s).collect();
+    let airspeed_ft_s = crate::convert::airspeed_ft_s(t)?;
+    let tau: Vec<f64> = p.length().iter().map(|l| l / airspeed_ft_s).collect();
     let sampling: Vec<f64> = tau.iter().map(|x| (x / (2.0 * record_s)).sqrt()).collect();
     let info = json!({
         "kind": "theoretical",
         "correlation_time_s": tau,
         "sigma_sampling_rel_std": sampling,
-        "model": t.model,
-        "spec": t.spec,
-        "method": t.method,
+        "model": t.model.name(),
+        "spec": t.spec.name(),
+        "method": t.method.name(),
         "sigma_ft_s": p.sigma(),
         "length_ft": p.length(),
         "span_ft": p.span(),
-        "airspeed_ft_s": t.airspeed_ft_s,
+        "airspeed_ft_s": airspeed_ft_s,
         "analytic_std": analytic_std,
     });
-    Ok((Series::gusts(grid(dt_s, n), &g), info))
-}
-
-/// The sample times `k dt_s`, `k = 0 .. n - 1`.
-pub fn grid(dt_s: f64, n: usize) -> Vec<f64> {
-    (0..n).map(|k| k as f64 * dt_s).collect()
+    Ok((gusts(dt_s, &g)?, info))
 }
 
 /// A CETI source: the control histories of the UH-60 (four channels, in) or the Iris+
 /// (`lon`, rad/s) CETI model driven by unit-intensity white noise.
-pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Series, Value)> {
-    let (tfs, names, units, info) = if c.model == "uh60" {
+pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, Value)> {
+    let (tfs, channels, info) = if c.model == CetiKind::Uh60 {
         let m = uh60_ceti(c)?;
         let tfs = m.transfer_functions().context(|| "uh60 CETI".into())?.to_vec();
         let info = json!({
             "kind": "ceti", "model": "uh60", "sigma_ft_s": c.sigma_ft_s, "u0_ft_s": c.u0_ft_s,
             "length_ft": c.length_ft, "cyclic_rms_closed_form_in": m.cyclic_rms_closed_form(),
         });
-        (tfs, UH60_CHANNELS.map(String::from).to_vec(), vec!["in".to_string(); 4], info)
+        let channels = UH60_CHANNELS.map(|c| (c, "in")).to_vec();
+        (tfs, channels, info)
     } else {
         let m = FirstOrderCeti::iris_plus_derived();
         let tf = m.transfer_function().context(|| "iris-plus CETI".into())?;
@@ -70,12 +69,11 @@ pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Series, V
             "kind": "ceti", "model": "iris-plus", "gain": m.gain, "break_rad_s": m.break_rad_s,
             "rms_closed_form": m.gain / (2.0 * m.break_rad_s).sqrt(),
         });
-        (vec![tf], vec!["lon".to_string()], vec!["rad/s".to_string()], info)
+        (vec![tf], vec![("lon", "rad/s")], info)
     };
-    let h = turb_ceti::generate(&tfs, dt_s, n, seed, NoiseConvention::UnitIntensity)
+    let h = turb_ceti::record(&tfs, &channels, dt_s, n, seed, NoiseConvention::UnitIntensity)
         .context(|| "CETI".into())?;
-    let columns = (0..names.len()).map(|j| h.iter().map(|r| r[j]).collect()).collect();
-    Ok((Series { time: grid(dt_s, n), names, units, columns }, info))
+    Ok((h, info))
 }
 
 /// The Hybrid model: the Iris+ longitudinal ADE scaled to the UH-60's lateral CETI.
@@ -85,7 +83,7 @@ pub fn hybrid(
     dt_s: f64,
     n: usize,
     seed: u64,
-) -> Result<(Series, Value)> {
+) -> Result<(Signals, Value)> {
     let iris = crate::vehicles::load("iris-plus-longitudinal", None)?;
     let uh60 = crate::vehicles::load("uh60", None)?;
     let c = Uh60Ceti::new(Uh60Coefficients::default(), h.sigma_ft_s, h.u0_ft_s, h.length_ft)
@@ -102,7 +100,7 @@ pub fn hybrid(
         "iris_gain": m.iris.gain,
         "iris_break_rad_s": m.iris.break_rad_s,
     });
-    Ok((Series::gusts(grid(dt_s, n), &g), info))
+    Ok((gusts(dt_s, &g)?, info))
 }
 
 /// The diagnostics of an ADE mapping `x_g = M delta` (`<source>_diagnostics.json`, and
@@ -133,28 +131,26 @@ pub fn mapping_json(map: &turb_ade::AdeMapping, rows: &[&str], cols: &[&str]) ->
 pub fn ade(
     k: &str,
     a: &AdeSource,
-    ceti: &Series,
+    ceti: &Signals,
     v: &LinearVehicle,
-) -> Result<(Series, Value, Vec<f64>)> {
-    if ceti.names != v.input_names {
+) -> Result<(Signals, Value, Vec<f64>)> {
+    if ceti.names() != v.input_names.as_slice() {
         return Err(StudyError::Invalid(format!(
             "sources.{k}: the CETI channels ({}) are not the inputs of vehicle '{}' ({})",
-            ceti.names.join(", "),
+            ceti.names().join(", "),
             a.vehicle,
             v.input_names.join(", ")
         )));
     }
     let map =
         turb_ade::vehicle_mapping_weighted(v, a.bt, a.weighting, None).context(|| k.into())?;
-    let rows: Vec<Vec<f64>> =
-        (0..ceti.time.len()).map(|i| ceti.columns.iter().map(|c| c[i]).collect()).collect();
-    let g = map.map(&rows).context(|| k.into())?;
+    let g = map.map_signals(ceti, v.gust_units()).context(|| k.into())?;
     let cols: Vec<&str> = v.input_names.iter().map(String::as_str).collect();
     let mut info = mapping_json(&map, &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"], &cols);
     info["kind"] = json!("ade");
     info["bt"] = json!(a.bt);
     info["vehicle"] = json!(v.name);
-    Ok((Series::gusts(ceti.time.clone(), &g), info, map.pinv.singular_values.clone()))
+    Ok((g, info, map.pinv.singular_values.clone()))
 }
 
 /// The Iris ADE: the lagged longitudinal CETI `lag / (s + lag) delta_lon` (thesis eq. 23-24;
@@ -162,16 +158,16 @@ pub fn ade(
 pub fn iris_ade(
     k: &str,
     ceti_name: &str,
-    c: &Series,
+    c: &Signals,
     v: &LinearVehicle,
-) -> Result<(Series, Value)> {
-    let lon = c.channel("lon").ok_or_else(|| {
+) -> Result<(Signals, Value)> {
+    let lon = c.channel("lon").map_err(|_| {
         StudyError::Invalid(format!("sources.{k}: CETI '{ceti_name}' has no lon channel"))
     })?;
     let map = turb_ade::hybrid::iris_mapping(v).context(|| k.into())?;
     let lag = -v.a[3][3];
     let tf = TransferFunction::new(&[lag], &[1.0, lag])?.to_state_space()?;
-    let lagged = lsim(&tf, lon, &c.time, None, Interpolation::Foh)?.output_column(0);
+    let lagged = lsim(&tf, lon, &c.time_s(), None, Interpolation::Foh)?.output_column(0);
     let (mu, mq) = (map.mapping[(0, 0)], map.mapping[(1, 0)]);
     let rows: Vec<[f64; 6]> = lagged.iter().map(|d| [mu * d, 0.0, 0.0, 0.0, mq * d, 0.0]).collect();
     let info = json!({
@@ -184,5 +180,5 @@ pub fn iris_ade(
         "residual": map.residual,
         "warnings": map.warnings,
     });
-    Ok((Series::gusts(c.time.clone(), &rows), info))
+    Ok((gusts(c.dt_s(), &rows)?, info))
 }

@@ -2,7 +2,7 @@
 //! of pairs, and the coherence of pairs with its mean over the thesis's band of interest.
 
 use crate::error::{Result, StudyError};
-use crate::series::Series;
+use crate::series::{Signals, shared_channels};
 use crate::summary::{BandCoherence, RmsComparison};
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
@@ -10,8 +10,8 @@ use turb_analysis::{Spectrum, ValidWelch};
 use turb_output::Table;
 
 /// The Welch PSD of every channel of `ser`, in channel order.
-pub fn psds(ser: &Series, wp: &ValidWelch) -> Result<Vec<Spectrum>> {
-    Ok(ser.columns.iter().map(|c| wp.psd(c)).collect::<std::result::Result<_, _>>()?)
+pub fn psds(ser: &Signals, wp: &ValidWelch) -> Result<Vec<Spectrum>> {
+    Ok(ser.iter().map(|(_, _, c)| wp.psd(c)).collect::<std::result::Result<_, _>>()?)
 }
 
 /// The PSDs as a table: `frequency_hz`, then one column per channel.
@@ -24,20 +24,20 @@ pub fn psd_table(names: &[String], spectra: &[Spectrum]) -> Table {
 }
 
 /// The RMS of every channel of `ser`.
-pub fn rms(ser: &Series) -> Result<BTreeMap<String, f64>> {
+pub fn rms(ser: &Signals) -> Result<BTreeMap<String, f64>> {
     let mut r = BTreeMap::new();
-    for (name, c) in ser.names.iter().zip(&ser.columns) {
-        r.insert(name.clone(), turb_analysis::rms(c)?);
+    for (name, _, c) in ser.iter() {
+        r.insert(name.to_string(), turb_analysis::rms(c)?);
     }
     Ok(r)
 }
 
 /// The RMS of each channel two series share.
-pub fn compare(reference: &Series, test: &Series) -> Result<BTreeMap<String, RmsComparison>> {
+pub fn compare(reference: &Signals, test: &Signals) -> Result<BTreeMap<String, RmsComparison>> {
     let mut c = BTreeMap::new();
-    for name in reference.shared_channels(test) {
-        let ra = turb_analysis::rms(reference.channel(&name).expect("shared"))?;
-        let rb = turb_analysis::rms(test.channel(&name).expect("shared"))?;
+    for name in shared_channels(reference, test) {
+        let ra = turb_analysis::rms(reference.channel(&name)?)?;
+        let rb = turb_analysis::rms(test.channel(&name)?)?;
         let diff = rb - ra;
         c.insert(
             name,
@@ -84,11 +84,11 @@ impl PairCoherence {
 pub fn coherence(
     reference: &str,
     test: &str,
-    a: &Series,
-    b: &Series,
+    a: &Signals,
+    b: &Signals,
     wp: &ValidWelch,
 ) -> Result<PairCoherence> {
-    let names = a.shared_channels(b);
+    let names = shared_channels(a, b);
     if names.is_empty() {
         return Err(StudyError::Invalid(format!("'{reference}' and '{test}' share no channel")));
     }
@@ -96,8 +96,7 @@ pub fn coherence(
     let mut spectra = Vec::new();
     let mut band = BTreeMap::new();
     for name in &names {
-        let coh =
-            wp.coherence(a.channel(name).expect("shared"), b.channel(name).expect("shared"))?;
+        let coh = wp.coherence(a.channel(name)?, b.channel(name)?)?;
         let in_band: Vec<f64> = coh
             .frequency_hz
             .iter()

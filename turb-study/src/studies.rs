@@ -3,8 +3,7 @@
 //! (`<name>.csv`), a figure (`<name>.png/svg`) and its summary.
 
 use crate::convert::{
-    COMPONENTS, analytic_psd_hz, component, gust_config, method, spectra, theoretical_series,
-    welch_params,
+    COMPONENTS, analytic_psd_hz, gust_config, spectra, theoretical_series, welch_params,
 };
 use crate::error::{Result, StudyError};
 use crate::schema::{
@@ -72,9 +71,8 @@ fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario) -> Result<StudyResul
     // sums run in a fixed order afterwards, so the numbers do not depend on the thread count.
     let mut cfgs = Vec::new();
     for m in &v.methods {
-        let me = method(m)?;
         for dt in &v.dt_s {
-            let cfg = gust_config(t, me, *dt, s.scenario.seed)
+            let cfg = gust_config(t, *m, *dt, s.scenario.seed)
                 .map_err(|e| StudyError::Invalid(format!("studies.{k}: {m} at dt {dt} s: {e}")))?;
             cfgs.push((cfg, (v.duration_s / dt).round() as usize));
         }
@@ -121,7 +119,7 @@ fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario) -> Result<StudyResul
                 json!({"realized_ratio": realized[c], "predicted_ratio": predicted[c]}),
             );
         }
-        sum.insert(m.clone(), Value::Object(ms));
+        sum.insert(m.name().to_string(), Value::Object(ms));
     }
     let figure = variance_figure(v, &names, &cols);
     Ok(StudyResult {
@@ -186,16 +184,16 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
     let t = source(s, &m.source);
     let dt = s.scenario.dt_s;
     let n = (m.duration_s / dt).round() as usize;
-    let ci = GUST_CHANNELS.iter().position(|c| *c == m.component).expect("validated");
-    let comp = component(&m.component).expect("validated");
-    let wp = welch_params(&s.analysis.welch, 1.0 / dt)?.check(n)?;
+    let comp = m.component;
+    let ci = comp.index();
+    let wp = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?;
     let mut names = vec!["frequency_hz".to_string()];
     let mut cols: Vec<Vec<f64>> = Vec::new();
     let mut lines = Vec::new();
     let mut sum = serde_json::Map::new();
     let (lo, hi) = (m.slope_band_hz[0], m.slope_band_hz[1]);
     for (i, me) in m.methods.iter().enumerate() {
-        let g = theoretical_series(t, method(me)?, dt, n, s.scenario.seed, 0)?;
+        let g = theoretical_series(t, *me, dt, n, s.scenario.seed, 0)?;
         let x: Vec<f64> = g.iter().map(|r| r[ci]).collect();
         let p = wp.psd(&x)?;
         if cols.is_empty() {
@@ -203,10 +201,10 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
         }
         let fit = turb_analysis::spectral_slope(&p.frequency_hz, &p.values, lo, hi)?;
         sum.insert(
-            me.clone(),
+            me.name().to_string(),
             json!({"slope": fit.slope, "r_squared": fit.r_squared, "n_points": fit.n_points}),
         );
-        names.push(me.clone());
+        names.push(me.name().to_string());
         cols.push(p.values.clone());
         lines.push(Line {
             label: format!("{me} (slope {:.2})", fit.slope),
@@ -262,7 +260,7 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
         }],
         columns: 1,
     };
-    let summary = json!({"component": m.component, "band_hz": m.slope_band_hz, "methods": sum, "analytic_slope": afit.slope});
+    let summary = json!({"component": m.component.name(), "band_hz": m.slope_band_hz, "methods": sum, "analytic_slope": afit.slope});
     Ok(StudyResult { table, figure, summary })
 }
 
@@ -283,10 +281,10 @@ fn ceti_fit(
     })?;
     let dt = s.scenario.dt_s;
     let n = (s.scenario.duration_s / dt).round() as usize + 1;
-    let g = theoretical_series(t, method(&t.method)?, dt, n, s.scenario.seed, 0)?;
+    let g = theoretical_series(t, t.method, dt, n, s.scenario.seed, 0)?;
     let d = turb_ade::ceti_equivalent(v, &g).map_err(usage)?;
     let x: Vec<f64> = d.iter().map(|r| r[j]).collect();
-    let p = welch_params(&s.analysis.welch, 1.0 / dt)?.check(n)?.psd(&x)?;
+    let p = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?.psd(&x)?;
     let fit = turb_ceti::fit_first_order(&p, c.band_hz[0], c.band_hz[1]).map_err(usage)?;
     let model: Vec<f64> = p
         .frequency_hz

@@ -2,10 +2,9 @@
 //! names that exist, known options, file names that do not collide.
 
 use crate::checks;
-use crate::convert::{gust_config, method, uh60_ceti, welch_params};
-use crate::schema::{self, Scenario};
-use crate::series::GUST_CHANNELS;
-use turb_filters::RateSigns;
+use crate::convert::{gust_config, uh60_ceti, welch_params};
+use crate::schema::{self, FigureKind, Scenario};
+use turb_ceti::CetiKind;
 use turb_spectra::TurbulenceParams;
 
 /// A check's failure: the key and the problem, in one line.
@@ -78,7 +77,7 @@ fn header(s: &Scenario) -> Check {
     checks::check_figure_options(s)?;
     checks::check_file_names(s)?;
     welch_params(&s.analysis.welch, 1.0 / s.scenario.dt_s)
-        .and_then(|w| Ok(w.check(n)?))
+        .check(n)
         .map_err(|e| format!("key 'analysis.welch': {e}"))?;
     if s.scenario.duration_s < 2.0 * s.scenario.dt_s {
         return Err(format!(
@@ -137,19 +136,11 @@ fn sources(s: &Scenario, r: &Refs) -> Check {
         match src {
             schema::Source::Theoretical(t) => {
                 TurbulenceParams::try_from(t).map_err(|e| format!("key 'sources.{k}': {e}"))?;
-                RateSigns::try_from(t).map_err(|e| format!("key 'sources.{k}.signs': {e}"))?;
-                let me = method(&t.method).map_err(|e| format!("key 'sources.{k}.method': {e}"))?;
-                gust_config(t, me, s.scenario.dt_s, 0)
+                gust_config(t, t.method, s.scenario.dt_s, 0)
                     .map_err(|e| format!("key 'sources.{k}': {e}"))?;
             }
             schema::Source::Ceti(c) => {
-                if c.model != "uh60" && c.model != "iris-plus" {
-                    return Err(format!(
-                        "key 'sources.{k}.model': '{}' is not uh60 or iris-plus",
-                        c.model
-                    ));
-                }
-                if c.model == "uh60" {
+                if c.model == CetiKind::Uh60 {
                     uh60_ceti(c).map_err(|e| format!("key 'sources.{k}': {e}"))?;
                 }
             }
@@ -186,12 +177,6 @@ fn vehicles(s: &Scenario) -> Check {
                 "key 'vehicles.{k}.fidelity': a fidelity level applies to a preset, not to a model file"
             ));
         }
-        if v.stabilize != "mirror" && v.stabilize != "none" {
-            return Err(format!(
-                "key 'vehicles.{k}.stabilize': '{}' is not mirror or none",
-                v.stabilize
-            ));
-        }
     }
     Ok(())
 }
@@ -224,11 +209,6 @@ fn studies(s: &Scenario, r: &Refs) -> Check {
         match st {
             schema::Study::VarianceVsDt(v) => {
                 r.theoretical(format!("studies.{k}.source"), &v.source)?;
-                for m in &v.methods {
-                    turb_filters::Method::parse(m).ok_or_else(|| {
-                        format!("key 'studies.{k}.methods': unknown method '{m}'")
-                    })?;
-                }
                 for dt in &v.dt_s {
                     finite_positive(&format!("studies.{k}.dt_s"), *dt)?;
                 }
@@ -239,17 +219,6 @@ fn studies(s: &Scenario, r: &Refs) -> Check {
             }
             schema::Study::MethodPsd(m) => {
                 r.theoretical(format!("studies.{k}.source"), &m.source)?;
-                for me in &m.methods {
-                    turb_filters::Method::parse(me).ok_or_else(|| {
-                        format!("key 'studies.{k}.methods': unknown method '{me}'")
-                    })?;
-                }
-                if !GUST_CHANNELS.contains(&m.component.as_str()) {
-                    return Err(format!(
-                        "key 'studies.{k}.component': '{}' is not u v w p q r",
-                        m.component
-                    ));
-                }
                 finite_positive(&format!("studies.{k}.duration_s"), m.duration_s)?;
             }
             schema::Study::CetiFit(c) => {
@@ -268,15 +237,7 @@ fn studies(s: &Scenario, r: &Refs) -> Check {
 }
 
 fn figures(s: &Scenario, r: &Refs) -> Check {
-    const KINDS: [&str; 6] = ["time", "psd", "time-psd", "rms", "coherence", "singular-values"];
     for (k, f) in &s.figures {
-        if !KINDS.contains(&f.kind.as_str()) {
-            return Err(format!(
-                "key 'figures.{k}.kind': '{}' is not one of {}",
-                f.kind,
-                KINDS.join(", ")
-            ));
-        }
         if f.series.is_empty() {
             return Err(format!("key 'figures.{k}.series': empty"));
         }
@@ -297,7 +258,7 @@ fn figures(s: &Scenario, r: &Refs) -> Check {
         if let Some(a) = &f.analytic {
             r.theoretical(format!("figures.{k}.analytic"), a)?;
         }
-        if f.kind == "coherence" {
+        if f.kind == FigureKind::Coherence {
             for n in &f.series {
                 if !s.analysis.coherence.iter().any(|p| &p.test == n) {
                     return Err(format!(
@@ -306,7 +267,7 @@ fn figures(s: &Scenario, r: &Refs) -> Check {
                 }
             }
         }
-        if f.kind == "singular-values" {
+        if f.kind == FigureKind::SingularValues {
             for n in &f.series {
                 if !matches!(s.sources.get(n), Some(schema::Source::Ade(_))) {
                     return Err(format!("key 'figures.{k}.series': '{n}' is not an ade source"));

@@ -7,7 +7,7 @@ use crate::summary::{Eigenvalue, VehicleSummary};
 use std::path::Path;
 use turb_lti_sim::matrix::to_rows;
 use turb_output::limits::{MAX_SMALL_FILE_BYTES, read_text};
-use turb_vehicles::{Fidelity, LinearVehicle, modes, presets, stabilize_mirror};
+use turb_vehicles::{Fidelity, LinearVehicle, modes, presets};
 
 /// The preset names, for messages.
 pub const PRESET_NAMES: &str = "uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal";
@@ -59,12 +59,8 @@ pub fn prepare(spec: &VehicleSpec, base: &Path) -> Result<StudyVehicle> {
             return Err(StudyError::Invalid("give exactly one of preset and file".into()));
         }
     };
-    let (closed, gain) = if spec.stabilize == "mirror" {
-        let (k, cl) = stabilize_mirror(&open).context(|| "stabilize".into())?;
-        (cl, Some(to_rows(&k)))
-    } else {
-        (open.clone(), None)
-    };
+    let (closed, gain) = spec.stabilize.apply(&open).context(|| "stabilize".into())?;
+    let gain = gain.map(|k| to_rows(&k));
     let summary = VehicleSummary {
         name: open.name.clone(),
         states: open.state_names.clone(),

@@ -77,16 +77,6 @@ impl Fidelity {
         Fidelity::FlappingInflow,
         Fidelity::Full,
     ];
-    /// The kebab-case name (`quasi-static`, `tpp`, `flapping`, `flapping-inflow`, `full`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Fidelity::QuasiStatic => "quasi-static",
-            Fidelity::Tpp => "tpp",
-            Fidelity::Flapping => "flapping",
-            Fidelity::FlappingInflow => "flapping-inflow",
-            Fidelity::Full => "full",
-        }
-    }
     /// Whether states of `kind` stay dynamic at this level.
     pub fn keeps(self, kind: StateKind) -> bool {
         use StateKind::*;
@@ -100,23 +90,13 @@ impl Fidelity {
     }
 }
 
-impl std::fmt::Display for Fidelity {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for Fidelity {
-    type Err = VehicleError;
-    fn from_str(s: &str) -> Result<Self> {
-        Fidelity::ALL.into_iter().find(|f| f.name() == s).ok_or_else(|| VehicleError::Field {
-            field: "fidelity",
-            problem: format!(
-                "unknown level '{s}' (quasi-static, tpp, flapping, flapping-inflow, full)"
-            ),
-        })
-    }
-}
+turb_names::names!(Fidelity, "fidelity", {
+    QuasiStatic => "quasi-static",
+    Tpp => "tpp",
+    Flapping => "flapping",
+    FlappingInflow => "flapping-inflow",
+    Full => "full",
+});
 
 /// What a state describes (for residualization and mode naming).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

@@ -13,7 +13,7 @@
 //!   the gyroscopic disc lag take no gust.
 //!
 //! Outputs are `u v w p q r` (C = [I 0], D = 0). The thesis's crude gust matrices (the u..r
-//! columns of A with and without the kinematic rows) are [`crude_bt`].
+//! columns of A with and without the kinematic rows) are `turb_ade::crude_bt`'s.
 
 use crate::descriptor::Descriptor;
 use crate::dynamics::{Actuation, Fidelity, FullModel, RotorSpec, VehicleSpec};
@@ -504,30 +504,4 @@ impl Helicopter {
             actuation: self.actuation.clone(),
         })
     }
-}
-
-/// The thesis's crude gust matrices: the columns of A of the states `u v w p q r` (a zero
-/// column for any of them the model lacks, as the 4-state Iris model lacks v, w, p, r), with
-/// the kinematic rows (`phi' = p`, `theta' = q`, `psi' = r`) kept (`with_kinematics = true`,
-/// thesis variant a) or zeroed (all three; [`crude_bt_without`] zeroes a chosen set, such as
-/// the thesis's variant b, `phi` and `theta` only).
-pub fn crude_bt(vehicle: &LinearVehicle, with_kinematics: bool) -> Matrix {
-    let rows: &[&str] = if with_kinematics { &[] } else { &["phi", "theta", "psi"] };
-    crude_bt_without(vehicle, rows)
-}
-
-/// The u..r columns of A (by state name, zero where a state is missing) with the rows of the
-/// states named in `zeroed` set to zero.
-pub fn crude_bt_without(vehicle: &LinearVehicle, zeroed: &[&str]) -> Matrix {
-    let n = vehicle.n_states();
-    let drop: Vec<bool> =
-        vehicle.state_names.iter().map(|s| zeroed.contains(&s.as_str())).collect();
-    let cols: Vec<Option<usize>> = ["u", "v", "w", "p", "q", "r"]
-        .iter()
-        .map(|g| vehicle.state_names.iter().position(|s| s == g))
-        .collect();
-    Matrix::from_fn(n, 6, |i, j| match cols[j] {
-        Some(c) if !drop[i] => vehicle.a[i][c],
-        _ => 0.0,
-    })
 }

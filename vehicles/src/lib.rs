@@ -25,9 +25,7 @@ pub mod stabilize;
 
 pub use dynamics::{Actuation, Fidelity, StateKind};
 pub use error::{Result, VehicleError};
-pub use hover::{
-    Airframe, Gearing, Helicopter, HoverParts, Multirotor, RotorControl, crude_bt, crude_bt_without,
-};
-pub use model::{GUST_NAMES, LinearVehicle};
+pub use hover::{Airframe, Gearing, Helicopter, HoverParts, Multirotor, RotorControl};
+pub use model::{GUST_NAMES, GUST_SIGNALS, LinearVehicle};
 pub use rotor::{RotorParams, Spin};
-pub use stabilize::{Mode, modes, stabilize_mirror};
+pub use stabilize::{Mode, Stabilization, modes, stabilize_mirror};

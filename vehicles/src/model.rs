@@ -6,10 +6,14 @@
 use crate::error::{Result, VehicleError};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-use turb_lti_sim::{Matrix, StateSpace, matrix::to_rows};
+use turb_lti_sim::{Interpolation, Matrix, Signals, StateSpace, lsim_signals, matrix::to_rows};
 
 /// Names of the six gust inputs, in `Bt` column order.
 pub const GUST_NAMES: [&str; 6] = ["u_g", "v_g", "w_g", "p_g", "q_g", "r_g"];
+
+/// The channel names of gust signals, in the order of the gust matrix's columns (as
+/// `turb_filters` records them).
+pub const GUST_SIGNALS: [&str; 6] = ["u", "v", "w", "p", "q", "r"];
 
 /// A continuous-time linear vehicle model (hover or any trim) with a gust input matrix.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -147,6 +151,47 @@ impl LinearVehicle {
     /// The gust matrix.
     pub fn bt_matrix(&self) -> Matrix {
         Matrix::from_fn(self.a.len(), 6, |i, j| self.bt[i][j])
+    }
+
+    /// The unit of the gust channels `u v w p q r` this vehicle takes: the unit of its `u`
+    /// state (`ft/s` for every preset) and rad/s.
+    pub fn gust_units(&self) -> [&str; 6] {
+        let speed = self
+            .state_names
+            .iter()
+            .position(|n| n == "u")
+            .and_then(|i| self.state_units.get(i))
+            .map_or("ft/s", String::as_str);
+        [speed, speed, speed, "rad/s", "rad/s", "rad/s"]
+    }
+
+    /// The outputs driven by the gust signals `gusts` (channels `u v w p q r`, in
+    /// [`LinearVehicle::gust_units`], any others ignored) through `(A, Bt, C, 0)`, inputs
+    /// linear between samples: the outputs as signals, named and in units as the vehicle's.
+    pub fn gust_response(&self, gusts: &Signals) -> Result<Signals> {
+        let units = self.gust_units();
+        for (name, unit) in GUST_SIGNALS.iter().zip(units) {
+            gusts.require_unit(name, unit).map_err(turb_lti_sim::LtiError::from)?;
+        }
+        let inputs = gusts.select(&GUST_SIGNALS).map_err(turb_lti_sim::LtiError::from)?;
+        self.respond(&self.gust_system()?, &inputs)
+    }
+
+    /// The outputs driven by the control signals `controls` (channels named as the inputs,
+    /// in their units) through `(A, B, C, D)`, inputs linear between samples.
+    pub fn control_response(&self, controls: &Signals) -> Result<Signals> {
+        for (name, unit) in self.input_names.iter().zip(&self.input_units) {
+            controls.require_unit(name, unit).map_err(turb_lti_sim::LtiError::from)?;
+        }
+        let names: Vec<&str> = self.input_names.iter().map(String::as_str).collect();
+        let inputs = controls.select(&names).map_err(turb_lti_sim::LtiError::from)?;
+        self.respond(&self.state_space()?, &inputs)
+    }
+
+    fn respond(&self, sys: &StateSpace, inputs: &Signals) -> Result<Signals> {
+        let outputs: Vec<(String, String)> =
+            self.output_names.iter().cloned().zip(self.output_units.iter().cloned()).collect();
+        Ok(lsim_signals(sys, inputs, None, Interpolation::Foh, &outputs)?)
     }
 
     /// The system from gusts to outputs, `(A, Bt, C, 0)`.

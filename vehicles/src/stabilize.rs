@@ -7,6 +7,32 @@ use crate::error::Result;
 use crate::model::LinearVehicle;
 use turb_lti_sim::{Matrix, c64, mirror_feedback};
 
+/// Whether a vehicle's loop is closed before it flies a study.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Stabilization {
+    /// The minimum-energy feedback mirroring the right-half-plane poles ([`stabilize_mirror`]),
+    /// as the thesis closes the loop.
+    #[default]
+    Mirror,
+    /// The open loop as it is.
+    None,
+}
+
+turb_names::names!(Stabilization, "stabilization", { Mirror => "mirror", None => "none" });
+
+impl Stabilization {
+    /// The vehicle flown: `v` closed by pole mirroring (with its gain `K`, `u = -K x`), or `v`.
+    pub fn apply(self, v: &LinearVehicle) -> Result<(LinearVehicle, Option<Matrix>)> {
+        match self {
+            Stabilization::Mirror => {
+                let (k, closed) = stabilize_mirror(v)?;
+                Ok((closed, Some(k)))
+            }
+            Stabilization::None => Ok((v.clone(), None)),
+        }
+    }
+}
+
 /// One eigenvalue and its mode name.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mode {

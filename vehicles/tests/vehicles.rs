@@ -7,7 +7,7 @@ use turb_vehicles::hover::quad_mixer;
 use turb_vehicles::presets::{nasa_quad, nasa_quad_params, uh60, uh60_params};
 use turb_vehicles::rotor::{G_FT_S2, Inflow, RHO_SEA_LEVEL_SLUG_FT3, RotorTerms};
 use turb_vehicles::{
-    LinearVehicle, Multirotor, RotorControl, RotorParams, Spin, VehicleError, crude_bt, modes,
+    LinearVehicle, Multirotor, RotorControl, RotorParams, Spin, VehicleError, modes,
     stabilize_mirror,
 };
 
@@ -175,12 +175,6 @@ fn gust_matrix_is_the_aerodynamic_part() {
         // rotational gusts differ from -A by the gyroscopic disc lag only: pitch damping of
         // a rotor includes the lag, the gust response does not
         assert!((v.bt[Q][4] + v.a[Q][Q]).abs() > 1e-3, "{}", v.name);
-        // crude variants
-        let a_cols = crude_bt(&v, true);
-        let no_kin = crude_bt(&v, false);
-        assert_eq!(a_cols[(7, 4)], 1.0);
-        assert_eq!(no_kin[(7, 4)], 0.0);
-        assert_eq!(a_cols[(2, 2)], v.a[2][2]);
     }
 }
 
@@ -393,25 +387,5 @@ fn rate_flapping_signs_of_a_single_rotor() {
         let side = -spin.sign() * 300.0 * q / om;
         assert!((aero.force[1] - side).abs() < 1e-12 * side.abs(), "{spin:?}: {:?}", aero.force);
         assert!((all.force[1] - side).abs() < 1e-12 * side.abs());
-    }
-}
-
-#[test]
-fn crude_gust_matrix_takes_the_columns_by_state_name() {
-    // the 4-state Iris model (u q theta delta_lag) has no v, w, p, r: those columns are zero
-    // (this used to index past the end of A)
-    let v = turb_vehicles::presets::preset("iris-plus-longitudinal").unwrap().unwrap();
-    for kin in [true, false] {
-        let bt = crude_bt(&v, kin);
-        assert_eq!((bt.nrows(), bt.ncols()), (4, 6));
-        for i in 0..4 {
-            let kinematic = v.state_names[i] == "theta";
-            let keep = kin || !kinematic;
-            assert_eq!(bt[(i, 0)], if keep { v.a[i][0] } else { 0.0 });
-            assert_eq!(bt[(i, 4)], if keep { v.a[i][1] } else { 0.0 });
-            for j in [1, 2, 3, 5] {
-                assert_eq!(bt[(i, j)], 0.0);
-            }
-        }
     }
 }

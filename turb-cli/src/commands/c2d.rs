@@ -3,20 +3,9 @@
 use crate::error::{CliError, Context, Result};
 use crate::model_io::{MODEL_EXTENSIONS, read_model, write_model};
 use crate::output::Output;
-use clap::{Args, ValueEnum};
+use clap::Args;
 use turb_lti_sim::{Discretization, ModelFile, c2d};
 use turb_output::number::number;
-
-/// Discretization methods on the command line.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum MethodArg {
-    /// Zero-order hold
-    Zoh,
-    /// First-order (triangle) hold
-    Foh,
-    /// Bilinear transform (see --prewarp)
-    Tustin,
-}
 
 /// Options of `turb c2d`.
 #[derive(Debug, Args)]
@@ -27,9 +16,10 @@ pub struct C2dArgs {
     /// Sample time in seconds
     #[arg(long)]
     pub dt: f64,
-    /// Discretization method
+    /// Discretization method: zero-order hold, first-order (triangle) hold, or the bilinear
+    /// transform (see --prewarp)
     #[arg(long, value_enum, default_value = "zoh")]
-    pub method: MethodArg,
+    pub method: Discretization,
     /// Tustin prewarp frequency in rad/s
     #[arg(long)]
     pub prewarp: Option<f64>,
@@ -43,13 +33,12 @@ pub fn run(args: &C2dArgs) -> Result<()> {
     let output = Output::check(args.output.as_deref(), &MODEL_EXTENSIONS, "-o")?;
     let file = read_model(&args.model)?;
     let sys = file.to_state_space()?;
-    if args.prewarp.is_some() && !matches!(args.method, MethodArg::Tustin) {
-        return Err(CliError::Usage("--prewarp applies to --method tustin only".into()));
-    }
     let method = match args.method {
-        MethodArg::Zoh => Discretization::Zoh,
-        MethodArg::Foh => Discretization::Foh,
-        MethodArg::Tustin => Discretization::Tustin { prewarp_rad_s: args.prewarp },
+        Discretization::Tustin { .. } => Discretization::Tustin { prewarp_rad_s: args.prewarp },
+        _ if args.prewarp.is_some() => {
+            return Err(CliError::Usage("--prewarp applies to --method tustin only".into()));
+        }
+        other => other,
     };
     if sys.is_discrete() {
         return Err(CliError::Usage(format!(

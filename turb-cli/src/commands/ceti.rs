@@ -3,43 +3,19 @@
 use super::vehicle::load;
 use crate::error::{CliError, Result};
 use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS, stdout_bytes};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use turb_ade::hybrid::{HybridModel, iris_mapping};
-use turb_ade::{BtVariant, Weighting, vehicle_mapping_weighted};
+use turb_ade::{AdeModel, BtVariant, Weighting, vehicle_mapping_weighted};
 use turb_output::Format;
 use turb_output::Table;
 use turb_output::limits::{Limits, TEXT_BYTES_PER_VALUE, sample_count};
 use turb_output::number::number;
 
-/// Parses an ADE weighting for clap.
-fn parse_weighting(s: &str) -> std::result::Result<Weighting, String> {
-    s.parse::<Weighting>().map_err(|e| e.to_string())
-}
 use turb_ceti::{
     CetiStream, FirstOrderCeti, NoiseConvention, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients,
     generate,
 };
 use turb_output::{FileTarget, Staged};
-
-/// CETI models available on the command line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum CetiModelArg {
-    /// UH-60 (Lusardi 2004 as in the thesis): channels lat, lon, ped, col in inches
-    Uh60,
-    /// Iris+ class quadrotor: lon = K / (s + a), the physics-derived set (rad/s of rotor speed)
-    IrisPlus,
-    /// The thesis's Hybrid model (ADE only): u, v from the Iris ADE x 0.2, w from the UH-60 collective
-    Hybrid,
-}
-
-/// Noise conventions.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum NoiseArg {
-    /// Continuous white noise of unit intensity (statistics independent of dt)
-    UnitIntensity,
-    /// Unit-variance samples held over each step (MATLAB randn practice; scales with sqrt(dt))
-    UnitVariance,
-}
 
 /// Options shared by `turb ceti` and `turb ade` (sigma, U0, L scale the UH-60 model and the
 /// Hybrid model's collective part; the Iris set is at its derivation condition).
@@ -66,9 +42,11 @@ pub struct CetiArgs {
     /// Seed of the noise streams (one per channel)
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     pub seed: u64,
-    /// Noise convention
+    /// Noise convention: unit-intensity continuous white noise (statistics independent of
+    /// dt), or unit-variance samples held over each step (MATLAB randn practice; scales with
+    /// sqrt(dt))
     #[arg(long, value_enum, default_value = "unit-intensity")]
-    pub noise: NoiseArg,
+    pub noise: NoiseConvention,
     /// Output file (.csv, .npy, .json); CSV on stdout if absent
     #[arg(short = 'o', long)]
     pub output: Option<String>,
@@ -77,39 +55,30 @@ pub struct CetiArgs {
 /// Options of `turb ceti`.
 #[derive(Debug, Args)]
 pub struct CetiCmd {
-    /// CETI model
+    /// CETI model: uh60 (Lusardi 2004 as in the thesis: lat, lon, ped, col in inches) or
+    /// iris-plus (lon = K / (s + a), the physics-derived set)
     #[arg(long, value_enum, default_value = "uh60")]
-    pub model: CetiModelArg,
+    pub model: AdeModel,
     #[allow(missing_docs)] // flattened: documented on its own type
     #[command(flatten)]
     pub common: CetiArgs,
 }
 
-/// Gust-matrix variants.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum BtArg {
-    /// u..r columns of A with the kinematic rows (thesis variant a)
-    Columns,
-    /// the same without the three kinematic rows phi', theta', psi'
-    ColumnsNoKinematics,
-    /// the thesis's variant b: without the phi' and theta' rows only
-    ColumnsNoPhiTheta,
-    /// the vehicle's physics-derived Bt
-    Physics,
-}
-
 /// Options of `turb ade`.
 #[derive(Debug, Args)]
 pub struct AdeCmd {
-    /// CETI model whose inputs are mapped
+    /// CETI model whose inputs are mapped: uh60, iris-plus, or hybrid (the thesis's Hybrid
+    /// model: u, v from the Iris ADE x 0.2, w from the UH-60 collective)
     #[arg(long, value_enum, default_value = "uh60")]
-    pub ceti: CetiModelArg,
-    /// Gust matrix
+    pub ceti: AdeModel,
+    /// Gust matrix: the u..r columns of A with the kinematic rows (thesis variant a), without
+    /// the three kinematic rows, without phi' and theta' only (the thesis's variant b), or the
+    /// vehicle's physics-derived Bt
     #[arg(long, value_enum, default_value = "columns")]
-    pub bt: BtArg,
+    pub bt: BtVariant,
     /// Row weighting of the least-squares fit: none (the thesis's pseudo-inverse, in the
     /// model's units) or row-norm (unit-invariant: rows divided by the controls' authority)
-    #[arg(long, default_value = "none", value_parser = parse_weighting)]
+    #[arg(long, value_enum, default_value = "none")]
     pub weighting: Weighting,
     /// Vehicle whose B is B_CETI and whose A / Bt give the gust matrix (preset or file)
     #[arg(long, default_value = "uh60")]
@@ -146,24 +115,21 @@ fn steps(a: &CetiArgs, limits: &Limits) -> Result<usize> {
 }
 
 fn convention(a: &CetiArgs) -> NoiseConvention {
-    match a.noise {
-        NoiseArg::UnitIntensity => NoiseConvention::UnitIntensity,
-        NoiseArg::UnitVariance => NoiseConvention::UnitVarianceSamples,
-    }
+    a.noise
 }
 
 /// The control stream of `model` (`UH60_CHANNELS`, or `lon` for the Iris) and its sample
 /// count; validates dt, duration and (first) the UH-60 parameters.
-fn control_stream(model: CetiModelArg, a: &CetiArgs) -> Result<(usize, CetiStream)> {
+fn control_stream(model: AdeModel, a: &CetiArgs) -> Result<(usize, CetiStream)> {
     uh60_model(a)?;
     let n = sample_count(a.duration, a.dt, "--duration", "--dt")?;
     let usage = |e: turb_ceti::CetiError| CliError::Usage(e.to_string());
     let tfs = match model {
-        CetiModelArg::Uh60 => uh60_model(a)?.transfer_functions().map_err(usage)?.to_vec(),
-        CetiModelArg::IrisPlus => {
+        AdeModel::Uh60 => uh60_model(a)?.transfer_functions().map_err(usage)?.to_vec(),
+        AdeModel::IrisPlus => {
             vec![FirstOrderCeti::iris_plus_derived().transfer_function().map_err(usage)?]
         }
-        CetiModelArg::Hybrid => {
+        AdeModel::Hybrid => {
             return Err(CliError::Usage(
                 "the hybrid model has no control history of its own: use turb ade --ceti hybrid"
                     .into(),
@@ -218,7 +184,7 @@ pub fn run_ceti(args: &CetiCmd, limits: &Limits) -> Result<()> {
     let output = Output::check(args.common.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
     let (n, mut stream) = control_stream(args.model, &args.common)?;
     let mut names = vec!["time"];
-    if args.model == CetiModelArg::Uh60 {
+    if args.model == AdeModel::Uh60 {
         names.extend(UH60_CHANNELS);
     } else {
         names.push("lon");
@@ -295,7 +261,7 @@ fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Resul
     .map_err(usage)?;
     let n = steps(&args.common, limits)?;
     let time: Vec<f64> = (0..n).map(|k| k as f64 * args.common.dt).collect();
-    let gusts: Vec<[f64; 6]> = if args.ceti == CetiModelArg::Hybrid {
+    let gusts: Vec<[f64; 6]> = if args.ceti == AdeModel::Hybrid {
         h.generate(args.common.dt, n, args.common.seed).map_err(usage)?
     } else {
         let tf = h.lagged_input().map_err(usage)?;
@@ -309,7 +275,7 @@ fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Resul
         let mut d = turb_study::sources::mapping_json(&map, &["u_t", "q_t"], &["delta_lag"]);
         d["vehicle"] = serde_json::json!(iris.name);
         d["iris_ceti"] = serde_json::json!({"gain": h.iris.gain, "break_rad_s": h.iris.break_rad_s, "lag_per_s": h.lag_per_s});
-        if args.ceti == CetiModelArg::Hybrid {
+        if args.ceti == AdeModel::Hybrid {
             d["lateral_scale"] = serde_json::json!(h.lateral_scale);
             d["w_per_col_ft_s_per_in"] = serde_json::json!(h.w_per_col);
         }
@@ -322,7 +288,7 @@ fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Resul
 /// writes for the same options and seed.
 pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
     let outputs = AdeOutputs::check(args)?;
-    if args.ceti != CetiModelArg::Uh60 {
+    if args.ceti != AdeModel::Uh60 {
         return run_small_quad(args, &outputs, limits);
     }
     let vehicle = load(&args.vehicle)?;
@@ -333,15 +299,10 @@ pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
             vehicle.input_names.join(", ")
         )));
     }
-    let variant = match args.bt {
-        BtArg::Columns => BtVariant::Columns,
-        BtArg::ColumnsNoKinematics => BtVariant::ColumnsNoKinematics,
-        BtArg::ColumnsNoPhiTheta => BtVariant::ColumnsNoPhiTheta,
-        BtArg::Physics => BtVariant::Physics,
-    };
+    let variant = args.bt;
     let map = vehicle_mapping_weighted(&vehicle, variant, args.weighting, None)
         .map_err(|e| CliError::Usage(e.to_string()))?;
-    let (n, mut stream) = control_stream(CetiModelArg::Uh60, &args.common)?;
+    let (n, mut stream) = control_stream(AdeModel::Uh60, &args.common)?;
     let mut staged = Staged::new();
     if let Some(target) = &outputs.diagnostics {
         let mut d = turb_study::sources::mapping_json(

@@ -4,7 +4,7 @@ use super::turbulence_args::TurbulenceArgs;
 use crate::error::Result;
 use crate::output::TableOutput;
 use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use std::io::IsTerminal;
 use turb_filters::{GustConfig, Method, RateSigns, SinusoidOptions};
 use turb_output::Format;
@@ -12,46 +12,17 @@ use turb_output::Table;
 use turb_output::limits::{Limits, TEXT_BYTES_PER_VALUE, sample_count};
 use turb_output::number::number;
 
-/// Realization methods.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum MethodArg {
-    /// ZOH forming filters (MATLAB's continuous blocks)
-    Zoh,
-    /// Tustin forming filters (JSBSim ttTustin)
-    Tustin,
-    /// MIL-HDBK-1797 first-order recursion (Dryden only)
-    Recursive,
-    /// Covariance-exact (Van Loan) at any step
-    Exact,
-    /// Sum of sinusoids on the exact spectrum
-    Sinusoids,
-    /// FFT synthesis on the exact spectrum
-    Fft,
-}
-
-/// Sign pairs of the rate filters.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum SignsArg {
-    /// H_q = +.., H_r = -.. (MIL upper signs, MATLAB default)
-    #[value(name = "+q-r")]
-    PlusQMinusR,
-    /// H_q = +.., H_r = +.. (JSBSim)
-    #[value(name = "+q+r")]
-    PlusQPlusR,
-    /// H_q = -.., H_r = +..
-    #[value(name = "-q+r")]
-    MinusQPlusR,
-}
-
 /// Options of `turb gust`.
 #[derive(Debug, Args)]
 pub struct GustArgs {
     #[allow(missing_docs)] // flattened: documented on its own type
     #[command(flatten)]
     pub turbulence: TurbulenceArgs,
-    /// Realization method
+    /// Realization method: ZOH forming filters (MATLAB's continuous blocks), Tustin (JSBSim
+    /// ttTustin), the MIL-HDBK-1797 recursion (Dryden only), covariance-exact (Van Loan) at any
+    /// step, sum of sinusoids or FFT synthesis on the exact spectrum
     #[arg(long, value_enum, default_value = "zoh")]
-    pub method: MethodArg,
+    pub method: Method,
     /// Time step, s
     #[arg(long, allow_hyphen_values = true)]
     pub dt: f64,
@@ -61,9 +32,10 @@ pub struct GustArgs {
     /// Seed of the noise streams
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     pub seed: u64,
-    /// Sign pair of the q and r filters
+    /// Sign pair of the q and r filters: +q-r (MIL upper signs, MATLAB's default), +q+r
+    /// (JSBSim), -q+r
     #[arg(long, value_enum, default_value = "+q-r", allow_hyphen_values = true)]
-    pub signs: SignsArg,
+    pub signs: RateSigns,
     /// Terms per noise channel for --method sinusoids
     #[arg(long, default_value_t = 2048, allow_hyphen_values = true)]
     pub terms: usize,
@@ -92,11 +64,7 @@ pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
     let params = args.turbulence.params()?;
     let n = sample_count(args.duration, args.dt, "--duration", "--dt")?;
     let method = match args.method {
-        MethodArg::Zoh => Method::Zoh,
-        MethodArg::Tustin => Method::Tustin,
-        MethodArg::Recursive => Method::Recursive,
-        MethodArg::Exact => Method::Exact,
-        MethodArg::Sinusoids => {
+        Method::Sinusoids(_) => {
             limits.check(
                 &format!("--terms {}", args.terms),
                 args.terms as f64 * SINUSOID_BYTES_PER_TERM,
@@ -104,13 +72,9 @@ pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
             )?;
             Method::Sinusoids(SinusoidOptions { n_terms: args.terms, ..Default::default() })
         }
-        MethodArg::Fft => Method::Fft,
+        other => other,
     };
-    let signs = match args.signs {
-        SignsArg::PlusQMinusR => RateSigns::PlusQMinusR,
-        SignsArg::PlusQPlusR => RateSigns::PlusQPlusR,
-        SignsArg::MinusQPlusR => RateSigns::MinusQPlusR,
-    };
+    let signs = args.signs;
     let cfg = GustConfig::new(args.turbulence.model(), params, args.turbulence.airspeed, args.dt)
         .method(method)
         .signs(signs)

@@ -4,20 +4,11 @@ use crate::error::{CliError, Result};
 use crate::model_io::read_model;
 use crate::output::TableOutput;
 use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use turb_lti_sim::{Interpolation, LsimStepper, StateSpace, lsim};
 use turb_output::Format;
 use turb_output::Table;
 use turb_output::limits::Limits;
-
-/// Input interpolation on the command line.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum InterpArg {
-    /// Hold each sample (zero-order hold)
-    Zoh,
-    /// Linear between samples (SciPy's default)
-    Foh,
-}
 
 /// Options of `turb lsim`.
 #[derive(Debug, Args)]
@@ -34,7 +25,7 @@ pub struct LsimArgs {
     pub x0: Option<Vec<f64>>,
     /// Input interpolation for a continuous model
     #[arg(long, value_enum, default_value = "foh")]
-    pub interp: InterpArg,
+    pub interp: Interpolation,
     /// Output file (.csv, .npy, .json); CSV on stdout if absent
     #[arg(short = 'o', long)]
     pub output: Option<String>,
@@ -77,10 +68,7 @@ pub fn run(args: &LsimArgs, limits: &Limits) -> Result<()> {
             others
         }
     };
-    let interp = match args.interp {
-        InterpArg::Zoh => Interpolation::Zoh,
-        InterpArg::Foh => Interpolation::Foh,
-    };
+    let interp = args.interp;
     let mut names = vec!["time".to_string()];
     names.extend(file.output_names_or_default());
     let sim =

@@ -1,7 +1,7 @@
 //! `turb simulate`: the response of a (stabilized) vehicle to a gust CSV.
 
-use super::lsim::{InterpArg, Simulation};
-use super::vehicle::{StabilizeArg, prepared};
+use super::lsim::Simulation;
+use super::vehicle::prepared;
 use super::welch_args::column;
 use crate::error::{CliError, Result};
 use crate::output::{Output, TABLE_EXTENSIONS};
@@ -9,6 +9,7 @@ use clap::Args;
 use turb_lti_sim::Interpolation;
 use turb_output::Table;
 use turb_output::limits::Limits;
+use turb_vehicles::Stabilization;
 
 /// Options of `turb simulate`.
 #[derive(Debug, Args)]
@@ -21,10 +22,10 @@ pub struct SimulateArgs {
     pub gusts: String,
     /// Close the loop first (the bare airframes are unstable)
     #[arg(long, value_enum)]
-    pub stabilize: Option<StabilizeArg>,
+    pub stabilize: Option<Stabilization>,
     /// Gust interpolation between samples
     #[arg(long, value_enum, default_value = "foh")]
-    pub interp: InterpArg,
+    pub interp: Interpolation,
     /// Output file (.csv, .npy, .json); CSV on stdout if absent
     #[arg(short = 'o', long)]
     pub output: Option<String>,
@@ -44,10 +45,7 @@ pub fn run(args: &SimulateArgs, limits: &Limits) -> Result<()> {
         .map(|c| column(&table, c, &args.gusts))
         .collect::<Result<_>>()?;
     let sys = v.gust_system().map_err(|e| CliError::Usage(e.to_string()))?;
-    let interp = match args.interp {
-        InterpArg::Zoh => Interpolation::Zoh,
-        InterpArg::Foh => Interpolation::Foh,
-    };
+    let interp = args.interp;
     let mut names = vec!["time".to_string()];
     names.extend(v.output_names.iter().cloned());
     let sim = Simulation { sys: &sys, time: &time, inputs: &cols, x0: None, interp };

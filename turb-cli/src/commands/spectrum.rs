@@ -4,27 +4,10 @@ use super::turbulence_args::TurbulenceArgs;
 use crate::error::{CliError, Context, Result};
 use crate::output::TableOutput;
 use crate::output::{Output, TABLE_EXTENSIONS};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use turb_output::Table;
 use turb_output::limits::Limits;
 use turb_spectra::{Component, Spectra};
-
-/// Component names.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum ComponentArg {
-    /// longitudinal velocity
-    U,
-    /// lateral velocity
-    V,
-    /// vertical velocity
-    W,
-    /// roll rate
-    P,
-    /// pitch rate
-    Q,
-    /// yaw rate
-    R,
-}
 
 /// Options of `turb spectrum`.
 #[derive(Debug, Args)]
@@ -32,9 +15,9 @@ pub struct SpectrumArgs {
     #[allow(missing_docs)] // flattened: documented on its own type
     #[command(flatten)]
     pub turbulence: TurbulenceArgs,
-    /// Component
+    /// Component: u, v, w (length/s), p, q, r (rad/s)
     #[arg(long, value_enum)]
-    pub component: ComponentArg,
+    pub component: Component,
     /// Lowest frequency, rad/s
     #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
     pub omega_min: f64,
@@ -65,14 +48,7 @@ pub fn run(args: &SpectrumArgs, limits: &Limits) -> Result<()> {
         return Err(CliError::Usage(format!("--points must be >= 2, got {n}")));
     }
     limits.check(&format!("--points {n}"), Table::text_bytes(n, 2), "2 columns as text")?;
-    let c = match args.component {
-        ComponentArg::U => Component::U,
-        ComponentArg::V => Component::V,
-        ComponentArg::W => Component::W,
-        ComponentArg::P => Component::P,
-        ComponentArg::Q => Component::Q,
-        ComponentArg::R => Component::R,
-    };
+    let c = args.component;
     let s = Spectra::new(args.turbulence.model(), params);
     let (llo, lhi) = (lo.ln(), hi.ln());
     let omega: Vec<f64> = (0..n)

@@ -4,15 +4,8 @@
 use crate::error::{CliError, Context, Result};
 use crate::model_io::MODEL_EXTENSIONS;
 use crate::output::{Output, stdout_bytes};
-use clap::{Args, ValueEnum};
-use turb_vehicles::{Fidelity, LinearVehicle, modes, presets, stabilize_mirror};
-
-/// Stabilization choices.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum StabilizeArg {
-    /// Minimum-energy feedback mirroring the right-half-plane poles
-    Mirror,
-}
+use clap::Args;
+use turb_vehicles::{Fidelity, LinearVehicle, Stabilization, modes, presets};
 
 /// Options of `turb vehicle`.
 #[derive(Debug, Args)]
@@ -25,7 +18,7 @@ pub struct VehicleArgs {
     pub from: Option<String>,
     /// Model fidelity of a preset: quasi-static (9 states, default), tpp, flapping,
     /// flapping-inflow, full
-    #[arg(long, value_parser = parse_fidelity, conflicts_with = "from")]
+    #[arg(long, value_enum, conflicts_with = "from")]
     pub fidelity: Option<Fidelity>,
     /// Write the quasi-static (9 body states) reduction of the model: of a preset at
     /// --fidelity (default full) the exact residualization, equal to the quasi-static preset;
@@ -34,18 +27,13 @@ pub struct VehicleArgs {
     pub reduce: bool,
     /// Close the loop before writing or describing
     #[arg(long, value_enum)]
-    pub stabilize: Option<StabilizeArg>,
+    pub stabilize: Option<Stabilization>,
     /// Print derivatives, eigenvalues and mode names instead of the model
     #[arg(long)]
     pub describe: bool,
     /// Output file (.json or .toml); JSON on stdout if absent
     #[arg(short = 'o', long)]
     pub output: Option<String>,
-}
-
-/// Parses a fidelity level for clap.
-pub fn parse_fidelity(s: &str) -> std::result::Result<Fidelity, String> {
-    s.parse::<Fidelity>().map_err(|e| e.to_string())
 }
 
 /// A vehicle from a preset name or a file path.
@@ -60,7 +48,7 @@ pub fn load_at(spec: &str, fidelity: Option<Fidelity>) -> Result<LinearVehicle> 
 }
 
 /// The vehicle, closed-loop if asked.
-pub fn prepared(spec: &str, stabilize: Option<StabilizeArg>) -> Result<LinearVehicle> {
+pub fn prepared(spec: &str, stabilize: Option<Stabilization>) -> Result<LinearVehicle> {
     prepared_at(spec, None, stabilize)
 }
 
@@ -68,18 +56,16 @@ pub fn prepared(spec: &str, stabilize: Option<StabilizeArg>) -> Result<LinearVeh
 pub fn prepared_at(
     spec: &str,
     fidelity: Option<Fidelity>,
-    stabilize: Option<StabilizeArg>,
+    stabilize: Option<Stabilization>,
 ) -> Result<LinearVehicle> {
     let v = load_at(spec, fidelity)?;
     close(spec, v, stabilize)
 }
 
-fn close(spec: &str, v: LinearVehicle, stabilize: Option<StabilizeArg>) -> Result<LinearVehicle> {
+fn close(spec: &str, v: LinearVehicle, stabilize: Option<Stabilization>) -> Result<LinearVehicle> {
     Ok(match stabilize {
         None => v,
-        Some(StabilizeArg::Mirror) => {
-            stabilize_mirror(&v).map_err(|e| CliError::Usage(format!("{spec}: {e}")))?.1
-        }
+        Some(s) => s.apply(&v).map_err(|e| CliError::Usage(format!("{spec}: {e}")))?.0,
     })
 }
 
@@ -172,7 +158,7 @@ pub fn run(args: &VehicleArgs) -> Result<()> {
     if args.describe {
         let mut text = describe(&v)?;
         if args.stabilize.is_none() {
-            let closed = close(spec, open, Some(StabilizeArg::Mirror))?;
+            let closed = close(spec, open, Some(Stabilization::Mirror))?;
             text.push_str("closed loop (--stabilize mirror):\n");
             text.push_str(&modes_by_kind(&closed)?);
         }

@@ -1,51 +1,9 @@
 //! Welch options shared by `turb psd` and `turb coherence` (defaults: scipy.signal.welch).
 
 use crate::error::{CliError, Result};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use turb_analysis::{Average, Detrend, Scaling, WelchParams, Window};
 use turb_output::Table;
-
-/// Window names as on the command line.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum WindowArg {
-    /// Periodic Hann (default)
-    Hann,
-    /// Periodic Hamming
-    Hamming,
-    /// Periodic Blackman
-    Blackman,
-    /// Rectangular
-    Boxcar,
-}
-
-/// Detrend names as on the command line.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum DetrendArg {
-    /// Subtract each segment's mean (default)
-    Constant,
-    /// Subtract each segment's least-squares line
-    Linear,
-    /// No detrending
-    None,
-}
-
-/// Scaling names as on the command line.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum ScalingArg {
-    /// units^2/Hz (default)
-    Density,
-    /// units^2
-    Spectrum,
-}
-
-/// Average names as on the command line.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum AverageArg {
-    /// Mean of the segment periodograms (default)
-    Mean,
-    /// Bias-corrected median
-    Median,
-}
 
 /// Welch options.
 #[derive(Debug, Clone, Args)]
@@ -62,18 +20,18 @@ pub struct WelchArgs {
     /// FFT length (zero padding) [default: nperseg]
     #[arg(long, allow_hyphen_values = true)]
     pub nfft: Option<usize>,
-    /// Window
+    /// Window (periodic Hann, Hamming, Blackman; rectangular boxcar)
     #[arg(long, value_enum, default_value = "hann")]
-    pub window: WindowArg,
-    /// Detrend per segment
+    pub window: Window,
+    /// Detrend per segment: the segment's mean, its least-squares line, or none
     #[arg(long, value_enum, default_value = "constant")]
-    pub detrend: DetrendArg,
-    /// Scaling
+    pub detrend: Detrend,
+    /// Scaling: density (units^2/Hz) or spectrum (units^2)
     #[arg(long, value_enum, default_value = "density")]
-    pub scaling: ScalingArg,
-    /// Averaging of segments
+    pub scaling: Scaling,
+    /// Averaging of segments: mean, or the bias-corrected median
     #[arg(long, value_enum, default_value = "mean")]
-    pub average: AverageArg,
+    pub average: Average,
 }
 
 impl WelchArgs {
@@ -95,28 +53,13 @@ impl WelchArgs {
         };
         Ok(WelchParams {
             fs_hz: fs,
-            window: match self.window {
-                WindowArg::Hann => Window::Hann,
-                WindowArg::Hamming => Window::Hamming,
-                WindowArg::Blackman => Window::Blackman,
-                WindowArg::Boxcar => Window::Boxcar,
-            },
+            window: self.window,
             nperseg: self.nperseg,
             noverlap: self.noverlap,
             nfft: self.nfft,
-            detrend: match self.detrend {
-                DetrendArg::Constant => Detrend::Constant,
-                DetrendArg::Linear => Detrend::Linear,
-                DetrendArg::None => Detrend::None,
-            },
-            scaling: match self.scaling {
-                ScalingArg::Density => Scaling::Density,
-                ScalingArg::Spectrum => Scaling::Spectrum,
-            },
-            average: match self.average {
-                AverageArg::Mean => Average::Mean,
-                AverageArg::Median => Average::Median,
-            },
+            detrend: self.detrend,
+            scaling: self.scaling,
+            average: self.average,
             onesided: true,
         })
     }
