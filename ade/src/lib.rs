@@ -170,6 +170,23 @@ fn frob(m: &Matrix) -> f64 {
 impl AdeMapping {
     /// Builds the unweighted mapping for gust matrix `bt` (n x 6) and CETI input matrix
     /// `b_ceti` (n x m).
+    ///
+    /// The thesis's Iris check (`docs/ceti-ade.md` section 4): with `Bt = [[-X_u, 0], [-M_u,
+    /// -M_q], [0, 0]]` and `B = [0, M_delta, 0]'`, a nonzero `M_q` puts the whole control in
+    /// `q_t = -M_delta / M_q delta` and none in `u_t`, and the fit is exact:
+    ///
+    /// ```
+    /// use turb_ade::AdeMapping;
+    /// use turb_lti_sim::Matrix;
+    /// let (xu, mu, mq, md) = (-0.3, 0.05, -1.2, 40.0);
+    /// let bt = Matrix::from_fn(3, 2, |i, j| [[-xu, 0.0], [-mu, -mq], [0.0, 0.0]][i][j]);
+    /// let b = Matrix::from_fn(3, 1, |i, _| [0.0, md, 0.0][i]);
+    /// let map = AdeMapping::new(&bt, &b, None)?;
+    /// assert!(map.mapping[(0, 0)].abs() < 1e-12);                  // u_t
+    /// assert!((map.mapping[(1, 0)] - md / -mq).abs() < 1e-12);     // q_t per delta
+    /// assert!(map.residual < 1e-12);
+    /// # Ok::<(), turb_ade::AdeError>(())
+    /// ```
     pub fn new(bt: &Matrix, b_ceti: &Matrix, tol: Option<f64>) -> Result<Self> {
         Self::weighted(bt, b_ceti, Weighting::None, tol)
     }

@@ -97,6 +97,21 @@ pub const UH60_CHANNELS: [&str; 4] = ["lat", "lon", "ped", "col"];
 
 impl Uh60Ceti {
     /// Validated model: sigma, U0, L finite and > 0.
+    ///
+    /// Under unit-intensity noise `G = K / (s + a)` has variance `K^2 / (2 a)`, so the cyclic
+    /// RMS is `k sigma^(1-p) / (2 sqrt(pi))` whatever U0 and L (`docs/ceti-ade.md` section 2):
+    ///
+    /// ```
+    /// use turb_ceti::{Uh60Ceti, Uh60Coefficients};
+    /// let m = Uh60Ceti::new(Uh60Coefficients::default(), 3.0, 15.0, 26.83)?;
+    /// let (k, p) = (0.08192, 0.6265);
+    /// let closed = k * 3.0_f64.powf(1.0 - p) / (2.0 * std::f64::consts::PI.sqrt());
+    /// assert!((m.cyclic_rms_closed_form() - closed).abs() < 1e-12 * closed);
+    /// let lat = &m.transfer_functions()?[0];                 // lat = K / (s + 2 U0 / L)
+    /// assert!((lat.den()[1] / lat.den()[0] - 2.0 * 15.0 / 26.83).abs() < 1e-12);
+    /// assert!(Uh60Ceti::new(Uh60Coefficients::default(), -3.0, 15.0, 26.83).is_err());
+    /// # Ok::<(), turb_ceti::CetiError>(())
+    /// ```
     pub fn new(
         coefficients: Uh60Coefficients,
         sigma_ft_s: f64,

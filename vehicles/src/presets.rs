@@ -84,7 +84,23 @@ or tail surfaces)."
     }
 }
 
-/// The UH-60A hover model.
+/// The UH-60A hover model: 9 body states, the four mixer inputs in inches, and a hover that
+/// needs stabilizing (the thesis closes the loop).
+///
+/// ```
+/// let v = turb_vehicles::presets::uh60()?;
+/// assert_eq!(v.state_names, ["u", "v", "w", "p", "q", "r", "phi", "theta", "psi"]);
+/// assert_eq!(v.input_names, ["lat", "lon", "ped", "col"]);
+/// assert_eq!(v.gust_units(), ["ft/s", "ft/s", "ft/s", "rad/s", "rad/s", "rad/s"]);
+/// assert_eq!(v.a[7][4], 1.0);                                     // theta' = q
+/// // the two hover oscillations (one entry per complex pair) are unstable; mirroring moves
+/// // exactly those to the left (the heading integrator stays at 0)
+/// let unstable = |v| turb_vehicles::modes(v).map(|m| m.iter().filter(|m| m.eigenvalue.re > 1e-9).count());
+/// assert_eq!(unstable(&v)?, 2);
+/// let (closed, _k) = turb_vehicles::Stabilization::Mirror.apply(&v)?;
+/// assert_eq!(unstable(&closed)?, 0);
+/// # Ok::<(), turb_vehicles::VehicleError>(())
+/// ```
 pub fn uh60() -> Result<LinearVehicle> {
     uh60_params().linearize()
 }
