@@ -67,7 +67,7 @@ pub use mirror::{MirrorFeedback, mirror_feedback};
 pub use model_file::ModelFile;
 pub use noise::{covariance_factor, discretize_noise};
 pub use schur::{RealSchur, real_schur};
-pub use state_space::StateSpace;
+pub use state_space::{StateSpace, SystemNames};
 pub use stepper::DiscreteStepper;
 pub use transfer_function::TransferFunction;
 pub use turb_signals::{SignalError, Signals};

@@ -31,16 +31,30 @@ pub enum Interpolation {
 
 turb_names::names!(Interpolation, "interpolation", { Zoh => "zoh", Foh => "foh" | "linear" });
 
-/// [`lsim`] of signals: the channels of `inputs`, in order, drive the inputs of `sys` (their
-/// count must match), on the grid of `inputs`; the outputs are the signals `outputs`
-/// (`(name, unit)` per output of `sys`). The transposes are done here.
+/// [`lsim`] of signals, on the grid of `inputs`. A system that carries names
+/// ([`StateSpace::named`]) takes its inputs by name, in its units (other channels are
+/// ignored), and names its outputs; an unnamed one takes the channels of `inputs` in order
+/// (their count must match) and names its outputs `y0`, `y1`, ... without units. The
+/// transposes are done here.
 pub fn lsim_signals(
     sys: &StateSpace,
     inputs: &Signals,
     x0: Option<&[f64]>,
     interp: Interpolation,
-    outputs: &[(String, String)],
 ) -> Result<Signals> {
+    let (inputs, outputs) = match sys.names() {
+        Some(n) => {
+            for (name, unit) in &n.inputs {
+                inputs.require_unit(name, unit)?;
+            }
+            let names: Vec<&str> = n.inputs.iter().map(|(n, _)| n.as_str()).collect();
+            (inputs.select(&names)?, n.outputs.clone())
+        }
+        None => {
+            let outputs = (0..sys.n_outputs()).map(|j| (format!("y{j}"), String::new())).collect();
+            (inputs.clone(), outputs)
+        }
+    };
     let m = inputs.n_channels();
     if m != sys.n_inputs() {
         return Err(LtiError::Dimension {
@@ -49,20 +63,13 @@ pub fn lsim_signals(
             got: format!("{m} ({})", inputs.names().join(", ")),
         });
     }
-    if outputs.len() != sys.n_outputs() {
-        return Err(LtiError::Dimension {
-            name: "outputs",
-            expected: format!("{} output names", sys.n_outputs()),
-            got: outputs.len().to_string(),
-        });
-    }
     let mut u = vec![0.0; inputs.len() * m];
     for (k, row) in u.chunks_exact_mut(m.max(1)).enumerate().take(inputs.len()) {
         inputs.frame(k, row);
     }
     let r = lsim(sys, &u, &inputs.time_s(), x0, interp)?;
     let frames: Vec<&[f64]> = r.outputs.chunks_exact(r.n_outputs.max(1)).collect();
-    let (names, units) = outputs.iter().cloned().unzip();
+    let (names, units) = outputs.into_iter().unzip();
     Ok(Signals::from_frames(inputs.dt_s(), names, units, &frames)?)
 }
 

@@ -12,6 +12,13 @@ use faer::{Mat, c64};
 ///
 /// Dimensions: `A` is n x n, `B` n x m, `C` p x n, `D` p x m (n states, m inputs, p outputs).
 /// Construction validates shapes and finiteness, so every `StateSpace` is well formed.
+///
+/// A system may carry the names and units of its states, inputs and outputs (as
+/// python-control's systems do): [`StateSpace::named`]. A simulation of
+/// [`Signals`](turb_signals::Signals)
+/// ([`crate::lsim_signals`]) then reads its inputs by name, checks their units, and names its
+/// outputs. Operations that make a new system (`c2d`, interconnections, feedback) do not carry
+/// the names over.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSpace {
     a: Matrix,
@@ -19,6 +26,23 @@ pub struct StateSpace {
     c: Matrix,
     d: Matrix,
     dt: Option<f64>,
+    names: Option<Box<SystemNames>>,
+}
+
+/// Names and units of a system's channels, one `(name, unit)` pair per channel.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SystemNames {
+    /// The states.
+    pub states: Vec<(String, String)>,
+    /// The inputs.
+    pub inputs: Vec<(String, String)>,
+    /// The outputs.
+    pub outputs: Vec<(String, String)>,
+}
+
+/// `(name, unit)` pairs from parallel lists.
+pub fn pairs(names: &[String], units: &[String]) -> Vec<(String, String)> {
+    names.iter().cloned().zip(units.iter().cloned()).collect()
 }
 
 impl StateSpace {
@@ -68,7 +92,32 @@ impl StateSpace {
         for (name, mat) in [("a", &a), ("b", &b), ("c", &c), ("d", &d)] {
             check_finite(name, mat)?;
         }
-        Ok(Self { a, b, c, d, dt })
+        Ok(Self { a, b, c, d, dt, names: None })
+    }
+
+    /// The system with its channels named: one `(name, unit)` pair per state, input and
+    /// output (a count that differs is an error naming the list).
+    pub fn named(mut self, names: SystemNames) -> Result<Self> {
+        for (what, list, count) in [
+            ("state names", &names.states, self.n_states()),
+            ("input names", &names.inputs, self.n_inputs()),
+            ("output names", &names.outputs, self.n_outputs()),
+        ] {
+            if list.len() != count {
+                return Err(LtiError::Dimension {
+                    name: what,
+                    expected: count.to_string(),
+                    got: list.len().to_string(),
+                });
+            }
+        }
+        self.names = Some(Box::new(names));
+        Ok(self)
+    }
+
+    /// The channel names and units, if the system carries them.
+    pub fn names(&self) -> Option<&SystemNames> {
+        self.names.as_deref()
     }
 
     /// State matrix A (n x n).

@@ -210,3 +210,40 @@ fn the_stepper_behind_lsim_streams_the_same_numbers_and_checks_its_step() {
         assert!(LsimStepper::new(&sys, bad, None, &[0.0], Interpolation::Zoh).is_err(), "{bad}");
     }
 }
+
+/// `lsim_signals` is `lsim` with names: a named system reads its inputs by name (any order,
+/// extra channels ignored) in its units and names its outputs; an unnamed one takes the
+/// channels in order and names its outputs `y0`, `y1`, ...
+#[test]
+fn signals_in_and_out_by_name_and_unit() {
+    use turb_lti_sim::{Signals, SystemNames, lsim_signals};
+    let sys =
+        turb_lti_sim::TransferFunction::new(&[2.0], &[1.0, 3.0]).unwrap().to_state_space().unwrap();
+    let n = 200;
+    let u: Vec<f64> = (0..n).map(|k| ((k * 37 % 11) as f64 - 5.0) / 5.0).collect();
+    let time: Vec<f64> = (0..n).map(|k| k as f64 * 0.05).collect();
+    let direct = lsim(&sys, &u, &time, None, Interpolation::Foh).unwrap().output_column(0);
+    let pair = |n: &str, u: &str| (n.to_string(), u.to_string());
+    let named = sys
+        .clone()
+        .named(SystemNames {
+            states: vec![pair("x", "m")],
+            inputs: vec![pair("force", "N")],
+            outputs: vec![pair("position", "m")],
+        })
+        .unwrap();
+    let noise = vec![9.0; n];
+    let inputs =
+        Signals::new(0.05, &[("other", "s"), ("force", "N")], vec![noise, u.clone()]).unwrap();
+    let y = lsim_signals(&named, &inputs, None, Interpolation::Foh).unwrap();
+    assert_eq!(y.names(), ["position"]);
+    assert_eq!(y.unit("position").unwrap(), "m");
+    assert_eq!(y.channel("position").unwrap(), direct.as_slice());
+    let wrong = Signals::new(0.05, &[("force", "lbf")], vec![u.clone()]).unwrap();
+    let e = lsim_signals(&named, &wrong, None, Interpolation::Foh).unwrap_err().to_string();
+    assert_eq!(e, "channel 'force' is in lbf, expected N");
+    let plain = Signals::new(0.05, &[("a", "")], vec![u]).unwrap();
+    let y = lsim_signals(&sys, &plain, None, Interpolation::Foh).unwrap();
+    assert_eq!(y.channel("y0").unwrap(), direct.as_slice());
+    assert!(sys.named(SystemNames::default()).is_err(), "counts are checked");
+}

@@ -227,7 +227,22 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
         style: LineStyle::Dashed,
         colour: 6,
     });
-    // Reference slopes anchored on the analytic spectrum at the band's low edge.
+    let figure = method_psd_figure(m, dt, &f, &analytic, lines);
+    let summary = json!({"component": m.component.name(), "band_hz": m.slope_band_hz, "methods": sum, "analytic_slope": afit.slope});
+    Ok(StudyResult { table, figure, summary })
+}
+
+/// The method PSDs with the analytic spectrum, and reference slopes -5/3 and -2 anchored on
+/// the analytic spectrum at the fit band's low edge.
+fn method_psd_figure(
+    m: &MethodPsdStudy,
+    dt: f64,
+    f: &[f64],
+    analytic: &[f64],
+    mut lines: Vec<Line>,
+) -> LineFigure {
+    let (lo, hi) = (m.slope_band_hz[0], m.slope_band_hz[1]);
+    let ci = m.component.index();
     let j = f.iter().position(|x| *x >= lo).unwrap_or(1).max(1);
     for (slope, label, colour) in
         [(-5.0 / 3.0, "slope -5/3 (von Karman)", 5), (-2.0, "slope -2 (Dryden)", 7)]
@@ -236,7 +251,7 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
         let ys: Vec<f64> = xs.iter().map(|x| analytic[j] * 3.0 * (x / f[j]).powf(slope)).collect();
         lines.push(Line { label: label.into(), x: xs, y: ys, style: LineStyle::Dashed, colour });
     }
-    let figure = LineFigure {
+    LineFigure {
         title: format!(
             "{}-component PSD by realization method ({} s at dt {} s) against the analytic spectrum",
             m.component, m.duration_s, dt
@@ -259,9 +274,7 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
             legend_lower_left: true,
         }],
         columns: 1,
-    };
-    let summary = json!({"component": m.component.name(), "band_hz": m.slope_band_hz, "methods": sum, "analytic_slope": afit.slope});
-    Ok(StudyResult { table, figure, summary })
+    }
 }
 
 /// CETI extraction delta = B+ Bt x_g from a physics vehicle's response to gusts, and its
@@ -342,6 +355,29 @@ fn ceti_fit(
     Ok(StudyResult { table, figure, summary })
 }
 
+/// `|q / W_noise|` of the CETI and the CETI-ADE path against frequency `w` (rad/s).
+fn ceti_ade_panel(title: String, w: &[f64], ceti: Vec<f64>, ade: Vec<f64>) -> Panel {
+    let line = |label: &str, y: Vec<f64>, style, colour| Line {
+        label: label.into(),
+        x: w.to_vec(),
+        y,
+        style,
+        colour,
+    };
+    Panel {
+        title,
+        x_label: "ω, rad/s".into(),
+        y_label: "|q / W_noise|, rad/s per unit noise".into(),
+        log_x: true,
+        log_y: true,
+        lines: vec![
+            line("CETI", ceti, LineStyle::Solid, 0),
+            line("CETI-ADE", ade, LineStyle::Dashed, 1),
+        ],
+        ..Default::default()
+    }
+}
+
 /// `W_noise -> q` of the Iris CETI path `G(s) H_q,lon(s)` and of the ADE path
 /// `G(s) lag/(s+lag) [m_u H_q,ug(s) + m_q H_q,qg(s)]`, for the model with the hover M_q
 /// (exactly equal: the q_t column of Bt is parallel to B) and with M_q = 0 (u_t only: not equal).
@@ -398,30 +434,7 @@ fn iris_frequency(
         } else {
             format!("M_q = 0 (thesis): u_t only, max |ΔH|/|H| = {max_rel:.2}")
         };
-        panels_mag.push(Panel {
-            title,
-            x_label: "ω, rad/s".into(),
-            y_label: "|q / W_noise|, rad/s per unit noise".into(),
-            log_x: true,
-            log_y: true,
-            lines: vec![
-                Line {
-                    label: "CETI".into(),
-                    x: w.clone(),
-                    y: ceti,
-                    style: LineStyle::Solid,
-                    colour: 0,
-                },
-                Line {
-                    label: "CETI-ADE".into(),
-                    x: w.clone(),
-                    y: ade,
-                    style: LineStyle::Dashed,
-                    colour: 1,
-                },
-            ],
-            ..Default::default()
-        });
+        panels_mag.push(ceti_ade_panel(title, &w, ceti, ade));
     }
     let figure = LineFigure {
         title: "Iris W_noise → q frequency response, CETI and CETI-ADE (open loop)".into(),

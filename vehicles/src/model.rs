@@ -6,7 +6,10 @@
 use crate::error::{Result, VehicleError};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-use turb_lti_sim::{Interpolation, Matrix, Signals, StateSpace, lsim_signals, matrix::to_rows};
+use turb_lti_sim::state_space::pairs;
+use turb_lti_sim::{
+    Interpolation, Matrix, Signals, StateSpace, SystemNames, lsim_signals, matrix::to_rows,
+};
 
 /// Names of the six gust inputs, in `Bt` column order.
 pub const GUST_NAMES: [&str; 6] = ["u_g", "v_g", "w_g", "p_g", "q_g", "r_g"];
@@ -145,7 +148,8 @@ impl LinearVehicle {
 
     /// `(A, B, C, D)` as a continuous state-space system (controls as inputs).
     pub fn state_space(&self) -> Result<StateSpace> {
-        Ok(StateSpace::from_rows(&self.a, &self.b, &self.c, &self.d, None)?)
+        let sys = StateSpace::from_rows(&self.a, &self.b, &self.c, &self.d, None)?;
+        self.name_system(sys, pairs(&self.input_names, &self.input_units))
     }
 
     /// The gust matrix.
@@ -169,36 +173,37 @@ impl LinearVehicle {
     /// [`LinearVehicle::gust_units`], any others ignored) through `(A, Bt, C, 0)`, inputs
     /// linear between samples: the outputs as signals, named and in units as the vehicle's.
     pub fn gust_response(&self, gusts: &Signals) -> Result<Signals> {
-        let units = self.gust_units();
-        for (name, unit) in GUST_SIGNALS.iter().zip(units) {
-            gusts.require_unit(name, unit).map_err(turb_lti_sim::LtiError::from)?;
-        }
-        let inputs = gusts.select(&GUST_SIGNALS).map_err(turb_lti_sim::LtiError::from)?;
-        self.respond(&self.gust_system()?, &inputs)
+        Ok(lsim_signals(&self.gust_system()?, gusts, None, Interpolation::Foh)?)
     }
 
     /// The outputs driven by the control signals `controls` (channels named as the inputs,
     /// in their units) through `(A, B, C, D)`, inputs linear between samples.
     pub fn control_response(&self, controls: &Signals) -> Result<Signals> {
-        for (name, unit) in self.input_names.iter().zip(&self.input_units) {
-            controls.require_unit(name, unit).map_err(turb_lti_sim::LtiError::from)?;
-        }
-        let names: Vec<&str> = self.input_names.iter().map(String::as_str).collect();
-        let inputs = controls.select(&names).map_err(turb_lti_sim::LtiError::from)?;
-        self.respond(&self.state_space()?, &inputs)
-    }
-
-    fn respond(&self, sys: &StateSpace, inputs: &Signals) -> Result<Signals> {
-        let outputs: Vec<(String, String)> =
-            self.output_names.iter().cloned().zip(self.output_units.iter().cloned()).collect();
-        Ok(lsim_signals(sys, inputs, None, Interpolation::Foh, &outputs)?)
+        Ok(lsim_signals(&self.state_space()?, controls, None, Interpolation::Foh)?)
     }
 
     /// The system from gusts to outputs, `(A, Bt, C, 0)`.
     pub fn gust_system(&self) -> Result<StateSpace> {
         let p = self.c.len();
         let zeros = vec![vec![0.0; 6]; p];
-        Ok(StateSpace::from_rows(&self.a, &self.bt, &self.c, &zeros, None)?)
+        let sys = StateSpace::from_rows(&self.a, &self.bt, &self.c, &zeros, None)?;
+        let gusts =
+            GUST_SIGNALS.iter().zip(self.gust_units()).map(|(n, u)| (n.to_string(), u.to_string()));
+        self.name_system(sys, gusts.collect())
+    }
+
+    /// `sys` with the vehicle's state and output names and the given inputs, when every
+    /// name has its unit (a model file may leave units out: the system is then unnamed).
+    fn name_system(&self, sys: StateSpace, inputs: Vec<(String, String)>) -> Result<StateSpace> {
+        let names = SystemNames {
+            states: pairs(&self.state_names, &self.state_units),
+            inputs,
+            outputs: pairs(&self.output_names, &self.output_units),
+        };
+        let complete = names.states.len() == sys.n_states()
+            && names.inputs.len() == sys.n_inputs()
+            && names.outputs.len() == sys.n_outputs();
+        Ok(if complete { sys.named(names)? } else { sys })
     }
 
     /// The quasi-static reduction onto the 9 hover body states `u v w p q r phi theta psi`:
