@@ -43,14 +43,22 @@ pub fn iris_mapping(iris_long: &LinearVehicle) -> Result<AdeMapping> {
             "the Iris model must have states u, q, theta, delta_lag, got {names}"
         )));
     }
-    let a = &iris_long.a;
+    let d = |row: &str, column: &str| {
+        iris_long.derivative(row, column).map_err(|e| AdeError::Mismatch(e.to_string()))
+    };
+    let (xu, mu) = (d("u", "u")?, d("q", "u")?);
     let bt = Matrix::from_fn(3, 2, |i, j| match (i, j) {
-        (0, 0) => -a[0][0],
-        (1, 0) => -a[1][0],
+        (0, 0) => -xu,
+        (1, 0) => -mu,
         _ => 0.0, // M_q = 0: no q_t column (thesis)
     });
-    let b = Matrix::from_fn(3, 1, |i, _| a[i][3]);
+    let control = [d("u", "delta_lag")?, d("q", "delta_lag")?, d("theta", "delta_lag")?];
+    let b = Matrix::from_fn(3, 1, |i, _| control[i]);
     AdeMapping::new(&bt, &b, None)
+}
+
+fn derivative(v: &LinearVehicle, row: &str, column: &str) -> Result<f64> {
+    v.derivative(row, column).map_err(|e| AdeError::Mismatch(e.to_string()))
 }
 
 impl HybridModel {
@@ -64,7 +72,7 @@ impl HybridModel {
         uh60: Uh60Ceti,
     ) -> Result<Self> {
         let map = iris_mapping(iris_long)?;
-        let lag = -iris_long.a[3][3];
+        let lag = -derivative(iris_long, "delta_lag", "delta_lag")?;
         let iw = uh60_vehicle.state_names.iter().position(|s| s == "w");
         let ic = uh60_vehicle.input_names.iter().position(|s| s == "col");
         let (Some(iw), Some(ic)) = (iw, ic) else {
@@ -72,7 +80,7 @@ impl HybridModel {
                 "the UH-60 model needs a w state and a col input".into(),
             ));
         };
-        let zw = uh60_vehicle.a[iw][iw];
+        let zw = derivative(uh60_vehicle, "w", "w")?;
         if zw == 0.0 {
             return Err(AdeError::Mismatch(
                 "Z_w = 0: w_t = (Z_col / Z_w) delta_col is undefined".into(),

@@ -165,7 +165,7 @@ pub fn iris_ade(
         StudyError::Invalid(format!("sources.{k}: CETI '{ceti_name}' has no lon channel"))
     })?;
     let map = turb_ade::hybrid::iris_mapping(v).context(|| k.into())?;
-    let lag = -v.a[3][3];
+    let lag = -v.derivative("delta_lag", "delta_lag")?;
     let tf = TransferFunction::new(&[lag], &[1.0, lag])?.to_state_space()?;
     let lagged = lsim(&tf, lon, &c.time_s(), None, Interpolation::Foh)?.output_column(0);
     let (mu, mq) = (map.mapping[(0, 0)], map.mapping[(1, 0)]);

@@ -398,16 +398,17 @@ fn iris_frequency(
     let mut sum = serde_json::Map::new();
     for (case, mq) in [("mq_hover", None), ("mq_zero", Some(0.0))] {
         let long = turb_vehicles::presets::iris_longitudinal(hover, mq, 20.0, 0.02).map_err(err)?;
-        let lag = -long.a[3][3];
-        let a = &long.a;
-        let mq_val = a[1][1];
+        let d = |row: &str, column: &str| long.derivative(row, column);
+        let lag = -d("delta_lag", "delta_lag")?;
+        let (xu, mu, mq_val) = (d("u", "u")?, d("q", "u")?, d("q", "q")?);
         let bt = Matrix::from_fn(3, 2, |i, j| match (i, j) {
-            (0, 0) => -a[0][0],
-            (1, 0) => -a[1][0],
+            (0, 0) => -xu,
+            (1, 0) => -mu,
             (1, 1) => -mq_val,
             _ => 0.0,
         });
-        let b = Matrix::from_fn(3, 1, |i, _| a[i][3]);
+        let control = [d("u", "delta_lag")?, d("q", "delta_lag")?, d("theta", "delta_lag")?];
+        let b = Matrix::from_fn(3, 1, |i, _| control[i]);
         let map = turb_ade::AdeMapping::new(&bt, &b, None).map_err(usage)?;
         let (mu, mqg) = (map.mapping[(0, 0)], map.mapping[(1, 0)]);
         let hc = long.state_space().map_err(err)?.freq_response(&w)?;

@@ -157,6 +157,19 @@ impl LinearVehicle {
         Matrix::from_fn(self.a.len(), 6, |i, j| self.bt[i][j])
     }
 
+    /// The stability derivative `dx_row'/dx_column` (the entry of A in the row of state
+    /// `row` and the column of state `column`, by name: `derivative("q", "u")` is `M_u`), in
+    /// the units of `row` per second per unit of `column`.
+    pub fn derivative(&self, row: &str, column: &str) -> Result<f64> {
+        let index = |name: &str| {
+            self.state_names.iter().position(|s| s == name).ok_or_else(|| VehicleError::Field {
+                field: "state_names",
+                problem: format!("no state '{name}' (states: {})", self.state_names.join(", ")),
+            })
+        };
+        Ok(self.a[index(row)?][index(column)?])
+    }
+
     /// The unit of the gust channels `u v w p q r` this vehicle takes: the unit of its `u`
     /// state (`ft/s` for every preset) and rad/s.
     pub fn gust_units(&self) -> [&str; 6] {

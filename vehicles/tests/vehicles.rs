@@ -389,3 +389,14 @@ fn rate_flapping_signs_of_a_single_rotor() {
         assert!((all.force[1] - side).abs() < 1e-12 * side.abs());
     }
 }
+
+#[test]
+fn derivatives_are_read_by_state_name() {
+    let v = uh60().unwrap();
+    assert_eq!(v.derivative("theta", "q").unwrap(), 1.0, "theta' = q");
+    let (w, q) = (2, 4);
+    assert_eq!(v.derivative("w", "w").unwrap(), v.a[w][w]);
+    assert_eq!(v.derivative("q", "w").unwrap(), v.a[q][w]);
+    let e = v.derivative("q", "delta_lag").unwrap_err().to_string();
+    assert!(e.contains("no state 'delta_lag'") && e.contains("u, v, w"), "{e}");
+}
