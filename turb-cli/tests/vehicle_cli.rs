@@ -32,7 +32,7 @@ fn vehicle_files_equal_the_presets() {
 fn fidelity_levels_describe_and_reduce() {
     use turb_vehicles::Fidelity;
     let dir = tempfile::tempdir().unwrap();
-    for level in Fidelity::ALL {
+    for &level in Fidelity::VARIANTS {
         let lib = presets::preset_at("uh60", level).unwrap().unwrap();
         let (code, out, err) = turb(&["vehicle", "--preset", "uh60", "--fidelity", level.name()]);
         assert_eq!(code, 0, "{err}");

@@ -11,10 +11,6 @@ use turb_ceti::{Uh60Ceti, Uh60Coefficients};
 use turb_filters::{GustConfig, Method, ValidGustConfig};
 use turb_spectra::{Component, LengthUnit, Spectra, TurbulenceParams};
 
-/// The gust components in channel order `u v w p q r`.
-pub const COMPONENTS: [Component; 6] =
-    [Component::U, Component::V, Component::W, Component::P, Component::Q, Component::R];
-
 fn invalid(message: String) -> StudyError {
     StudyError::Invalid(message)
 }

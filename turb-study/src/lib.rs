@@ -107,27 +107,25 @@ pub fn load(path: &str) -> Result<Scenario> {
     Ok(s)
 }
 
-/// Resolves `s` (read from `scenario_file`), runs it and writes it into the output folder
-/// `out` through [`turb_output::OutputDir`]: `out` is checked and locked before any work
-/// (never the current folder or one above it, one holding an input, or a folder turb did not
-/// write), the results are written into a staging folder, and only a complete result is
-/// swapped into place, atomically. A failure leaves `out` as it was; errors name the scenario
-/// file and the key.
+/// Runs `plan` (resolved from the scenario file `scenario_file`) and writes it into the
+/// output folder `out` through [`turb_output::OutputDir`]: `out` is checked and locked before
+/// any work (never the current folder or one above it, one holding an input, or a folder turb
+/// did not write), the results are written into a staging folder, and only a complete result
+/// is swapped into place, atomically. A failure leaves `out` as it was; errors name the
+/// scenario file and the key.
 pub fn run_to_folder(
-    s: Scenario,
+    plan: &Plan,
     scenario_file: &Path,
     out: &Path,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Results> {
-    let base = scenario_file.parent().unwrap_or(Path::new("."));
-    let inputs = inputs(&s, scenario_file)?;
+    let mut inputs = vec![scenario_file.to_path_buf()];
+    inputs.extend(plan.inputs().iter().cloned());
     let refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
-    let name = s.scenario.name.clone();
-    let context = || scenario_file.display().to_string();
-    let plan = Plan::resolve(s, base).context(context)?;
     let dir = turb_output::OutputDir::prepare(out, &refs)?;
+    let context = || scenario_file.display().to_string();
     let results = plan.execute(progress).context(context)?;
     results.write(dir.staging()).context(context)?;
-    dir.commit(&name)?;
+    dir.commit(&plan.scenario().scenario.name)?;
     Ok(results)
 }

@@ -81,7 +81,9 @@ impl Results {
             st.table
                 .write_csv_file(&out.join(format!("{k}.csv")))
                 .context(|| format!("key 'studies.{k}'"))?;
-            write_figure(&Figure::Line(st.figure.clone()), out, k)
+            #[cfg(feature = "plot")]
+            st.figure
+                .write(&out.join(k).to_string_lossy())
                 .context(|| format!("key 'studies.{k}'"))?;
         }
         for (k, f) in &self.figures {

@@ -265,32 +265,31 @@ impl TheoreticalSource {
         }
     }
 
-    fn pick(&self, ft: Option<f64>, m: Option<f64>) -> Result<Option<f64>, String> {
-        Ok(if self.units()? == LengthUnit::Meters { m } else { ft })
-    }
-
-    /// The turbulence description, in the source's unit ([`Self::units`]).
+    /// The description, in the source's unit ([`Self::units`]).
     pub fn description(&self) -> Result<TurbulenceSpec, String> {
-        let span = self.pick(self.span_ft, self.span_m)?.ok_or("give span_ft (or span_m)")?;
+        let units = self.units()?;
+        let pick =
+            |ft: Option<f64>, m: Option<f64>| if units == LengthUnit::Meters { m } else { ft };
         Ok(TurbulenceSpec {
             spec: self.spec,
-            altitude: self.pick(self.altitude_ft, self.altitude_m)?,
-            w20: self.pick(self.w20_ft_s, self.w20_m_s)?,
+            altitude: pick(self.altitude_ft, self.altitude_m),
+            w20: pick(self.w20_ft_s, self.w20_m_s),
             severity: self.severity,
             exceedance: self.exceedance,
-            sigma: self.pick(self.sigma_ft_s, self.sigma_m_s)?,
-            length: self.pick(self.length_ft, self.length_m)?,
-            span,
-            units: self.units()?,
+            sigma: pick(self.sigma_ft_s, self.sigma_m_s),
+            length: pick(self.length_ft, self.length_m),
+            span: pick(self.span_ft, self.span_m).ok_or("give span_ft (or span_m)")?,
+            units,
         })
     }
 
     /// The airspeed, ft/s (given as `airspeed_ft_s` or `airspeed_m_s`).
     pub fn airspeed_ft_s(&self) -> Result<f64, String> {
-        let v = self
-            .pick(self.airspeed_ft_s, self.airspeed_m_s)?
-            .ok_or("give airspeed_ft_s (or airspeed_m_s)")?;
-        Ok(self.units()?.to_feet(v))
+        match self.units()? {
+            LengthUnit::Meters => self.airspeed_m_s.map(|v| LengthUnit::Meters.to_feet(v)),
+            LengthUnit::Feet => self.airspeed_ft_s,
+        }
+        .ok_or_else(|| "give airspeed_ft_s (or airspeed_m_s)".to_string())
     }
 }
 

@@ -2,7 +2,7 @@
 //! histories (UH-60, Iris+), the Hybrid model, and the ADE mappings of CETI histories through
 //! a vehicle. Each returns its series and its record in `summary.json`.
 
-use crate::convert::{COMPONENTS, gust_config, spectra, uh60_ceti};
+use crate::convert::{gust_config, spectra, uh60_ceti};
 use crate::error::{Context, Result, StudyError};
 use crate::schema::{AdeSource, CetiSource, HybridSource, TheoreticalSource};
 use crate::series::{Signals, gusts};
@@ -11,7 +11,7 @@ use turb_ceti::{
     CetiKind, FirstOrderCeti, NoiseConvention, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients,
 };
 use turb_lti_sim::{Interpolation, TransferFunction, lsim};
-use turb_spectra::TurbulenceParams;
+use turb_spectra::{Component, TurbulenceParams};
 use turb_vehicles::LinearVehicle;
 
 /// A theoretical source: `n` samples at `dt_s` of its method, with the analytic standard
@@ -26,7 +26,7 @@ pub fn theoretical(
     let g = cfg.generate(n, 0)?.samples;
     let p = TurbulenceParams::try_from(t)?;
     let sp = spectra(t)?;
-    let analytic_std: Vec<f64> = COMPONENTS.iter().map(|c| sp.variance(*c).sqrt()).collect();
+    let analytic_std: Vec<f64> = Component::ALL.iter().map(|c| sp.variance(*c).sqrt()).collect();
     // Sampling error of a realized sigma over the record: for an exponential correlation
     // with time tau = L / V the variance estimate has relative variance 2 tau / T (T >> tau),
     // so sigma has relative standard error sqrt(tau / (2 T)).

@@ -2,9 +2,7 @@
 //! method, CETI extraction and fit, the Iris frequency response. Each gives a table
 //! (`<name>.csv`), a figure (`<name>.png/svg`) and its summary.
 
-use crate::convert::{
-    COMPONENTS, analytic_psd_hz, gust_config, spectra, theoretical_series, welch_params,
-};
+use crate::convert::{analytic_psd_hz, gust_config, spectra, theoretical_series, welch_params};
 use crate::error::{Result, StudyError};
 use crate::schema::{
     CetiFitStudy, IrisFrequencyStudy, MethodPsdStudy, Scenario, Source, Study, TheoreticalSource,
@@ -19,6 +17,7 @@ use turb_ceti::FirstOrderCeti;
 use turb_lti_sim::Matrix;
 use turb_output::Table;
 use turb_plot::{Line, LineFigure, LineStyle, Panel};
+use turb_spectra::Component;
 use turb_vehicles::LinearVehicle;
 
 /// What a study gives: its table, its figure and its record in `summary.json`.
@@ -63,7 +62,7 @@ pub fn run_study(
 fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario) -> Result<StudyResult> {
     let t = source(s, &v.source);
     let analytic = spectra(t)?;
-    let var_a: Vec<f64> = COMPONENTS.iter().map(|c| analytic.variance(*c)).collect();
+    let var_a: Vec<f64> = Component::ALL.iter().map(|c| analytic.variance(*c)).collect();
     let mut names = vec!["dt_s".to_string()];
     let mut cols = vec![v.dt_s.clone()];
     let mut sum = serde_json::Map::new();

@@ -99,3 +99,26 @@ fn errors_name_the_whole_key() {
     let e = err("altitude_ft = 20.0\nw20_ft_s = 15.0\nspan_ft = 26.0");
     assert!(e.contains("airspeed_ft_s"), "{e}");
 }
+
+/// Malformed `kind` entries and non-finite, zero or huge values in SI keys are refused with
+/// the key, never a panic.
+#[test]
+fn malformed_kinds_and_values_are_refused_naming_the_key() {
+    let ok = "altitude_m = 6.096\nw20_m_s = 4.572\nairspeed_m_s = 4.572\nspan_m = 7.9248";
+    let text = scenario(ok);
+    let e = |t: String| turb_study::parse(&t, "s.toml").unwrap_err().to_string();
+    let missing = e(text.replace("kind = \"theoretical\"\n", ""));
+    assert!(missing.contains("key 'sources.gust.kind': missing (theoretical, ceti"), "{missing}");
+    let number = e(text.replace("kind = \"theoretical\"", "kind = 3"));
+    assert!(number.contains("key 'sources.gust.kind': not a string"), "{number}");
+    for (from, to, what) in [
+        ("altitude_m = 6.096", "altitude_m = nan", "altitude"),
+        ("altitude_m = 6.096", "altitude_m = 0.0", "altitude"),
+        ("altitude_m = 6.096", "altitude_m = 1e308", "altitude"),
+        ("airspeed_m_s = 4.572", "airspeed_m_s = 0.0", "airspeed"),
+        ("span_m = 7.9248", "span_m = -1.0", "span"),
+    ] {
+        let msg = e(text.replace(from, to));
+        assert!(msg.contains("key 'sources.gust'") && msg.contains(what), "{to}: {msg}");
+    }
+}

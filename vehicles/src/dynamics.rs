@@ -69,14 +69,6 @@ pub enum Fidelity {
 }
 
 impl Fidelity {
-    /// Every level, lowest first.
-    pub const ALL: [Fidelity; 5] = [
-        Fidelity::QuasiStatic,
-        Fidelity::Tpp,
-        Fidelity::Flapping,
-        Fidelity::FlappingInflow,
-        Fidelity::Full,
-    ];
     /// Whether states of `kind` stay dynamic at this level.
     pub fn keeps(self, kind: StateKind) -> bool {
         use StateKind::*;

@@ -23,7 +23,7 @@ fn rel_diff(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
 fn check(parts: &HoverParts, label: &str) {
     let qs = parts.at(Fidelity::QuasiStatic).unwrap();
     assert_eq!(qs.n_states(), 9);
-    for level in Fidelity::ALL {
+    for &level in Fidelity::VARIANTS {
         let r: LinearVehicle = parts.residualized(level).unwrap();
         assert_eq!(r.state_names, qs.state_names, "{label} {level}");
         for (what, x, y) in [("A", &r.a, &qs.a), ("B", &r.b, &qs.b), ("Bt", &r.bt, &qs.bt)] {
@@ -86,7 +86,7 @@ fn model_orders_per_level() {
     let h = uh60_params();
     let n = |l| h.linearize_at(l).unwrap().n_states();
     assert_eq!(
-        Fidelity::ALL.map(n),
+        Fidelity::VARIANTS.iter().map(|l| n(*l)).collect::<Vec<_>>(),
         [9, 9 + 2 + 2, 9 + 8 + 8, 9 + 8 + 8 + 3 + 1, 9 + 8 + 8 + 3 + 1 + 4]
     );
     // NASA quad, RPM: 4 x (3 blades: flap 6, inflow 1), 4 motors

@@ -6,7 +6,7 @@ use serde_json::{Map, Value, json};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use turb_output::limits::Limits;
-use turb_study::{Plan, Scenario};
+use turb_study::Plan;
 
 /// Stages the scenario runner reports (for the progress bar's length).
 const STAGES: u64 = 6;
@@ -26,9 +26,9 @@ fn write(path: &Path, text: &str) -> Result<(), String> {
     turb_output::write_file(path, text.as_bytes()).map_err(|e| e.to_string())
 }
 
-/// The scenario files of `folder`, sorted, parsed and (with `quick`) shortened, with the
-/// memory each run holds checked against the default cap.
-fn scenarios(o: &Options) -> Result<Vec<(PathBuf, Scenario)>, String> {
+/// The scenario files of `folder`, sorted, parsed, (with `quick`) shortened and resolved,
+/// with the memory each run holds checked against the default cap.
+fn scenarios(o: &Options) -> Result<Vec<(PathBuf, Plan)>, String> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(&o.scenarios)
         .map_err(|e| format!("{}: {e}", o.scenarios.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
@@ -47,10 +47,10 @@ fn scenarios(o: &Options) -> Result<Vec<(PathBuf, Scenario)>, String> {
                 Some(q) => s.quick(q),
                 None => s,
             };
-            Plan::resolve(s.clone(), &o.scenarios)
-                .and_then(|p| p.check_memory(&limits))
+            let plan = Plan::resolve(s, &o.scenarios)
+                .and_then(|p| p.check_memory(&limits).map(|()| p))
                 .map_err(|e| format!("{}: {e}", f.display()))?;
-            Ok((f, s))
+            Ok((f, plan))
         })
         .collect()
 }
@@ -63,8 +63,9 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
     let scenarios = scenarios(o)?;
     let template_path = o.scenarios.join("REPORT.template.md");
     let mut inputs: Vec<PathBuf> = vec![template_path.clone()];
-    for (f, s) in &scenarios {
-        inputs.extend(turb_study::inputs(s, f).map_err(|e| e.to_string())?);
+    for (f, plan) in &scenarios {
+        inputs.push(f.clone());
+        inputs.extend(plan.inputs().iter().cloned());
     }
     let refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
     let dir = turb_output::OutputDir::prepare(&o.out, &refs).map_err(|e| e.to_string())?;
@@ -80,19 +81,17 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
     );
     let mut summary = Map::new();
     let mut timings = Map::new();
-    for (file, s) in &scenarios {
-        let name = s.scenario.name.clone();
+    for (file, plan) in &scenarios {
+        let name = plan.scenario().scenario.name.clone();
         let t0 = Instant::now();
         let mut first = true;
-        let report = Plan::resolve(s.clone(), &o.scenarios)
-            .and_then(|plan| {
-                plan.execute(&mut |stage| {
-                    if !first {
-                        bar.inc(1);
-                    }
-                    first = false;
-                    bar.set_message(format!("{name}: {stage}"));
-                })
+        let report = plan
+            .execute(&mut |stage| {
+                if !first {
+                    bar.inc(1);
+                }
+                first = false;
+                bar.set_message(format!("{name}: {stage}"));
             })
             .and_then(|r| r.write(&staging.join(&name)).map(|()| r))
             .map_err(|e| format!("{}: {e}", file.display()))?;

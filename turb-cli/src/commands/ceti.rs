@@ -114,10 +114,6 @@ fn steps(a: &CetiArgs, limits: &Limits) -> Result<usize> {
     Ok(n)
 }
 
-fn convention(a: &CetiArgs) -> NoiseConvention {
-    a.noise
-}
-
 /// The control stream of `model` (`UH60_CHANNELS`, or `lon` for the Iris) and its sample
 /// count; validates dt, duration and (first) the UH-60 parameters.
 fn control_stream(model: AdeModel, a: &CetiArgs) -> Result<(usize, CetiStream)> {
@@ -136,7 +132,7 @@ fn control_stream(model: AdeModel, a: &CetiArgs) -> Result<(usize, CetiStream)> 
             ));
         }
     };
-    let stream = CetiStream::new(&tfs, a.dt, a.seed, convention(a)).map_err(usage)?;
+    let stream = CetiStream::new(&tfs, a.dt, a.seed, a.noise).map_err(usage)?;
     Ok((n, stream))
 }
 
@@ -265,7 +261,7 @@ fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Resul
         h.generate(args.common.dt, n, args.common.seed).map_err(usage)?
     } else {
         let tf = h.lagged_input().map_err(usage)?;
-        let d = generate(&[tf], args.common.dt, n, args.common.seed, convention(&args.common))
+        let d = generate(&[tf], args.common.dt, n, args.common.seed, args.common.noise)
             .map_err(|e| CliError::Usage(e.to_string()))?;
         d.iter().map(|r| [h.u_per_delta * r[0], 0.0, 0.0, 0.0, 0.0, 0.0]).collect()
     };

@@ -75,7 +75,7 @@ pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
         other => other,
     };
     let signs = args.signs;
-    let cfg = GustConfig::new(args.turbulence.model(), params, args.turbulence.airspeed, args.dt)
+    let cfg = GustConfig::new(args.turbulence.model, params, args.turbulence.airspeed, args.dt)
         .method(method)
         .signs(signs)
         .seed(args.seed)

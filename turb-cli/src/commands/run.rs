@@ -38,20 +38,18 @@ pub fn run(args: &RunArgs, limits: &Limits) -> Result<()> {
     }
     let file = Path::new(&args.scenario);
     let base = file.parent().unwrap_or(Path::new("."));
-    Plan::resolve(s.clone(), base)
-        .and_then(|p| p.check_memory(limits))
-        .context(|| args.scenario.clone())?;
-    let out = args
-        .out
-        .as_ref()
-        .map_or_else(|| PathBuf::from("results").join(&s.scenario.name), PathBuf::from);
+    let plan = Plan::resolve(s, base).context(|| args.scenario.clone())?;
+    plan.check_memory(limits).context(|| args.scenario.clone())?;
+    let name = plan.scenario().scenario.name.clone();
+    let out = args.out.as_ref().map_or_else(|| PathBuf::from("results").join(&name), PathBuf::from);
     let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
     bar.set_style(
         ProgressStyle::with_template("{spinner} {prefix}: {msg} [{elapsed}]").expect("template"),
     );
-    bar.set_prefix(s.scenario.name.clone());
-    let report =
-        turb_study::run_to_folder(s, file, &out, &mut |stage| bar.set_message(stage.to_string()));
+    bar.set_prefix(name);
+    let report = turb_study::run_to_folder(&plan, file, &out, &mut |stage| {
+        bar.set_message(stage.to_string())
+    });
     bar.finish_and_clear();
     report.map(|_| ()).map_err(CliError::from)
 }

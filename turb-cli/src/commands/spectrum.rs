@@ -49,7 +49,7 @@ pub fn run(args: &SpectrumArgs, limits: &Limits) -> Result<()> {
     }
     limits.check(&format!("--points {n}"), Table::text_bytes(n, 2), "2 columns as text")?;
     let c = args.component;
-    let s = Spectra::new(args.turbulence.model(), params);
+    let s = Spectra::new(args.turbulence.model, params);
     let (llo, lhi) = (lo.ln(), hi.ln());
     let omega: Vec<f64> = (0..n)
         .map(

@@ -48,16 +48,6 @@ pub struct TurbulenceArgs {
 }
 
 impl TurbulenceArgs {
-    /// The model.
-    pub fn model(&self) -> Model {
-        self.model
-    }
-
-    /// The length unit.
-    pub fn units(&self) -> LengthUnit {
-        self.units
-    }
-
     /// The turbulence description the options give (the one `turb_spectra::TurbulenceSpec`
     /// scenarios use too).
     pub fn description(&self) -> TurbulenceSpec {
