@@ -37,7 +37,7 @@ pub struct HybridModel {
 /// `Bt = [[-X_u, 0], [-M_u, 0], [0, 0]]` for `[u_t, q_t]` and `B_CETI = [0, M_delta, 0]'`
 /// acting through the lagged input, from the 4-state model `u q theta delta_lag`.
 pub fn iris_mapping(iris_long: &LinearVehicle) -> Result<AdeMapping> {
-    let names = iris_long.state_names.join(",");
+    let names = iris_long.state_names().join(",");
     if names != "u,q,theta,delta_lag" {
         return Err(AdeError::Mismatch(format!(
             "the Iris model must have states u, q, theta, delta_lag, got {names}"
@@ -73,13 +73,9 @@ impl HybridModel {
     ) -> Result<Self> {
         let map = iris_mapping(iris_long)?;
         let lag = -derivative(iris_long, "delta_lag", "delta_lag")?;
-        let iw = uh60_vehicle.state_names.iter().position(|s| s == "w");
-        let ic = uh60_vehicle.input_names.iter().position(|s| s == "col");
-        let (Some(iw), Some(ic)) = (iw, ic) else {
-            return Err(AdeError::Mismatch(
-                "the UH-60 model needs a w state and a col input".into(),
-            ));
-        };
+        let z_col = uh60_vehicle.control_derivative("w", "col").map_err(|e| {
+            AdeError::Mismatch(format!("the UH-60 model needs a w state and a col input: {e}"))
+        })?;
         let zw = derivative(uh60_vehicle, "w", "w")?;
         if zw == 0.0 {
             return Err(AdeError::Mismatch(
@@ -92,7 +88,7 @@ impl HybridModel {
             u_per_delta: map.mapping[(0, 0)],
             lateral_scale: 0.2,
             uh60,
-            w_per_col: uh60_vehicle.b[iw][ic] / zw,
+            w_per_col: z_col / zw,
         })
     }
 

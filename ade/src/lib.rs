@@ -334,14 +334,12 @@ pub fn crude_bt(vehicle: &LinearVehicle, with_kinematics: bool) -> Matrix {
 /// states named in `zeroed` set to zero.
 pub fn crude_bt_without(vehicle: &LinearVehicle, zeroed: &[&str]) -> Matrix {
     let n = vehicle.n_states();
-    let drop: Vec<bool> =
-        vehicle.state_names.iter().map(|s| zeroed.contains(&s.as_str())).collect();
-    let cols: Vec<Option<usize>> = ["u", "v", "w", "p", "q", "r"]
-        .iter()
-        .map(|g| vehicle.state_names.iter().position(|s| s == g))
-        .collect();
+    let names = vehicle.state_names();
+    let drop: Vec<bool> = names.iter().map(|s| zeroed.contains(s)).collect();
+    let cols: Vec<Option<usize>> =
+        turb_vehicles::GUST_SIGNALS.iter().map(|g| vehicle.state_index(g).ok()).collect();
     Matrix::from_fn(n, 6, |i, j| match cols[j] {
-        Some(c) if !drop[i] => vehicle.a[i][c],
+        Some(c) if !drop[i] => vehicle.a()[(i, c)],
         _ => 0.0,
     })
 }
@@ -352,7 +350,7 @@ pub fn gust_matrix(vehicle: &LinearVehicle, variant: BtVariant) -> Matrix {
         BtVariant::Columns => crude_bt(vehicle, true),
         BtVariant::ColumnsNoKinematics => crude_bt(vehicle, false),
         BtVariant::ColumnsNoPhiTheta => crude_bt_without(vehicle, &["phi", "theta"]),
-        BtVariant::Physics => vehicle.bt_matrix(),
+        BtVariant::Physics => vehicle.bt().clone(),
     }
 }
 
@@ -361,10 +359,8 @@ pub fn gust_matrix(vehicle: &LinearVehicle, variant: BtVariant) -> Matrix {
 /// physics gust matrix). This is the CETI extraction of ceti-ade.md section 6 with exact state
 /// derivatives: the input a calm-air vehicle needs to move as the gusts make it move.
 pub fn ceti_equivalent(vehicle: &LinearVehicle, gusts: &[[f64; 6]]) -> Result<Vec<Vec<f64>>> {
-    let n = vehicle.n_states();
-    let b = Matrix::from_fn(n, vehicle.n_inputs(), |i, j| vehicle.b[i][j]);
-    let bp = pseudo_inverse(&b, None)?.matrix;
-    let m = &bp * vehicle.bt_matrix();
+    let bp = pseudo_inverse(vehicle.b(), None)?.matrix;
+    let m = &bp * vehicle.bt();
     Ok(gusts
         .iter()
         .map(|g| (0..m.nrows()).map(|i| (0..6).map(|j| m[(i, j)] * g[j]).sum()).collect())
@@ -388,7 +384,5 @@ pub fn vehicle_mapping_weighted(
     weighting: Weighting,
     tol: Option<f64>,
 ) -> Result<AdeMapping> {
-    let n = vehicle.n_states();
-    let b = Matrix::from_fn(n, vehicle.n_inputs(), |i, j| vehicle.b[i][j]);
-    AdeMapping::weighted(&gust_matrix(vehicle, variant), &b, weighting, tol)
+    AdeMapping::weighted(&gust_matrix(vehicle, variant), vehicle.b(), weighting, tol)
 }

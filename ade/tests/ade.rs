@@ -89,7 +89,7 @@ fn rank_deficiency_is_reported_not_fatal() {
     for i in 0..9 {
         bt[(i, 3)] = 0.0; // no roll-rate gust: rank 5
     }
-    let b = Matrix::from_fn(9, 4, |i, j| v.b[i][j]);
+    let b = Matrix::from_fn(9, 4, |i, j| v.b()[(i, j)]);
     let m = AdeMapping::new(&bt, &b, None).unwrap();
     assert_eq!(m.pinv.rank, 5);
     assert!(m.warnings.iter().any(|w| w.contains("rank deficient")), "{:?}", m.warnings);
@@ -109,12 +109,12 @@ fn iris3(mq: f64) -> (Matrix, Matrix, Matrix) {
         0.0,
     )
     .unwrap();
-    let a = Matrix::from_fn(3, 3, |i, j| l.a[i][j]);
-    let b = Matrix::from_fn(3, 1, |i, _| l.a[i][3]); // M_delta column of the lag state
+    let a = Matrix::from_fn(3, 3, |i, j| l.a()[(i, j)]);
+    let b = Matrix::from_fn(3, 1, |i, _| l.a()[(i, 3)]); // M_delta column of the lag state
     let bt = Matrix::from_fn(3, 2, |i, j| match (i, j) {
-        (0, 0) => -l.a[0][0],
-        (1, 0) => -l.a[1][0],
-        (1, 1) => -l.a[1][1],
+        (0, 0) => -l.a()[(0, 0)],
+        (1, 0) => -l.a()[(1, 0)],
+        (1, 1) => -l.a()[(1, 1)],
         _ => 0.0,
     });
     (a, b, bt)
@@ -170,9 +170,9 @@ fn uh60_response_to_ceti_and_to_its_ade() {
     let deltas =
         turb_ceti::generate(&tfs, dt, n, 2020, turb_ceti::NoiseConvention::UnitIntensity).unwrap();
     let time: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
-    let a = Matrix::from_fn(9, 9, |i, j| closed.a[i][j]);
-    let b = Matrix::from_fn(9, 4, |i, j| closed.b[i][j]);
-    let c = Matrix::from_fn(6, 9, |i, j| closed.c[i][j]);
+    let a = Matrix::from_fn(9, 9, |i, j| closed.a()[(i, j)]);
+    let b = Matrix::from_fn(9, 4, |i, j| closed.b()[(i, j)]);
+    let c = Matrix::from_fn(6, 9, |i, j| closed.c()[(i, j)]);
     let u_ceti: Vec<f64> = deltas.iter().flatten().copied().collect();
     let y_ceti = lsim(
         &StateSpace::new(a.clone(), b.clone(), c.clone(), Matrix::zeros(6, 4)).unwrap(),

@@ -10,7 +10,7 @@ fn the_variants_keep_or_zero_the_kinematic_rows() {
         let no_kin = crude_bt(&v, false);
         assert_eq!(a_cols[(7, 4)], 1.0, "theta' = q");
         assert_eq!(no_kin[(7, 4)], 0.0);
-        assert_eq!(a_cols[(2, 2)], v.a[2][2]);
+        assert_eq!(a_cols[(2, 2)], v.a()[(2, 2)]);
     }
 }
 
@@ -23,10 +23,10 @@ fn crude_gust_matrix_takes_the_columns_by_state_name() {
         let bt = crude_bt(&v, kin);
         assert_eq!((bt.nrows(), bt.ncols()), (4, 6));
         for i in 0..4 {
-            let kinematic = v.state_names[i] == "theta";
+            let kinematic = v.state_names()[i] == "theta";
             let keep = kin || !kinematic;
-            assert_eq!(bt[(i, 0)], if keep { v.a[i][0] } else { 0.0 });
-            assert_eq!(bt[(i, 4)], if keep { v.a[i][1] } else { 0.0 });
+            assert_eq!(bt[(i, 0)], if keep { v.a()[(i, 0)] } else { 0.0 });
+            assert_eq!(bt[(i, 4)], if keep { v.a()[(i, 1)] } else { 0.0 });
             for j in [1, 2, 3, 5] {
                 assert_eq!(bt[(i, j)], 0.0);
             }

@@ -19,11 +19,11 @@ fn hybrid_components_follow_their_definitions() {
     let (h, iris) = model();
     // Iris ADE with M_q = 0 (thesis eq. 25): u_t = m delta', m = (Bt . B) / (Bt . Bt) with
     // Bt = (-Xu, -Mu, 0), B = (0, M_delta, 0): m = -Mu M_delta / (Xu^2 + Mu^2)
-    let (xu, mu, md) = (iris.a[0][0], iris.a[1][0], iris.a[1][3]);
+    let (xu, mu, md) = (iris.a()[(0, 0)], iris.a()[(1, 0)], iris.a()[(1, 3)]);
     assert!((h.u_per_delta - (-mu * md / (xu * xu + mu * mu))).abs() < 1e-12 * h.u_per_delta.abs());
     // w_t = (Z_col / Z_w) delta_col, bit for bit against the collective channel of the same seed
     let uh60 = presets::uh60().unwrap();
-    assert_eq!(h.w_per_col, uh60.b[2][3] / uh60.a[2][2]);
+    assert_eq!(h.w_per_col, uh60.b()[(2, 3)] / uh60.a()[(2, 2)]);
     let dt = 0.01;
     let n = 400_000;
     let g = h.generate(dt, n, 77).unwrap();
@@ -74,13 +74,13 @@ fn ceti_equivalent_is_the_least_squares_control() {
     for (g, dk) in gusts.iter().zip(&d) {
         let r: Vec<f64> = (0..9)
             .map(|i| {
-                (0..4).map(|j| v.b[i][j] * dk[j]).sum::<f64>()
-                    - (0..6).map(|j| v.bt[i][j] * g[j]).sum::<f64>()
+                (0..4).map(|j| v.b()[(i, j)] * dk[j]).sum::<f64>()
+                    - (0..6).map(|j| v.bt()[(i, j)] * g[j]).sum::<f64>()
             })
             .collect();
         for j in 0..4 {
-            let dot: f64 = (0..9).map(|i| v.b[i][j] * r[i]).sum();
-            let scale: f64 = (0..9).map(|i| v.b[i][j].abs()).sum::<f64>()
+            let dot: f64 = (0..9).map(|i| v.b()[(i, j)] * r[i]).sum();
+            let scale: f64 = (0..9).map(|i| v.b()[(i, j)].abs()).sum::<f64>()
                 * r.iter().map(|x| x.abs()).sum::<f64>().max(1e-300);
             assert!(dot.abs() <= 1e-12 * scale.max(1e-12), "B' r != 0: {dot}");
         }

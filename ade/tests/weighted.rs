@@ -16,26 +16,26 @@ use turb_vehicles::{LinearVehicle, presets, stabilize_mirror};
 const M_PER_FT: f64 = 0.3048;
 
 fn in_meters(v: &LinearVehicle) -> (LinearVehicle, Vec<f64>) {
-    let s: Vec<f64> =
-        v.state_units.iter().map(|u| if u == "ft/s" { M_PER_FT } else { 1.0 }).collect();
-    let sy: Vec<f64> =
-        v.output_units.iter().map(|u| if u == "ft/s" { M_PER_FT } else { 1.0 }).collect();
+    let ft = v.to_file();
+    let scale = |u: &String| if u == "ft/s" { M_PER_FT } else { 1.0 };
+    let s: Vec<f64> = ft.state_units.iter().map(scale).collect();
+    let sy: Vec<f64> = ft.output_units.iter().map(scale).collect();
     let n = v.n_states();
-    let mut m = v.clone();
+    let mut m = ft.clone();
     for i in 0..n {
         for j in 0..n {
-            m.a[i][j] = s[i] * v.a[i][j] / s[j];
+            m.a[i][j] = s[i] * ft.a[i][j] / s[j];
         }
         for j in 0..v.n_inputs() {
-            m.b[i][j] = s[i] * v.b[i][j];
+            m.b[i][j] = s[i] * ft.b[i][j];
         }
         for j in 0..6 {
-            m.bt[i][j] = s[i] * v.bt[i][j];
+            m.bt[i][j] = s[i] * ft.bt[i][j];
         }
     }
     for (i, row) in m.c.iter_mut().enumerate() {
         for (j, x) in row.iter_mut().enumerate() {
-            *x = sy[i] * v.c[i][j] / s[j];
+            *x = sy[i] * ft.c[i][j] / s[j];
         }
     }
     for u in m.state_units.iter_mut().chain(m.output_units.iter_mut()) {
@@ -43,7 +43,7 @@ fn in_meters(v: &LinearVehicle) -> (LinearVehicle, Vec<f64>) {
             *u = "m/s".into();
         }
     }
-    (m, s)
+    (LinearVehicle::try_from(m).unwrap(), s)
 }
 
 /// `P = Bt M`, the input matrix through which the ADE drives the vehicle, the residual and
@@ -97,14 +97,9 @@ fn the_weighted_ade_gives_the_same_vehicle_response_in_ft_and_in_m() {
         (0..n * 4).map(|k| ((k as f64) * 0.37).sin() + 0.5 * ((k as f64) * 0.011).cos()).collect();
     let run = |v: &LinearVehicle, cl: &LinearVehicle, w: Weighting| {
         let (p, _, _) = projected(v, BtVariant::Columns, w);
-        let nx = cl.n_states();
-        let sys = StateSpace::new(
-            Matrix::from_fn(nx, nx, |i, j| cl.a[i][j]),
-            p,
-            Matrix::from_fn(cl.c.len(), nx, |i, j| cl.c[i][j]),
-            Matrix::zeros(cl.c.len(), 4),
-        )
-        .unwrap();
+        let sys =
+            StateSpace::new(cl.a().clone(), p, cl.c().clone(), Matrix::zeros(cl.n_outputs(), 4))
+                .unwrap();
         lsim(&sys, &u, &time, None, Interpolation::Zoh).unwrap().outputs
     };
     let to_ft = |y: &[f64]| -> Vec<f64> {
@@ -131,7 +126,7 @@ fn thesis_variant_b_drops_the_phi_and_theta_rows_only() {
     let a = gust_matrix(&v, BtVariant::Columns);
     let b = gust_matrix(&v, BtVariant::ColumnsNoPhiTheta);
     let all = gust_matrix(&v, BtVariant::ColumnsNoKinematics);
-    let row = |name: &str| v.state_names.iter().position(|s| s == name).unwrap();
+    let row = |name: &str| v.state_index(name).unwrap();
     for j in 0..6 {
         assert_eq!(b[(row("phi"), j)], 0.0);
         assert_eq!(b[(row("theta"), j)], 0.0);

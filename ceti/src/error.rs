@@ -19,9 +19,6 @@ pub enum CetiError {
     /// From the linear-systems layer.
     #[error(transparent)]
     Lti(#[from] turb_lti_sim::LtiError),
-    /// From the filters layer.
-    #[error(transparent)]
-    Filters(#[from] turb_filters::FilterError),
     /// From the analysis layer.
     #[error(transparent)]
     Analysis(#[from] turb_analysis::AnalysisError),

@@ -10,16 +10,16 @@
 //!   variance 1 held over each step (ZOH): equivalent to intensity T, so the output scales
 //!   with `sqrt(T)`. Offered to reproduce results made that way.
 //!
-//! One PCG stream per channel (`turb_filters::noise::channel_rng`), so the same seed gives
+//! One PCG stream per channel (`turb_lti_sim::channel_rng`), so the same seed gives
 //! the same history, and `turb ade` maps exactly what `turb ceti` writes.
 
 use crate::error::{CetiError, Result, positive};
 use rand::RngExt;
 use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
-use turb_filters::channel::{DiscreteChannel, MAX_STATES};
-use turb_filters::noise::channel_rng;
 use turb_lti_sim::Signals;
+use turb_lti_sim::channel::{DiscreteChannel, MAX_STATES};
+use turb_lti_sim::channel_rng;
 use turb_lti_sim::{Matrix, TransferFunction, covariance_factor, discretize_noise, zoh_matrices};
 
 /// How the white noise is scaled.

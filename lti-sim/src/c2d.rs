@@ -70,8 +70,13 @@ pub(crate) fn foh_blocks(a: &Matrix, b: &Matrix, dt: f64) -> Result<(Matrix, Mat
     Ok((block(&e, 0, 0, n, n), block(&e, 0, n, n, m), block(&e, 0, n + m, n, m)))
 }
 
-/// Converts a continuous system to discrete time with step `dt` seconds.
+/// Converts a continuous system to discrete time with step `dt` seconds; channel names and
+/// units are kept.
 pub fn c2d(sys: &StateSpace, dt: f64, method: Discretization) -> Result<StateSpace> {
+    Ok(c2d_matrices(sys, dt, method)?.with_names_of(sys))
+}
+
+fn c2d_matrices(sys: &StateSpace, dt: f64, method: Discretization) -> Result<StateSpace> {
     check_positive("dt", dt)?;
     if sys.is_discrete() {
         return Err(LtiError::WrongDomain { operation: "c2d", needed: "continuous" });

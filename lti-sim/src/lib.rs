@@ -18,6 +18,9 @@
 //!   `A X A' - X + Q = 0`, both Bartels-Stewart on the real Schur form ([`real_schur`],
 //!   `O(n^3)`); [`mirror_feedback`]: the
 //!   minimum-energy feedback mirroring right-half-plane poles.
+//! - [`DiscreteChannel`]: a small noise-driven recursion `x[k+1] = A_d x[k] + G eta[k]`,
+//!   `y = C x + H eta` in fixed arrays, stepped by the gust generators and CETI histories;
+//!   [`channel_rng`]: the seeded, independent PCG stream of each (realization, channel).
 //!
 //! ## When to use what
 //! A forming filter or vehicle model is built once (continuous), discretized once with
@@ -43,6 +46,7 @@
 #![warn(missing_docs)]
 
 pub mod c2d;
+pub mod channel;
 pub mod error;
 pub mod expm;
 pub mod lsim;
@@ -54,9 +58,11 @@ pub mod noise;
 pub mod schur;
 pub mod state_space;
 pub mod stepper;
+pub mod streams;
 pub mod transfer_function;
 
 pub use c2d::{Discretization, c2d, c2d_with_input_delay, zoh_matrices};
+pub use channel::DiscreteChannel;
 pub use error::{LtiError, Result};
 pub use expm::expm;
 pub use faer::c64;
@@ -69,5 +75,6 @@ pub use noise::{covariance_factor, discretize_noise};
 pub use schur::{RealSchur, real_schur};
 pub use state_space::{StateSpace, SystemNames};
 pub use stepper::DiscreteStepper;
+pub use streams::channel_rng;
 pub use transfer_function::TransferFunction;
 pub use turb_signals::{SignalError, Signals};

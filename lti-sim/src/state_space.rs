@@ -17,8 +17,10 @@ use faer::{Mat, c64};
 /// python-control's systems do): [`StateSpace::named`]. A simulation of
 /// [`Signals`](turb_signals::Signals)
 /// ([`crate::lsim_signals`]) then reads its inputs by name, checks their units, and names its
-/// outputs. Operations that make a new system (`c2d`, interconnections, feedback) do not carry
-/// the names over.
+/// outputs. State feedback ([`StateSpace::with_state_feedback`]), [`StateSpace::select`] and
+/// [`crate::c2d()`] keep the names (after FOH or Tustin the states are that method's
+/// transformed states under the same names, as python-control's `sample_system` keeps them);
+/// interconnections (`series`, `parallel`, `feedback`) make unnamed systems.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSpace {
     a: Matrix,
@@ -368,7 +370,13 @@ impl StateSpace {
         check_finite("k", k)?;
         let a = &self.a - &(&self.b * k);
         let c = &self.c - &(&self.d * k);
-        Self::build(a, self.b.clone(), c, self.d.clone(), self.dt)
+        Ok(Self::build(a, self.b.clone(), c, self.d.clone(), self.dt)?.with_names_of(self))
+    }
+
+    /// `self` with the names of `other` (same dimensions), if `other` has them.
+    pub(crate) fn with_names_of(mut self, other: &StateSpace) -> Self {
+        self.names = other.names.clone();
+        self
     }
 
     /// The subsystem from the inputs `inputs` to the outputs `outputs` (indices).
@@ -392,7 +400,15 @@ impl StateSpace {
         let b = Mat::from_fn(n, inputs.len(), |i, j| self.b[(i, inputs[j])]);
         let c = Mat::from_fn(outputs.len(), n, |i, j| self.c[(outputs[i], j)]);
         let d = Mat::from_fn(outputs.len(), inputs.len(), |i, j| self.d[(outputs[i], inputs[j])]);
-        Self::build(self.a.clone(), b, c, d, self.dt)
+        let mut sub = Self::build(self.a.clone(), b, c, d, self.dt)?;
+        sub.names = self.names.as_ref().map(|names| {
+            Box::new(SystemNames {
+                states: names.states.clone(),
+                inputs: inputs.iter().map(|&i| names.inputs[i].clone()).collect(),
+                outputs: outputs.iter().map(|&i| names.outputs[i].clone()).collect(),
+            })
+        });
+        Ok(sub)
     }
 
     fn same_dt(&self, other: &StateSpace) -> Result<Option<f64>> {

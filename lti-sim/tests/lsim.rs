@@ -247,3 +247,38 @@ fn signals_in_and_out_by_name_and_unit() {
     assert_eq!(y.channel("y0").unwrap(), direct.as_slice());
     assert!(sys.named(SystemNames::default()).is_err(), "counts are checked");
 }
+
+/// c2d, state feedback and `select` keep the channel names (select keeps the chosen inputs
+/// and outputs, in the order asked); the matrices are those of the unnamed system exactly;
+/// interconnections give unnamed systems.
+#[test]
+fn names_survive_c2d_feedback_and_select() {
+    use turb_lti_sim::{Discretization, Matrix, StateSpace, SystemNames, c2d};
+    let a = Matrix::from_fn(2, 2, |i, j| [[-1.0, 2.0], [-3.0, -0.5]][i][j]);
+    let b = Matrix::from_fn(2, 2, |i, j| [[1.0, 0.0], [0.5, 2.0]][i][j]);
+    let sys = StateSpace::new(a, b, Matrix::identity(2, 2), Matrix::zeros(2, 2)).unwrap();
+    let pair = |n: &str, u: &str| (n.to_string(), u.to_string());
+    let names = SystemNames {
+        states: vec![pair("x", "m"), pair("v", "m/s")],
+        inputs: vec![pair("f", "N"), pair("g", "N")],
+        outputs: vec![pair("x", "m"), pair("v", "m/s")],
+    };
+    let named = sys.clone().named(names.clone()).unwrap();
+    for method in
+        [Discretization::Zoh, Discretization::Foh, Discretization::Tustin { prewarp_rad_s: None }]
+    {
+        let d = c2d(&named, 0.1, method).unwrap();
+        assert_eq!(d.names(), Some(&names), "{method:?}");
+        assert_eq!(d.a(), c2d(&sys, 0.1, method).unwrap().a(), "{method:?}");
+    }
+    let k = Matrix::from_fn(2, 2, |i, j| (i + 2 * j) as f64 * 0.1);
+    let closed = named.with_state_feedback(&k).unwrap();
+    assert_eq!(closed.names(), Some(&names));
+    assert_eq!(closed.a(), sys.with_state_feedback(&k).unwrap().a());
+    let sub = named.select(&[1], &[1, 0]).unwrap();
+    let got = sub.names().unwrap();
+    assert_eq!(got.states, names.states);
+    assert_eq!(got.inputs, vec![pair("g", "N")]);
+    assert_eq!(got.outputs, vec![pair("v", "m/s"), pair("x", "m")]);
+    assert_eq!(named.series(&named).unwrap().names(), None);
+}

@@ -53,11 +53,11 @@ fn fidelity_levels_describe_and_reduce() {
     let (code, out, err) = turb(&["vehicle", "--preset", "uh60", "--fidelity", "full", "--reduce"]);
     assert_eq!(code, 0, "{err}");
     let r = LinearVehicle::from_json(&out).unwrap();
-    let close = |x: &[Vec<f64>], y: &[Vec<f64>]| {
-        let m = y.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
-        x.iter().flatten().zip(y.iter().flatten()).all(|(a, b)| (a - b).abs() <= 1e-9 * m)
+    let close = |x: &turb_lti_sim::Matrix, y: &turb_lti_sim::Matrix| {
+        let m = y.norm_max();
+        x.nrows() == y.nrows() && x.ncols() == y.ncols() && (x - y).norm_max() <= 1e-9 * m
     };
-    assert!(close(&r.a, &qs.a) && close(&r.b, &qs.b) && close(&r.bt, &qs.bt));
+    assert!(close(r.a(), qs.a()) && close(r.b(), qs.b()) && close(r.bt(), qs.bt()));
     // --reduce of a file: 9 body states, the same static response to the controls (the
     // acceleration coupling of the rotor equations stays in the explicit model)
     let f = dir.path().join("full.json");
@@ -67,7 +67,7 @@ fn fidelity_levels_describe_and_reduce() {
     let (code, out, err) = turb(&["vehicle", "--from", f.to_str().unwrap(), "--reduce"]);
     assert_eq!(code, 0, "{err}");
     let rf = LinearVehicle::from_json(&out).unwrap();
-    assert_eq!(rf.state_names, qs.state_names);
+    assert_eq!(rf.state_names(), qs.state_names());
     // a model file does not take a level
     assert_fails(&["vehicle", "--from", f.to_str().unwrap(), "--fidelity", "full"], "fidelity");
 }

@@ -20,10 +20,10 @@
 //! first-order recursion is unstable for `T / tau >= 2` (`V T / L >= 2`): such steps are
 //! errors naming the ratio.
 
-use crate::channel::DiscreteChannel;
 use crate::error::{FilterError, Result, positive};
 use crate::forming::{NoiseChannel, RateSigns, channel_systems, rate_time_constants, roll_filter};
 use std::f64::consts::PI;
+use turb_lti_sim::DiscreteChannel;
 use turb_lti_sim::{
     Discretization, Matrix, StateSpace, c2d, covariance_factor, discretize_noise, zoh_matrices,
 };
@@ -47,18 +47,28 @@ fn discretize_one(sys: &StateSpace, dt: f64, method: StateSpaceMethod) -> Result
     match method {
         StateSpaceMethod::Zoh => {
             let (ad, bd) = zoh_matrices(sys.a(), sys.b(), dt)?;
-            DiscreteChannel::new(&ad, &(&bd * faer::Scale(s)), sys.c(), &(sys.d() * faer::Scale(s)))
+            Ok(DiscreteChannel::new(
+                &ad,
+                &(&bd * faer::Scale(s)),
+                sys.c(),
+                &(sys.d() * faer::Scale(s)),
+            )?)
         }
         StateSpaceMethod::Tustin => {
             let d = c2d(sys, dt, Discretization::Tustin { prewarp_rad_s: None })?;
-            DiscreteChannel::new(d.a(), &(d.b() * faer::Scale(s)), d.c(), &(d.d() * faer::Scale(s)))
+            Ok(DiscreteChannel::new(
+                d.a(),
+                &(d.b() * faer::Scale(s)),
+                d.c(),
+                &(d.d() * faer::Scale(s)),
+            )?)
         }
         StateSpaceMethod::Exact => {
             let w = Matrix::from_fn(1, 1, |_, _| PI);
             let (ad, qd) = discretize_noise(sys.a(), sys.b(), &w, dt)?;
             let l = covariance_factor(&qd)?;
             let n = sys.n_states();
-            DiscreteChannel::new(&ad, &l, sys.c(), &Matrix::zeros(sys.n_outputs(), n))
+            Ok(DiscreteChannel::new(&ad, &l, sys.c(), &Matrix::zeros(sys.n_outputs(), n))?)
         }
         StateSpaceMethod::Recursive => unreachable!("handled by recursive_channels"),
     }
@@ -124,7 +134,7 @@ fn recursive_channels(
     let (sq, sr) = signs.signs();
     let first = |a: f64, g: f64| -> Result<DiscreteChannel> {
         let m = |x: f64| Matrix::from_fn(1, 1, |_, _| x);
-        DiscreteChannel::new(&m(a), &m(g), &m(1.0), &m(0.0))
+        Ok(DiscreteChannel::new(&m(a), &m(g), &m(1.0), &m(0.0))?)
     };
     // [velocity, rate] pair: rate(k+1) = a_r rate + c (vel(k+1) - vel(k))
     let pair = |a: f64, g: f64, a_r: f64, c: f64| -> Result<DiscreteChannel> {
@@ -135,7 +145,7 @@ fn recursive_channels(
             _ => 0.0,
         });
         let gm = Matrix::from_fn(2, 1, |i, _| if i == 0 { g } else { c * g });
-        DiscreteChannel::new(&ad, &gm, &Matrix::identity(2, 2), &Matrix::zeros(2, 1))
+        Ok(DiscreteChannel::new(&ad, &gm, &Matrix::identity(2, 2), &Matrix::zeros(2, 1))?)
     };
     let rec = |l: f64, s: f64| (1.0 - v * dt / l, s * (2.0 * v * dt / l).sqrt());
     let (au, gu) = rec(lu, su);

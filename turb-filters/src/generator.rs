@@ -7,12 +7,10 @@
 //! transient. The same seed gives the same numbers whether streamed or block-filled and
 //! whatever the thread count of an ensemble.
 
-use crate::channel::{DiscreteChannel, MAX_STATES};
 use crate::discretize::{StateSpaceMethod, discrete_channels};
 use crate::error::{FilterError, Result, positive};
 use crate::fft;
 use crate::forming::{NoiseChannel, RateSigns, channel_systems, continuous_output_variance};
-use crate::noise::channel_rng;
 use crate::sinusoids::{SinusoidBank, SinusoidOptions};
 use rand::RngExt;
 use rand_distr::StandardNormal;
@@ -20,6 +18,8 @@ use rand_pcg::Pcg64;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use turb_lti_sim::Signals;
+use turb_lti_sim::channel::{DiscreteChannel, MAX_STATES};
+use turb_lti_sim::channel_rng;
 use turb_spectra::{Model, Spectra, TurbulenceParams, VonKarmanConstant};
 
 turb_names::names_with!(Method, "method", {

@@ -35,13 +35,11 @@
 
 #![warn(missing_docs)]
 
-pub mod channel;
 pub mod discretize;
 pub mod error;
 pub mod fft;
 pub mod forming;
 pub mod generator;
-pub mod noise;
 pub mod sinusoids;
 
 pub use error::{FilterError, Result};

@@ -78,7 +78,7 @@ impl Plan {
                 (None, Some(f)) => vehicles::load(&self.base.join(f).to_string_lossy(), None).ok(),
                 _ => None,
             };
-            loaded.map_or(0, |v| v.state_names.len())
+            loaded.map_or(0, |v| v.n_states())
         };
         let (bytes, detail) = memory_estimate(&self.scenario, &states);
         let what = format!("scenario '{}'", self.scenario.scenario.name);

@@ -9,7 +9,6 @@ use crate::error::{Context, Result, StudyError};
 use crate::schema::Simulation;
 use crate::series::Signals;
 use crate::vehicles::StudyVehicle;
-use turb_lti_sim::matrix::to_rows;
 
 /// The outputs of vehicle `veh` (closed loop) driven by `input`: through its control inputs
 /// when the source is a CETI (`is_ceti`; channels and units must be the vehicle's inputs),
@@ -23,18 +22,18 @@ pub fn simulate(
     veh: &StudyVehicle,
 ) -> Result<Signals> {
     if is_ceti {
-        if input.names() != veh.closed.input_names.as_slice() {
+        if input.names() != veh.closed.input_names().as_slice() {
             return Err(StudyError::Invalid(format!(
                 "simulations.{k}: the CETI channels ({}) are not the inputs of vehicle '{}' ({})",
                 input.names().join(", "),
                 sim.vehicle,
-                veh.closed.input_names.join(", ")
+                veh.closed.input_names().join(", ")
             )));
         }
         return veh.closed.control_response(input).context(|| k.into());
     }
-    let mut v = veh.closed.clone();
     let variant = sim.bt.unwrap_or(turb_ade::BtVariant::Physics);
-    v.bt = to_rows(&turb_ade::gust_matrix(&veh.open, variant));
+    let bt = turb_ade::gust_matrix(&veh.open, variant);
+    let v = veh.closed.with_gust_matrix(bt).context(|| k.into())?;
     v.gust_response(input).context(|| k.into())
 }

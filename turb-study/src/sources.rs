@@ -134,22 +134,22 @@ pub fn ade(
     ceti: &Signals,
     v: &LinearVehicle,
 ) -> Result<(Signals, Value, Vec<f64>)> {
-    if ceti.names() != v.input_names.as_slice() {
+    if ceti.names() != v.input_names().as_slice() {
         return Err(StudyError::Invalid(format!(
             "sources.{k}: the CETI channels ({}) are not the inputs of vehicle '{}' ({})",
             ceti.names().join(", "),
             a.vehicle,
-            v.input_names.join(", ")
+            v.input_names().join(", ")
         )));
     }
     let map =
         turb_ade::vehicle_mapping_weighted(v, a.bt, a.weighting, None).context(|| k.into())?;
     let g = map.map_signals(ceti, v.gust_units()).context(|| k.into())?;
-    let cols: Vec<&str> = v.input_names.iter().map(String::as_str).collect();
+    let cols = v.input_names();
     let mut info = mapping_json(&map, &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"], &cols);
     info["kind"] = json!("ade");
     info["bt"] = json!(a.bt);
-    info["vehicle"] = json!(v.name);
+    info["vehicle"] = json!(v.name());
     Ok((g, info, map.pinv.singular_values.clone()))
 }
 

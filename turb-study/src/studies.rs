@@ -285,7 +285,7 @@ fn ceti_fit(
 ) -> Result<StudyResult> {
     let t = source(s, &c.source);
     let v = &vehicles[&c.vehicle];
-    let j = v.input_names.iter().position(|n| *n == c.channel).ok_or_else(|| {
+    let j = v.input_index(&c.channel).map_err(|_| {
         StudyError::Invalid(format!(
             "ceti-fit: vehicle '{}' has no input '{}'",
             c.vehicle, c.channel
@@ -311,11 +311,14 @@ fn ceti_fit(
         vec!["frequency_hz".into(), "extracted".into(), "fit".into()],
         vec![p.frequency_hz.clone(), p.values.clone(), model.clone()],
     );
-    let unit = v.input_units[j].clone();
+    let unit = v.inputs()[j].1.clone();
     let figure = LineFigure {
         title: format!(
             "CETI extraction on {} ({}), first-order fit over {}-{} Hz",
-            v.name, c.channel, c.band_hz[0], c.band_hz[1]
+            v.name(),
+            c.channel,
+            c.band_hz[0],
+            c.band_hz[1]
         ),
         panels: vec![Panel {
             title: format!(
@@ -410,7 +413,7 @@ fn iris_frequency(
         let b = Matrix::from_fn(3, 1, |i, _| control[i]);
         let map = turb_ade::AdeMapping::new(&bt, &b, None).map_err(usage)?;
         let (mu, mqg) = (map.mapping[(0, 0)], map.mapping[(1, 0)]);
-        let hc = long.state_space().map_err(err)?.freq_response(&w)?;
+        let hc = long.system().freq_response(&w)?;
         let hg = long.gust_system().map_err(err)?.freq_response(&w)?;
         let mut ceti = Vec::new();
         let mut ade = Vec::new();

@@ -62,9 +62,9 @@ pub fn prepare(spec: &VehicleSpec, base: &Path) -> Result<StudyVehicle> {
     let (closed, gain) = spec.stabilize.apply(&open).context(|| "stabilize".into())?;
     let gain = gain.map(|k| to_rows(&k));
     let summary = VehicleSummary {
-        name: open.name.clone(),
-        states: open.state_names.clone(),
-        inputs: open.input_names.clone(),
+        name: open.name().to_string(),
+        states: open.state_names().into_iter().map(String::from).collect(),
+        inputs: open.input_names().into_iter().map(String::from).collect(),
         open_loop: eigenvalues(&open)?,
         closed_loop: eigenvalues(&closed)?,
         feedback_gain: gain,
@@ -73,7 +73,7 @@ pub fn prepare(spec: &VehicleSpec, base: &Path) -> Result<StudyVehicle> {
 }
 
 fn eigenvalues(v: &LinearVehicle) -> Result<Vec<Eigenvalue>> {
-    let m = modes(v).context(|| v.name.clone())?;
+    let m = modes(v).context(|| v.name().to_string())?;
     Ok(m.into_iter()
         .map(|m| Eigenvalue { re: m.eigenvalue.re, im: m.eigenvalue.im, mode: m.name })
         .collect())

@@ -49,9 +49,9 @@ fn a_gust_response_is_lsim_of_the_gust_system_and_checks_units() {
     let time = gusts.time_s();
     let r =
         turb::lti::lsim(&uh60.gust_system().unwrap(), &u, &time, None, Interpolation::Foh).unwrap();
-    for (j, name) in uh60.output_names.iter().enumerate() {
+    for (j, name) in uh60.output_names().iter().enumerate() {
         assert_eq!(response.channel(name).unwrap(), r.output_column(j).as_slice(), "{name}");
-        assert_eq!(response.unit(name).unwrap(), uh60.output_units[j]);
+        assert_eq!(response.unit(name).unwrap(), uh60.outputs()[j].1);
     }
     let metric = config(LengthUnit::Meters).record(100, 0).unwrap();
     let e = uh60.gust_response(&metric).unwrap_err().to_string();

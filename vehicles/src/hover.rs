@@ -20,6 +20,7 @@ use crate::dynamics::{Actuation, Fidelity, FullModel, RotorSpec, VehicleSpec};
 use crate::error::{Result, VehicleError, positive};
 use crate::model::LinearVehicle;
 use crate::rotor::{G_FT_S2, Part, RotorInput, RotorParams};
+use crate::vehicle_file::VehicleFile;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use turb_lti_sim::Matrix;
@@ -179,7 +180,7 @@ impl HoverParts {
             provenance.push_str(&format!(" Actuation: {}", self.actuation.provenance));
         }
         let m = self.inputs.len();
-        let v = LinearVehicle {
+        let file = VehicleFile {
             name: self.name.clone(),
             a: rows(&a),
             b: rows(&b),
@@ -195,8 +196,7 @@ impl HoverParts {
             trim: self.trim.clone(),
             provenance,
         };
-        v.validate()?;
-        Ok(v)
+        file.try_into()
     }
 }
 
@@ -269,7 +269,7 @@ fn assemble(parts: &HoverParts) -> Result<LinearVehicle> {
         }
     }
     let c: Vec<Vec<f64>> = (0..6).map(|i| (0..9).map(|j| f64::from(i == j)).collect()).collect();
-    let v = LinearVehicle {
+    let file = VehicleFile {
         name: name.clone(),
         a,
         b,
@@ -285,8 +285,7 @@ fn assemble(parts: &HoverParts) -> Result<LinearVehicle> {
         trim: parts.trim.clone(),
         provenance: format!("{} Fidelity: quasi-static (9 states).", parts.provenance),
     };
-    v.validate()?;
-    Ok(v)
+    file.try_into()
 }
 
 /// How multirotor rotors are controlled.

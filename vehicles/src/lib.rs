@@ -1,7 +1,7 @@
 //! # turb-vehicles: rotorcraft hover models from rotor physics
 //!
-//! A linear vehicle is data ([`LinearVehicle`]: A, B, C, D, the gust matrix Bt, names,
-//! units, trim, provenance; JSON/TOML). Hover models are built from physical rotor and mass
+//! A linear vehicle is data ([`LinearVehicle`]: a named state-space system `(A, B, C, D)`,
+//! the gust matrix Bt, trim, provenance; model files in JSON/TOML through [`VehicleFile`]). Hover models are built from physical rotor and mass
 //! parameters ([`hover`], [`rotor`]) for a single-main-rotor helicopter with tail rotor and
 //! for N-rotor multirotors with collective or RPM control, with a gust matrix from the same
 //! aerodynamics (air-relative hub velocities; rotational gusts act through differential
@@ -22,10 +22,12 @@ pub mod model;
 pub mod presets;
 pub mod rotor;
 pub mod stabilize;
+pub mod vehicle_file;
 
 pub use dynamics::{Actuation, Fidelity, StateKind};
 pub use error::{Result, VehicleError};
 pub use hover::{Airframe, Gearing, Helicopter, HoverParts, Multirotor, RotorControl};
-pub use model::{GUST_NAMES, GUST_SIGNALS, LinearVehicle};
+pub use model::{BODY_STATES, GUST_NAMES, GUST_SIGNALS, LinearVehicle};
 pub use rotor::{RotorParams, Spin};
 pub use stabilize::{Mode, Stabilization, modes, stabilize_mirror};
+pub use vehicle_file::VehicleFile;

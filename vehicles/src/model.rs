@@ -1,15 +1,14 @@
-//! A linear vehicle model as data: `x' = A x + B u + Bt x_g`, `y = C x + D u`, with the gust
-//! input `x_g = [u_g v_g w_g p_g q_g r_g]` (ft/s, rad/s), names and units of every channel,
-//! the trim condition and the provenance of every number. JSON and TOML through serde;
-//! unknown fields are rejected and every matrix is checked for size and finiteness on load.
+//! A linear vehicle model: `x' = A x + B u + Bt x_g`, `y = C x + D u`, with the gust input
+//! `x_g = [u_g v_g w_g p_g q_g r_g]` (ft/s, rad/s). It holds the control system `(A, B, C,
+//! D)` as a [`StateSpace`] whose states, inputs and outputs carry names and units, the gust
+//! matrix `Bt`, the trim condition and the provenance of every number; lookups go by name
+//! ([`LinearVehicle::derivative`]). Model files (JSON, TOML) use the row layout of
+//! [`VehicleFile`]; every matrix is checked for size and finiteness on load.
 
 use crate::error::{Result, VehicleError};
-use serde::{Deserialize, Serialize};
+use crate::vehicle_file::VehicleFile;
 use std::collections::BTreeMap;
-use turb_lti_sim::state_space::pairs;
-use turb_lti_sim::{
-    Interpolation, Matrix, Signals, StateSpace, SystemNames, lsim_signals, matrix::to_rows,
-};
+use turb_lti_sim::{Interpolation, Matrix, Signals, StateSpace, SystemNames, lsim_signals};
 
 /// Names of the six gust inputs, in `Bt` column order.
 pub const GUST_NAMES: [&str; 6] = ["u_g", "v_g", "w_g", "p_g", "q_g", "r_g"];
@@ -18,167 +17,210 @@ pub const GUST_NAMES: [&str; 6] = ["u_g", "v_g", "w_g", "p_g", "q_g", "r_g"];
 /// `turb_filters` records them).
 pub const GUST_SIGNALS: [&str; 6] = ["u", "v", "w", "p", "q", "r"];
 
+/// The nine hover body states a quasi-static model keeps, in order.
+pub const BODY_STATES: [&str; 9] = ["u", "v", "w", "p", "q", "r", "phi", "theta", "psi"];
+
 /// A continuous-time linear vehicle model (hover or any trim) with a gust input matrix.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// Built by [`LinearVehicle::new`] or from a [`VehicleFile`]; every instance is checked
+/// (named, continuous, finite, `Bt` n x 6).
+#[derive(Debug, Clone, PartialEq)]
 pub struct LinearVehicle {
-    /// Model name (`uh60`, `nasa-quad`, ...).
-    pub name: String,
-    /// State matrix, n x n, row-major.
-    pub a: Vec<Vec<f64>>,
-    /// Control matrix, n x m.
-    pub b: Vec<Vec<f64>>,
-    /// Output matrix, p x n.
-    pub c: Vec<Vec<f64>>,
-    /// Feedthrough, p x m.
-    pub d: Vec<Vec<f64>>,
-    /// Gust matrix, n x 6, for `[u_g v_g w_g p_g q_g r_g]`.
-    pub bt: Vec<Vec<f64>>,
-    /// State names (n).
-    pub state_names: Vec<String>,
-    /// State units (n), e.g. `ft/s`, `rad/s`, `rad`.
-    pub state_units: Vec<String>,
-    /// Control names (m).
-    pub input_names: Vec<String>,
-    /// Control units (m), e.g. `in`, `rad`, `rad/s`.
-    pub input_units: Vec<String>,
-    /// Output names (p).
-    pub output_names: Vec<String>,
-    /// Output units (p).
-    pub output_units: Vec<String>,
-    /// Trim condition: named values with units in the key (`thrust_lb`, `airspeed_ft_s`, ...).
-    #[serde(default)]
-    pub trim: BTreeMap<String, f64>,
-    /// Where every number came from.
-    pub provenance: String,
+    name: String,
+    system: StateSpace,
+    bt: Matrix,
+    trim: BTreeMap<String, f64>,
+    provenance: String,
 }
 
-fn shape(field: &'static str, m: &[Vec<f64>], rows: usize, cols: usize) -> Result<()> {
-    if m.len() != rows {
-        return Err(VehicleError::Field {
-            field,
-            problem: format!("{} rows, expected {rows}", m.len()),
-        });
-    }
-    for (i, r) in m.iter().enumerate() {
-        if r.len() != cols {
-            return Err(VehicleError::Field {
-                field,
-                problem: format!("row {i} has {} entries, expected {cols}", r.len()),
-            });
-        }
-        if let Some(j) = r.iter().position(|v| !v.is_finite()) {
-            return Err(VehicleError::Field {
-                field,
-                problem: format!("entry ({i}, {j}) is not finite"),
-            });
-        }
-    }
-    Ok(())
-}
+/// The names of a system that [`LinearVehicle::new`] has checked to carry them.
+static UNNAMED: SystemNames =
+    SystemNames { states: Vec::new(), inputs: Vec::new(), outputs: Vec::new() };
 
-fn count(field: &'static str, v: &[String], n: usize) -> Result<()> {
-    if v.len() != n {
-        return Err(VehicleError::Field {
-            field,
-            problem: format!("{} names, expected {n}", v.len()),
-        });
-    }
-    Ok(())
+fn position(
+    field: &'static str,
+    kind: &str,
+    list: &[(String, String)],
+    name: &str,
+) -> Result<usize> {
+    list.iter().position(|(n, _)| n == name).ok_or_else(|| VehicleError::Field {
+        field,
+        problem: format!(
+            "no {kind} '{name}' ({kind}s: {})",
+            list.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>().join(", ")
+        ),
+    })
 }
 
 impl LinearVehicle {
-    /// Number of states.
-    pub fn n_states(&self) -> usize {
-        self.a.len()
-    }
-    /// Number of controls.
-    pub fn n_inputs(&self) -> usize {
-        self.input_names.len()
-    }
-
-    /// Checks every size and entry; errors name the field.
-    pub fn validate(&self) -> Result<()> {
-        let n = self.a.len();
-        let m = self.input_names.len();
-        let p = self.output_names.len();
-        shape("a", &self.a, n, n)?;
-        shape("b", &self.b, n, m)?;
-        shape("c", &self.c, p, n)?;
-        shape("d", &self.d, p, m)?;
-        shape("bt", &self.bt, n, 6)?;
-        count("state_names", &self.state_names, n)?;
-        count("state_units", &self.state_units, n)?;
-        count("input_units", &self.input_units, m)?;
-        count("output_units", &self.output_units, p)?;
-        if let Some((k, v)) = self.trim.iter().find(|(_, v)| !v.is_finite()) {
+    /// A vehicle from its control system `(A, B, C, D)` (continuous, with names and units
+    /// on every state, input and output: [`StateSpace::named`]), the gust matrix `bt`
+    /// (n x 6, columns `u_g v_g w_g p_g q_g r_g`, finite), the trim values (finite; units in
+    /// the keys) and the provenance. Errors name the field.
+    pub fn new(
+        name: impl Into<String>,
+        system: StateSpace,
+        bt: Matrix,
+        trim: BTreeMap<String, f64>,
+        provenance: impl Into<String>,
+    ) -> Result<Self> {
+        if system.is_discrete() {
+            return Err(VehicleError::Field {
+                field: "system",
+                problem: "a vehicle model is continuous-time".into(),
+            });
+        }
+        if system.names().is_none() {
+            return Err(VehicleError::Field {
+                field: "system",
+                problem: "every state, input and output needs a name and unit".into(),
+            });
+        }
+        let n = system.n_states();
+        if bt.nrows() != n || bt.ncols() != 6 {
+            return Err(VehicleError::Field {
+                field: "bt",
+                problem: format!("{}x{}, expected {n}x6", bt.nrows(), bt.ncols()),
+            });
+        }
+        for i in 0..n {
+            if let Some(j) = (0..6).find(|&j| !bt[(i, j)].is_finite()) {
+                return Err(VehicleError::Field {
+                    field: "bt",
+                    problem: format!("entry ({i}, {j}) is not finite"),
+                });
+            }
+        }
+        if let Some((k, v)) = trim.iter().find(|(_, v)| !v.is_finite()) {
             return Err(VehicleError::Field {
                 field: "trim",
                 problem: format!("{k} = {v} is not finite"),
             });
         }
-        Ok(())
+        Ok(Self { name: name.into(), system, bt, trim, provenance: provenance.into() })
     }
 
-    /// Parses JSON and validates.
+    /// Model name (`uh60`, `nasa-quad`, ...).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// Where every number came from.
+    pub fn provenance(&self) -> &str {
+        &self.provenance
+    }
+    /// Trim condition: named values with units in the key (`thrust_lb`, `airspeed_ft_s`, ...).
+    pub fn trim(&self) -> &BTreeMap<String, f64> {
+        &self.trim
+    }
+    /// The control system `(A, B, C, D)`, named.
+    pub fn system(&self) -> &StateSpace {
+        &self.system
+    }
+    /// State matrix A, n x n.
+    pub fn a(&self) -> &Matrix {
+        self.system.a()
+    }
+    /// Control matrix B, n x m.
+    pub fn b(&self) -> &Matrix {
+        self.system.b()
+    }
+    /// Output matrix C, p x n.
+    pub fn c(&self) -> &Matrix {
+        self.system.c()
+    }
+    /// Feedthrough D, p x m.
+    pub fn d(&self) -> &Matrix {
+        self.system.d()
+    }
+    /// Gust matrix Bt, n x 6, columns `u_g v_g w_g p_g q_g r_g` ([`GUST_NAMES`]).
+    pub fn bt(&self) -> &Matrix {
+        &self.bt
+    }
+    fn names(&self) -> &SystemNames {
+        self.system.names().unwrap_or(&UNNAMED)
+    }
+    /// `(name, unit)` of every state.
+    pub fn states(&self) -> &[(String, String)] {
+        &self.names().states
+    }
+    /// `(name, unit)` of every control input.
+    pub fn inputs(&self) -> &[(String, String)] {
+        &self.names().inputs
+    }
+    /// `(name, unit)` of every output.
+    pub fn outputs(&self) -> &[(String, String)] {
+        &self.names().outputs
+    }
+    /// The state names, in order.
+    pub fn state_names(&self) -> Vec<&str> {
+        self.states().iter().map(|(n, _)| n.as_str()).collect()
+    }
+    /// The control input names, in order.
+    pub fn input_names(&self) -> Vec<&str> {
+        self.inputs().iter().map(|(n, _)| n.as_str()).collect()
+    }
+    /// The output names, in order.
+    pub fn output_names(&self) -> Vec<&str> {
+        self.outputs().iter().map(|(n, _)| n.as_str()).collect()
+    }
+    /// The index of state `name` (an error listing the states if there is none).
+    pub fn state_index(&self, name: &str) -> Result<usize> {
+        position("state_names", "state", self.states(), name)
+    }
+    /// The index of control input `name`.
+    pub fn input_index(&self, name: &str) -> Result<usize> {
+        position("input_names", "input", self.inputs(), name)
+    }
+    /// Number of states.
+    pub fn n_states(&self) -> usize {
+        self.system.n_states()
+    }
+    /// Number of controls.
+    pub fn n_inputs(&self) -> usize {
+        self.system.n_inputs()
+    }
+    /// Number of outputs.
+    pub fn n_outputs(&self) -> usize {
+        self.system.n_outputs()
+    }
+
+    /// The model-file layout of this vehicle.
+    pub fn to_file(&self) -> VehicleFile {
+        VehicleFile::from(self)
+    }
+    /// Parses a JSON model file and checks it.
     pub fn from_json(text: &str) -> Result<Self> {
-        let v: Self = serde_json::from_str(text).map_err(|e| VehicleError::Parse(e.to_string()))?;
-        v.validate()?;
-        Ok(v)
+        VehicleFile::from_json(text)?.try_into()
     }
-
-    /// Parses TOML and validates.
+    /// Parses a TOML model file and checks it.
     pub fn from_toml(text: &str) -> Result<Self> {
-        let v: Self = toml::from_str(text).map_err(|e| {
-            VehicleError::Parse(e.to_string().lines().map(str::trim).collect::<Vec<_>>().join(" "))
-        })?;
-        v.validate()?;
-        Ok(v)
+        VehicleFile::from_toml(text)?.try_into()
     }
-
-    /// Pretty JSON.
+    /// The model file as pretty JSON.
     pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(self).expect("finite numbers serialize") + "\n"
+        self.to_file().to_json()
     }
-
-    /// TOML.
+    /// The model file as TOML.
     pub fn to_toml(&self) -> String {
-        toml::to_string(self).expect("a vehicle serializes to TOML")
-    }
-
-    /// `(A, B, C, D)` as a continuous state-space system (controls as inputs).
-    pub fn state_space(&self) -> Result<StateSpace> {
-        let sys = StateSpace::from_rows(&self.a, &self.b, &self.c, &self.d, None)?;
-        self.name_system(sys, pairs(&self.input_names, &self.input_units))
-    }
-
-    /// The gust matrix.
-    pub fn bt_matrix(&self) -> Matrix {
-        Matrix::from_fn(self.a.len(), 6, |i, j| self.bt[i][j])
+        self.to_file().to_toml()
     }
 
     /// The stability derivative `dx_row'/dx_column` (the entry of A in the row of state
     /// `row` and the column of state `column`, by name: `derivative("q", "u")` is `M_u`), in
     /// the units of `row` per second per unit of `column`.
     pub fn derivative(&self, row: &str, column: &str) -> Result<f64> {
-        let index = |name: &str| {
-            self.state_names.iter().position(|s| s == name).ok_or_else(|| VehicleError::Field {
-                field: "state_names",
-                problem: format!("no state '{name}' (states: {})", self.state_names.join(", ")),
-            })
-        };
-        Ok(self.a[index(row)?][index(column)?])
+        Ok(self.a()[(self.state_index(row)?, self.state_index(column)?)])
+    }
+    /// The control derivative `dx_row'/du_input` (the entry of B: `control_derivative("q",
+    /// "lon")` is `M_lon`), in the units of `row` per second per unit of `input`.
+    pub fn control_derivative(&self, row: &str, input: &str) -> Result<f64> {
+        Ok(self.b()[(self.state_index(row)?, self.input_index(input)?)])
     }
 
     /// The unit of the gust channels `u v w p q r` this vehicle takes: the unit of its `u`
     /// state (`ft/s` for every preset) and rad/s.
     pub fn gust_units(&self) -> [&str; 6] {
-        let speed = self
-            .state_names
-            .iter()
-            .position(|n| n == "u")
-            .and_then(|i| self.state_units.get(i))
-            .map_or("ft/s", String::as_str);
+        let speed =
+            self.states().iter().find(|(n, _)| n == "u").map_or("ft/s", |(_, u)| u.as_str());
         [speed, speed, speed, "rad/s", "rad/s", "rad/s"]
     }
 
@@ -192,46 +234,44 @@ impl LinearVehicle {
     /// The outputs driven by the control signals `controls` (channels named as the inputs,
     /// in their units) through `(A, B, C, D)`, inputs linear between samples.
     pub fn control_response(&self, controls: &Signals) -> Result<Signals> {
-        Ok(lsim_signals(&self.state_space()?, controls, None, Interpolation::Foh)?)
+        Ok(lsim_signals(&self.system, controls, None, Interpolation::Foh)?)
     }
 
-    /// The system from gusts to outputs, `(A, Bt, C, 0)`.
+    /// The system from gusts to outputs, `(A, Bt, C, 0)`, its inputs named `u v w p q r` in
+    /// [`LinearVehicle::gust_units`].
     pub fn gust_system(&self) -> Result<StateSpace> {
-        let p = self.c.len();
-        let zeros = vec![vec![0.0; 6]; p];
-        let sys = StateSpace::from_rows(&self.a, &self.bt, &self.c, &zeros, None)?;
+        let zeros = Matrix::zeros(self.n_outputs(), 6);
+        let sys = StateSpace::new(self.a().clone(), self.bt.clone(), self.c().clone(), zeros)?;
         let gusts =
             GUST_SIGNALS.iter().zip(self.gust_units()).map(|(n, u)| (n.to_string(), u.to_string()));
-        self.name_system(sys, gusts.collect())
+        let names = SystemNames { inputs: gusts.collect(), ..self.names().clone() };
+        Ok(sys.named(names)?)
     }
 
-    /// `sys` with the vehicle's state and output names and the given inputs, when every
-    /// name has its unit (a model file may leave units out: the system is then unnamed).
-    fn name_system(&self, sys: StateSpace, inputs: Vec<(String, String)>) -> Result<StateSpace> {
-        let names = SystemNames {
-            states: pairs(&self.state_names, &self.state_units),
-            inputs,
-            outputs: pairs(&self.output_names, &self.output_units),
-        };
-        let complete = names.states.len() == sys.n_states()
-            && names.inputs.len() == sys.n_inputs()
-            && names.outputs.len() == sys.n_outputs();
-        Ok(if complete { sys.named(names)? } else { sys })
+    /// The same vehicle with the gust matrix replaced (n x 6, finite).
+    pub fn with_gust_matrix(&self, bt: Matrix) -> Result<Self> {
+        Self::new(&*self.name, self.system.clone(), bt, self.trim.clone(), &*self.provenance)
     }
 
-    /// The quasi-static reduction onto the 9 hover body states `u v w p q r phi theta psi`:
+    /// The same vehicle with `A` and `C` replaced by the closed loop `A - B K`, `C - D K`
+    /// of the state feedback `u = -K x`.
+    pub fn with_feedback(&self, k: &Matrix) -> Result<Self> {
+        let closed = self.system.with_state_feedback(k)?;
+        Self::new(&*self.name, closed, self.bt.clone(), self.trim.clone(), &*self.provenance)
+    }
+
+    /// The quasi-static reduction onto the 9 hover body states [`BODY_STATES`]:
     /// every other state (rotor, inflow, servo, motor, delay, actuator) is residualized,
     /// `x_f = -A_ff^-1 (A_fs x_s + B_f u + Bt_f x_g)` (singular perturbation of the explicit
     /// model, so the acceleration coupling of the rotor equations is kept in A; static
     /// derivatives equal those of the quasi-static model). Outputs may not read the removed
     /// states where gusts reach them (that would need a gust feedthrough).
     pub fn reduce_to_body(&self) -> Result<Self> {
-        const BODY: [&str; 9] = ["u", "v", "w", "p", "q", "r", "phi", "theta", "psi"];
         let n = self.n_states();
-        let idx: Vec<usize> = BODY
+        let body: Vec<usize> = BODY_STATES
             .iter()
             .map(|b| {
-                self.state_names.iter().position(|s| s == b).ok_or_else(|| VehicleError::Field {
+                self.state_index(b).map_err(|_| VehicleError::Field {
                     field: "state_names",
                     problem: format!(
                         "no state '{b}': the reduction keeps u v w p q r phi theta psi"
@@ -239,70 +279,56 @@ impl LinearVehicle {
                 })
             })
             .collect::<Result<_>>()?;
-        let fast: Vec<bool> = (0..n).map(|i| !idx.contains(&i)).collect();
-        let m = self.n_inputs();
-        let mat = |rows: &[Vec<f64>], c: usize| Matrix::from_fn(rows.len(), c, |i, j| rows[i][j]);
+        let fast: Vec<bool> = (0..n).map(|i| !body.contains(&i)).collect();
+        let slow: Vec<usize> = (0..n).filter(|i| !fast[*i]).collect();
+        let f_idx: Vec<usize> = (0..n).filter(|i| fast[*i]).collect();
         let d = crate::descriptor::Descriptor {
             e: Matrix::identity(n, n),
-            a: mat(&self.a, n),
-            b: mat(&self.b, m),
-            g: mat(&self.bt, 6),
+            a: self.a().clone(),
+            b: self.b().clone(),
+            g: self.bt.clone(),
         };
-        // the body states in the model's order
-        let slow: Vec<usize> = (0..n).filter(|i| !fast[*i]).collect();
-        let reduced = d.residualize(&fast, true)?;
-        let (a, b, g) = reduced.explicit()?;
-        // outputs: y = C_s x_s + C_f x_f
-        let f_idx: Vec<usize> = (0..n).filter(|i| fast[*i]).collect();
-        let p = self.c.len();
-        let c_f = Matrix::from_fn(p, f_idx.len(), |i, j| self.c[i][f_idx[j]]);
-        let a_ff = Matrix::from_fn(f_idx.len(), f_idx.len(), |i, j| self.a[f_idx[i]][f_idx[j]]);
-        let rhs = Matrix::from_fn(f_idx.len(), slow.len() + m + 6, |i, j| {
+        let (a, b, g) = d.residualize(&fast, true)?.explicit()?;
+        let (c, dd) = self.residualized_outputs(&slow, &f_idx)?;
+        let pick = |list: &[(String, String)]| slow.iter().map(|&i| list[i].clone()).collect();
+        let names = SystemNames { states: pick(self.states()), ..self.names().clone() };
+        let system = StateSpace::new(a, b, c, dd)?.named(names)?;
+        let provenance = format!(
+            "{} Reduced to the 9 body states (quasi-static residualization).",
+            self.provenance
+        );
+        Self::new(&*self.name, system, g, self.trim.clone(), provenance)
+    }
+
+    /// `(C, D)` of the outputs with the fast states `f_idx` residualized,
+    /// `y = C_s x_s + C_f x_f`, `x_f = -A_ff^-1 (A_fs x_s + B_f u + Bt_f x_g)`; an error if
+    /// a gust would reach an output that way.
+    fn residualized_outputs(&self, slow: &[usize], f_idx: &[usize]) -> Result<(Matrix, Matrix)> {
+        let (a, b, c, d) = (self.a(), self.b(), self.c(), self.d());
+        let (p, m, ns, nf) = (self.n_outputs(), self.n_inputs(), slow.len(), f_idx.len());
+        let c_f = Matrix::from_fn(p, nf, |i, j| c[(i, f_idx[j])]);
+        let a_ff = Matrix::from_fn(nf, nf, |i, j| a[(f_idx[i], f_idx[j])]);
+        let rhs = Matrix::from_fn(nf, ns + m + 6, |i, j| {
             let r = f_idx[i];
-            if j < slow.len() {
-                self.a[r][slow[j]]
-            } else if j < slow.len() + m {
-                self.b[r][j - slow.len()]
+            if j < ns {
+                a[(r, slow[j])]
+            } else if j < ns + m {
+                b[(r, j - ns)]
             } else {
-                self.bt[r][j - slow.len() - m]
+                self.bt[(r, j - ns - m)]
             }
         });
         let x = turb_lti_sim::matrix::solve(&a_ff, &rhs, "A_ff of the removed states")?;
         let cx = &c_f * &x;
-        if (0..p).any(|i| (0..6).any(|j| cx[(i, slow.len() + m + j)].abs() > 0.0)) {
+        if (0..p).any(|i| (0..6).any(|j| cx[(i, ns + m + j)].abs() > 0.0)) {
             return Err(VehicleError::Field {
                 field: "c",
                 problem: "an output reads a removed state that gusts reach (no gust feedthrough)"
                     .into(),
             });
         }
-        let mut v = self.clone();
-        v.a = to_rows(&a);
-        v.b = to_rows(&b);
-        v.bt = to_rows(&g);
-        v.c = (0..p)
-            .map(|i| (0..slow.len()).map(|j| self.c[i][slow[j]] - cx[(i, j)]).collect())
-            .collect();
-        v.d = (0..p)
-            .map(|i| (0..m).map(|j| self.d[i][j] - cx[(i, slow.len() + j)]).collect())
-            .collect();
-        v.state_names = slow.iter().map(|&i| self.state_names[i].clone()).collect();
-        v.state_units = slow.iter().map(|&i| self.state_units[i].clone()).collect();
-        v.provenance = format!(
-            "{} Reduced to the 9 body states (quasi-static residualization).",
-            self.provenance
-        );
-        v.validate()?;
-        Ok(v)
-    }
-
-    /// The same vehicle with `A` and `C` replaced by the closed loop `A - B K`, `C - D K`
-    /// of the state feedback `u = -K x`.
-    pub fn with_feedback(&self, k: &Matrix) -> Result<Self> {
-        let cl = self.state_space()?.with_state_feedback(k)?;
-        let mut v = self.clone();
-        v.a = to_rows(cl.a());
-        v.c = to_rows(cl.c());
-        Ok(v)
+        let c_s = Matrix::from_fn(p, ns, |i, j| c[(i, slow[j])] - cx[(i, j)]);
+        let d_s = Matrix::from_fn(p, m, |i, j| d[(i, j)] - cx[(i, ns + j)]);
+        Ok((c_s, d_s))
     }
 }

@@ -7,6 +7,7 @@ use crate::hover::HoverParts;
 use crate::hover::{Airframe, Gearing, Helicopter, Multirotor, RotorControl, quad_mixer};
 use crate::model::LinearVehicle;
 use crate::rotor::{Inflow, RHO_SEA_LEVEL_SLUG_FT3, RotorParams, RotorTerms, Spin};
+use crate::vehicle_file::VehicleFile;
 
 const IN_PER_FT: f64 = 12.0;
 
@@ -89,10 +90,10 @@ or tail surfaces)."
 ///
 /// ```
 /// let v = turb_vehicles::presets::uh60()?;
-/// assert_eq!(v.state_names, ["u", "v", "w", "p", "q", "r", "phi", "theta", "psi"]);
-/// assert_eq!(v.input_names, ["lat", "lon", "ped", "col"]);
+/// assert_eq!(v.state_names(), ["u", "v", "w", "p", "q", "r", "phi", "theta", "psi"]);
+/// assert_eq!(v.input_names(), ["lat", "lon", "ped", "col"]);
 /// assert_eq!(v.gust_units(), ["ft/s", "ft/s", "ft/s", "rad/s", "rad/s", "rad/s"]);
-/// assert_eq!(v.a[7][4], 1.0);                                     // theta' = q
+/// assert_eq!(v.derivative("theta", "q")?, 1.0);                   // theta' = q
 /// // the two hover oscillations (one entry per complex pair) are unstable; mirroring moves
 /// // exactly those to the left (the heading integrator stays at 0)
 /// let unstable = |v| turb_vehicles::modes(v).map(|m| m.iter().filter(|m| m.eigenvalue.re > 1e-9).count());
@@ -335,27 +336,14 @@ pub fn iris_longitudinal(
             value: delay_s,
         });
     }
-    let idx = |n: &str| hover.state_names.iter().position(|s| s == n);
-    let (iu, iq, ith) = match (idx("u"), idx("q"), idx("theta")) {
-        (Some(a), Some(b), Some(c)) => (a, b, c),
-        _ => {
-            return Err(crate::error::VehicleError::Field {
-                field: "state_names",
-                problem: "needs u, q, theta".into(),
-            });
-        }
-    };
-    let ilon = hover.input_names.iter().position(|s| s == "lon").ok_or(
-        crate::error::VehicleError::Field {
-            field: "input_names",
-            problem: "needs a lon input".into(),
-        },
-    )?;
-    let xu = hover.a[iu][iu];
-    let g = -hover.a[iu][ith];
-    let mu = hover.a[iq][iu];
-    let mq = mq.unwrap_or(hover.a[iq][iq]);
-    let md = hover.b[iq][ilon];
+    let ilon = hover.input_index("lon")?;
+    let lon_unit = hover.inputs()[ilon].1.clone();
+    let xu = hover.derivative("u", "u")?;
+    let g = -hover.derivative("u", "theta")?;
+    let mu = hover.derivative("q", "u")?;
+    let hover_mq = hover.derivative("q", "q")?;
+    let mq = mq.unwrap_or(hover_mq);
+    let md = hover.control_derivative("q", "lon")?;
     let a = vec![
         vec![xu, 0.0, -g, 0.0],
         vec![mu, mq, 0.0, md],
@@ -366,37 +354,30 @@ pub fn iris_longitudinal(
     bt[0][0] = -xu;
     bt[1][0] = -mu;
     bt[1][4] = -mq;
-    let mut trim = hover.trim.clone();
+    let mut trim = hover.trim().clone();
     trim.insert("input_delay_s".into(), delay_s);
     trim.insert("actuator_lag_per_s".into(), lag_per_s);
-    let v = LinearVehicle {
-        name: format!("{}-longitudinal", hover.name),
+    let file = VehicleFile {
+        name: format!("{}-longitudinal", hover.name()),
         a,
         b: vec![vec![0.0], vec![0.0], vec![0.0], vec![lag_per_s]],
         c: vec![vec![1.0, 0.0, 0.0, 0.0], vec![0.0, 1.0, 0.0, 0.0], vec![0.0, 0.0, 1.0, 0.0]],
         d: vec![vec![0.0]; 3],
         bt,
         state_names: ["u", "q", "theta", "delta_lag"].map(String::from).to_vec(),
-        state_units: ["ft/s", "rad/s", "rad", hover.input_units[ilon].as_str()]
-            .map(String::from)
-            .to_vec(),
+        state_units: ["ft/s", "rad/s", "rad", lon_unit.as_str()].map(String::from).to_vec(),
         input_names: vec!["lon".into()],
-        input_units: vec![hover.input_units[ilon].clone()],
+        input_units: vec![lon_unit.clone()],
         output_names: ["u", "q", "theta"].map(String::from).to_vec(),
         output_units: ["ft/s", "rad/s", "rad"].map(String::from).to_vec(),
         trim,
         provenance: format!(
             "4-state longitudinal model (thesis eq. 21) from {}: X_u, M_u, M_delta of the hover model, \
 M_q {}, actuator lag {lag_per_s} 1/s and delay {delay_s} s as given. {}",
-            hover.name,
-            if mq == hover.a[iq][iq] {
-                "of the hover model".to_string()
-            } else {
-                format!("set to {mq}")
-            },
-            hover.provenance
+            hover.name(),
+            if mq == hover_mq { "of the hover model".to_string() } else { format!("set to {mq}") },
+            hover.provenance()
         ),
     };
-    v.validate()?;
-    Ok(v)
+    file.try_into()
 }

@@ -54,8 +54,7 @@ pub struct Mode {
 /// named by their group alone (`inflow`, `servo`, `coning`, ...).
 pub fn modes(vehicle: &LinearVehicle) -> Result<Vec<Mode>> {
     let n = vehicle.n_states();
-    let a = Matrix::from_fn(n, n, |i, j| vehicle.a[i][j]);
-    let evd = faer::linalg::solvers::Eigen::new_from_real(a.as_ref())
+    let evd = faer::linalg::solvers::Eigen::new_from_real(vehicle.a().as_ref())
         .map_err(|_| turb_lti_sim::LtiError::NoConvergence("eigendecomposition"))?;
     let (u, s) = (evd.U(), evd.S());
     let left = {
@@ -63,7 +62,7 @@ pub fn modes(vehicle: &LinearVehicle) -> Result<Vec<Mode>> {
         let eye = faer::Mat::<c64>::identity(n, n);
         u.to_owned().partial_piv_lu().solve(&eye)
     };
-    let groups: Vec<Group> = vehicle.state_names.iter().map(|s| group_of(s)).collect();
+    let groups: Vec<Group> = vehicle.state_names().into_iter().map(group_of).collect();
     let mut out = Vec::new();
     for k in 0..n {
         let lam = s[k];
@@ -130,7 +129,7 @@ fn mode_name(vehicle: &LinearVehicle, groups: &[Group], weights: &[f64], lam: c6
         Group::Rotor(StateKind::Cyclic) => {
             // the rotor whose cyclic states carry most of the mode, and its speed
             let rotor = dominant_prefix(vehicle, groups, weights);
-            let omega = vehicle.trim.get(&format!("{rotor}.omega_rad_s")).copied();
+            let omega = vehicle.trim().get(&format!("{rotor}.omega_rad_s")).copied();
             match omega {
                 Some(om) if lam.im > om => "advancing flap".into(),
                 _ => "regressing flap".into(),
@@ -152,13 +151,13 @@ fn mode_name(vehicle: &LinearVehicle, groups: &[Group], weights: &[f64], lam: c6
 /// The state-name prefix (`main`, `tail`, `rotor3`) with the largest cyclic participation.
 fn dominant_prefix<'a>(vehicle: &'a LinearVehicle, groups: &[Group], weights: &[f64]) -> &'a str {
     let mut best = ("", -1.0);
-    for (i, name) in vehicle.state_names.iter().enumerate() {
+    let names = vehicle.state_names();
+    for (i, &name) in names.iter().enumerate() {
         if groups[i] != Group::Rotor(StateKind::Cyclic) {
             continue;
         }
         let prefix = name.split('.').next().unwrap_or("");
-        let w: f64 = vehicle
-            .state_names
+        let w: f64 = names
             .iter()
             .zip(weights)
             .filter(|(s, _)| s.starts_with(prefix) && s[prefix.len()..].starts_with(".beta1"))
@@ -173,8 +172,7 @@ fn dominant_prefix<'a>(vehicle: &'a LinearVehicle, groups: &[Group], weights: &[
 
 /// The mirroring gain K (u = -K x) and the closed-loop vehicle.
 pub fn stabilize_mirror(vehicle: &LinearVehicle) -> Result<(Matrix, LinearVehicle)> {
-    let sys = vehicle.state_space()?;
-    let fb = mirror_feedback(sys.a(), sys.b(), None)?;
+    let fb = mirror_feedback(vehicle.a(), vehicle.b(), None)?;
     let closed = vehicle.with_feedback(&fb.k)?;
     Ok((fb.k, closed))
 }

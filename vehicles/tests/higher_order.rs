@@ -47,18 +47,14 @@ fn rotor_modes_are_named_by_kind() {
     assert_eq!(names.iter().filter(|x| *x == "delay").count(), 4, "{names:?}");
 }
 
-fn frob(m: &[Vec<f64>]) -> f64 {
-    m.iter().flatten().map(|x| x * x).sum::<f64>().sqrt()
-}
-
 #[test]
 fn mirroring_full_models_moves_only_the_unstable_poles() {
     for v in full_models() {
-        let open = eigenvalues(&v.state_space().unwrap().a().to_owned()).unwrap();
+        let open = eigenvalues(v.a()).unwrap();
         assert!(v.n_states() >= 25);
-        assert!(open.iter().any(|l| l.re > 1e-6), "{}: nothing to mirror", v.name);
+        assert!(open.iter().any(|l| l.re > 1e-6), "{}: nothing to mirror", v.name());
         let (_, closed) = stabilize_mirror(&v).unwrap();
-        let got = eigenvalues(&closed.state_space().unwrap().a().to_owned()).unwrap();
+        let got = eigenvalues(closed.a()).unwrap();
         let want: Vec<c64> =
             open.iter().map(|l| if l.re > 1e-7 { c64::new(-l.re, l.im) } else { *l }).collect();
         let matches = match_eigenvalues(&want, &got).unwrap();
@@ -71,14 +67,14 @@ fn mirroring_full_models_moves_only_the_unstable_poles() {
             let double =
                 open.iter().filter(|m| (*m - l).norm() <= 1e-6 * l.norm().max(1.0)).count() > 1;
             let tol = if double {
-                (f64::EPSILON * frob(&v.a)).sqrt()
+                (f64::EPSILON * v.a().norm_l2()).sqrt()
             } else {
                 1e-8 * want.norm().max(1.0)
             };
             assert!(
                 d <= tol,
                 "{} ({} states): {l} -> {} expected {want}",
-                v.name,
+                v.name(),
                 v.n_states(),
                 got[k]
             );
@@ -96,21 +92,21 @@ fn reducing_a_model_file_differs_from_the_quasi_static_model_by_a_mass_matrix_on
         uh60_params().linearize_at(Fidelity::Full).unwrap(),
         nasa_quad_params(RotorControl::Rpm).linearize_at(Fidelity::Full).unwrap(),
     ] {
-        let name = v.name.clone();
+        let name = v.name().to_string();
         let r = v.reduce_to_body().unwrap();
         let qs = match name.as_str() {
             "uh60" => uh60_params().linearize().unwrap(),
             _ => nasa_quad_params(RotorControl::Rpm).linearize().unwrap(),
         };
-        assert_eq!(r.state_names, qs.state_names);
+        assert_eq!(r.state_names(), qs.state_names());
         let stack = |x: &LinearVehicle| {
             turb_lti_sim::Matrix::from_fn(9, 9 + x.n_inputs() + 6, |i, j| {
                 if j < 9 {
-                    x.a[i][j]
+                    x.a()[(i, j)]
                 } else if j < 9 + x.n_inputs() {
-                    x.b[i][j - 9]
+                    x.b()[(i, j - 9)]
                 } else {
-                    x.bt[i][j - 9 - x.n_inputs()]
+                    x.bt()[(i, j - 9 - x.n_inputs())]
                 }
             })
         };

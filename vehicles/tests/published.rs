@@ -105,19 +105,19 @@ fn lynx_pitt_peters_lift_deficiency_raises_rate_damping_within_its_bound() {
     let uni = lynx(Inflow::Uniform, RotorTerms::default()).linearize().unwrap();
     let v = pp.linearize().unwrap();
     let m = &pp.main;
-    let lambda_h = v.trim["inflow_ratio"];
+    let lambda_h = v.trim()["inflow_ratio"];
     let bound = 1.0 + m.solidity * m.lift_slope_per_rad / (8.0 * 2.0 * lambda_h);
     for (name, i) in [("L_p", 3), ("M_q", 4)] {
-        let ratio = v.a[i][i] / uni.a[i][i];
+        let ratio = v.a()[(i, i)] / uni.a()[(i, i)];
         assert!(ratio > 1.0 && ratio <= bound, "{name}: ratio {ratio} outside (1, {bound}]");
     }
     let (u, vv, w, q) = (0, 1, 2, 4);
     for (name, ours, published, tol) in [
-        ("Z_w", v.a[w][w], -0.290_513_5, 0.10),
-        ("X_u", v.a[u][u], -0.021_215_8, 1.0),
-        ("Y_v", v.a[vv][vv], -0.037_879_7, 1.0),
-        ("M_u", v.a[q][u], 0.016_651_9, 1.0),
-        ("L_v", v.a[3][vv], -0.094_918_7, 1.0),
+        ("Z_w", v.a()[(w, w)], -0.290_513_5, 0.10),
+        ("X_u", v.a()[(u, u)], -0.021_215_8, 1.0),
+        ("Y_v", v.a()[(vv, vv)], -0.037_879_7, 1.0),
+        ("M_u", v.a()[(q, u)], 0.016_651_9, 1.0),
+        ("L_v", v.a()[(3, vv)], -0.094_918_7, 1.0),
     ] {
         let rel = ours / published - 1.0;
         assert!(rel.abs() <= tol, "{name}: {ours} vs {published}");
@@ -126,17 +126,17 @@ fn lynx_pitt_peters_lift_deficiency_raises_rate_damping_within_its_bound() {
 
 fn compare(h: &Helicopter, label: &str) {
     let v = h.linearize().unwrap();
-    let a = &v.a;
+    let a = v.a();
     let (u, vv, w, p, q, r) = (0, 1, 2, 3, 4, 5);
     // (name, ours, published, relative tolerance)
     let cases = [
-        ("Z_w", a[w][w], -0.290_513_5, 0.10),
-        ("L_p", a[p][p], -11.570_50, 0.25),
-        ("M_q", a[q][q], -1.998_182, 0.25),
-        ("X_u", a[u][u], -0.021_215_8, 1.0),
-        ("Y_v", a[vv][vv], -0.037_879_7, 1.0),
-        ("M_u", a[q][u], 0.016_651_9, 1.0),
-        ("L_v", a[p][vv], -0.094_918_7, 1.0),
+        ("Z_w", a[(w, w)], -0.290_513_5, 0.10),
+        ("L_p", a[(p, p)], -11.570_50, 0.25),
+        ("M_q", a[(q, q)], -1.998_182, 0.25),
+        ("X_u", a[(u, u)], -0.021_215_8, 1.0),
+        ("Y_v", a[(vv, vv)], -0.037_879_7, 1.0),
+        ("M_u", a[(q, u)], 0.016_651_9, 1.0),
+        ("L_v", a[(p, vv)], -0.094_918_7, 1.0),
     ];
     let mut report = format!("Lynx, {label}\n");
     for (name, ours, published, tol) in cases {
@@ -150,7 +150,7 @@ fn compare(h: &Helicopter, label: &str) {
     }
     // Yaw damping: tail-rotor thrust per unit side velocity at the tail arm; the published
     // model adds the fin and fuselage, so only the sign and the order of magnitude are held.
-    let nr = a[r][r];
+    let nr = a[(r, r)];
     report.push_str(&format!("N_r: ours {nr:.4}, published -0.7350\n"));
     assert!(nr < 0.0 && nr > -0.735 * 3.0 && nr < -0.735 / 3.0, "{report}");
     eprintln!("{report}");

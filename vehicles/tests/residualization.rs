@@ -6,18 +6,14 @@
 //! `beta1c = (S f_c - f_s)/(1 + S^2)`, `gamma*`, the coning-inflow thrust) and the
 //! multi-blade-coordinate equations of `dynamics.rs` eliminated numerically.
 
+use turb_lti_sim::Matrix;
 use turb_vehicles::presets::{iris_plus_params, nasa_quad_params, uh60_params};
 use turb_vehicles::rotor::{Inflow, RotorTerms};
 use turb_vehicles::{Fidelity, HoverParts, LinearVehicle, RotorControl};
 
-fn max_abs(m: &[Vec<f64>]) -> f64 {
-    m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()))
-}
-
-fn rel_diff(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
-    let d =
-        a.iter().flatten().zip(b.iter().flatten()).fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
-    d / max_abs(b).max(1e-300)
+fn rel_diff(a: &Matrix, b: &Matrix) -> f64 {
+    assert_eq!((a.nrows(), a.ncols()), (b.nrows(), b.ncols()));
+    (a - b).norm_max() / b.norm_max().max(1e-300)
 }
 
 fn check(parts: &HoverParts, label: &str) {
@@ -25,8 +21,8 @@ fn check(parts: &HoverParts, label: &str) {
     assert_eq!(qs.n_states(), 9);
     for &level in Fidelity::VARIANTS {
         let r: LinearVehicle = parts.residualized(level).unwrap();
-        assert_eq!(r.state_names, qs.state_names, "{label} {level}");
-        for (what, x, y) in [("A", &r.a, &qs.a), ("B", &r.b, &qs.b), ("Bt", &r.bt, &qs.bt)] {
+        assert_eq!(r.state_names(), qs.state_names(), "{label} {level}");
+        for (what, x, y) in [("A", r.a(), qs.a()), ("B", r.b(), qs.b()), ("Bt", r.bt(), qs.bt())] {
             let d = rel_diff(x, y);
             assert!(d < 1e-9, "{label} from {level}: {what} differs by {d:e} (relative)");
         }
@@ -97,9 +93,11 @@ fn model_orders_per_level() {
     assert_eq!(i.linearize_at(Fidelity::Full).unwrap().n_states(), 9 + 4 + 4 + 8);
     let full = h.linearize_at(Fidelity::Full).unwrap();
     // every state is named with a unit
-    assert!(full.state_names.iter().all(|s| !s.is_empty()));
+    assert!(full.state_names().iter().all(|s| !s.is_empty()));
     assert!(
-        full.state_units.iter().all(|u| ["ft/s", "rad/s", "rad", "-", "in"].contains(&u.as_str()))
+        full.states()
+            .iter()
+            .all(|(_, u)| ["ft/s", "rad/s", "rad", "-", "in"].contains(&u.as_str()))
     );
-    assert!(full.provenance.contains("Fidelity: full (33 states"), "{}", full.provenance);
+    assert!(full.provenance().contains("Fidelity: full (33 states"), "{}", full.provenance());
 }

@@ -198,7 +198,7 @@ fn inflow_time_constants_equal_momentum_theory_and_the_table() {
     // (Omega (4 lambda_h + sigma a / 4)) = -1 / (the lambda0 row's own root), in ms, for the
     // Pitt-Peters and the impermeable-disc apparent mass (section 2.3)
     let uh = uh60_params();
-    let tail_thrust = uh.linearize().unwrap().trim["tail_thrust_lb"];
+    let tail_thrust = uh.linearize().unwrap().trim()["tail_thrust_lb"];
     let quad = nasa_quad_params(RotorControl::Collective);
     let rpm = nasa_quad_params(RotorControl::Rpm);
     let iris = iris_plus_params();
@@ -481,7 +481,7 @@ fn roll_only_fixture_eigenvalues_and_roll_damping() {
     let lp = |inflow: Inflow, vm: f64, terms: RotorTerms| {
         let mut h = roll_fixture(inflow, vm);
         h.main.terms = RotorTerms { moment_mass_flow_ratio: vm, coning_speed: false, ..terms };
-        h.linearize().unwrap().a[3][3]
+        h.linearize().unwrap().a()[(3, 3)]
     };
     // (the tail rotor, at CG height on the x axis, adds no roll moment under p)
     for (inflow, vm, terms, want) in [
@@ -571,10 +571,8 @@ fn second_order_servo_gain_and_phase() {
     assert_eq!(h.linearize_at(Fidelity::Full).unwrap().n_states(), 33 + 4);
     let qs = h.parts().unwrap().at(Fidelity::QuasiStatic).unwrap();
     let r = h.parts().unwrap().residualized(Fidelity::Full).unwrap();
-    let m = qs.b.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
-    assert!(
-        r.b.iter().flatten().zip(qs.b.iter().flatten()).all(|(x, y)| (x - y).abs() <= 1e-9 * m)
-    );
+    assert_eq!((r.b().nrows(), r.b().ncols()), (qs.b().nrows(), qs.b().ncols()));
+    assert!((r.b() - qs.b()).norm_max() <= 1e-9 * qs.b().norm_max());
     let mut bad = uh60_params();
     bad.actuation.servo_damping_ratio = Some(-0.1);
     assert!(bad.linearize_at(Fidelity::Full).is_err());

@@ -60,17 +60,17 @@ fn uh60_heave_damping_from_momentum_theory() {
     };
     let i = 3f64.to_radians();
     let h = classic_uh60();
-    let tail_t = v.trim["tail_thrust_lb"];
+    let tail_t = v.trim()["tail_thrust_lb"];
     let main_flap = 16400.0 * tilt_rate(16400.0, 26.83, 27.0, 0.0821) * i.sin().powi(2);
     let tail_flap = tail_t * tilt_rate(tail_t, h.tail.radius_ft, h.tail.omega_rad_s, 0.1875);
     let hand = momentum * i.cos().powi(2) - (main_flap + tail_flap) / m;
-    assert!((v.a[W][W] - hand).abs() < 1e-12, "{} vs {hand}", v.a[W][W]);
-    assert!((v.a[W][W] + 0.29).abs() < 0.01);
+    assert!((v.a()[(W, W)] - hand).abs() < 1e-12, "{} vs {hand}", v.a()[(W, W)]);
+    assert!((v.a()[(W, W)] + 0.29).abs() < 0.01);
     // the full rotor terms (tail delta_3 lowers its thrust per velocity) keep Z_w there
-    assert!((uh60().unwrap().a[W][W] + 0.29).abs() < 0.01);
+    assert!((uh60().unwrap().a()[(W, W)] + 0.29).abs() < 0.01);
     // the tail torque balance: T_tr |x_t| = Q_main
     let arm = h.tail.hub_ft[0].abs();
-    assert!((tail_t * arm - v.trim["main_torque_ft_lb"]).abs() < 1e-9 * tail_t * arm);
+    assert!((tail_t * arm - v.trim()["main_torque_ft_lb"]).abs() < 1e-9 * tail_t * arm);
 }
 
 #[test]
@@ -88,7 +88,7 @@ fn uh60_control_and_damping_derivatives_by_hand() {
     // the tilted shaft (z component cos 3 deg)
     let dt = f0 * (8.0 / 3.0) * a * s * l0 / (16.0 * l0 + a * s) * 0.02792;
     let zcol = -dt * 3f64.to_radians().cos() / m;
-    assert!((v.b[W][3] - zcol).abs() < 1e-12, "{} vs {zcol}", v.b[W][3]);
+    assert!((v.b()[(W, 3)] - zcol).abs() < 1e-12, "{} vs {zcol}", v.b()[(W, 3)]);
     // longitudinal cyclic: disc tilt K_lon per inch forward; pitching moment = (hub height
     // x thrust + hub stiffness) x tilt, with the stiffness (Nb/2) I_beta Omega^2
     // (lambda_beta^2 - 1), I_beta = rho a c R^4 / gamma
@@ -104,12 +104,12 @@ fn uh60_control_and_damping_derivatives_by_hand() {
     let i = 3f64.to_radians();
     let dn = [kl * i.cos(), 0.0, kl * i.sin()];
     let my = zh * 16400.0 * dn[0] - xh * 16400.0 * dn[2] + k_beta * (n[2] * dn[0] - n[0] * dn[2]);
-    assert!((v.b[Q][1] - my / 40000.0).abs() < 1e-9, "{} vs {}", v.b[Q][1], my / 40000.0);
-    assert!(v.b[Q][1] < 0.0, "forward stick pitches nose down");
+    assert!((v.b()[(Q, 1)] - my / 40000.0).abs() < 1e-9, "{} vs {}", v.b()[(Q, 1)], my / 40000.0);
+    assert!(v.b()[(Q, 1)] < 0.0, "forward stick pitches nose down");
     // speed stability M_u > 0 and pitch damping M_q < 0 (classic hover), yaw damping N_r < 0
-    assert!(v.a[Q][U] > 0.0 && v.a[Q][Q] < 0.0 && v.a[R][R] < 0.0);
+    assert!(v.a()[(Q, U)] > 0.0 && v.a()[(Q, Q)] < 0.0 && v.a()[(R, R)] < 0.0);
     // right pedal yaws nose right, right stick rolls right, up collective climbs
-    assert!(v.b[R][2] > 0.0 && v.b[P][0] > 0.0 && v.b[W][3] < 0.0);
+    assert!(v.b()[(R, 2)] > 0.0 && v.b()[(P, 0)] > 0.0 && v.b()[(W, 3)] < 0.0);
 }
 
 fn symmetric_quad(height: f64) -> Multirotor {
@@ -129,33 +129,36 @@ fn square_quad_symmetry_and_decoupling() {
     for h in [-1.5, 0.0, -4.0] {
         let q = symmetric_quad(h);
         let v = q.linearize().unwrap();
-        let lp = v.a[P][P] * q.airframe.ixx;
-        let mq = v.a[Q][Q] * q.airframe.iyy;
+        let lp = v.a()[(P, P)] * q.airframe.ixx;
+        let mq = v.a()[(Q, Q)] * q.airframe.iyy;
         assert!((lp - mq).abs() <= 1e-12 * lp.abs(), "h {h}: {lp} vs {mq}");
         let lon = [0usize, 2, 4, 7];
         let lat = [1usize, 3, 5, 6, 8];
         for &i in &lon {
             for &j in &lat {
-                assert!(v.a[i][j].abs() < 1e-12 && v.a[j][i].abs() < 1e-12, "h {h}: A[{i}][{j}]");
+                assert!(
+                    v.a()[(i, j)].abs() < 1e-12 && v.a()[(j, i)].abs() < 1e-12,
+                    "h {h}: A[{i}][{j}]"
+                );
             }
         }
         // the gust matrix decouples the same way: longitudinal states take no lateral gust
         // (v_g p_g r_g) and lateral states no longitudinal gust (u_g w_g q_g)
         for &i in &lon {
             for g in [V, P, R] {
-                assert!(v.bt[i][g].abs() < 1e-12, "h {h}: Bt[{i}][{g}]");
+                assert!(v.bt()[(i, g)].abs() < 1e-12, "h {h}: Bt[{i}][{g}]");
             }
         }
         for &i in &lat {
             for g in [U, W, Q] {
-                assert!(v.bt[i][g].abs() < 1e-12, "h {h}: Bt[{i}][{g}]");
+                assert!(v.bt()[(i, g)].abs() < 1e-12, "h {h}: Bt[{i}][{g}]");
             }
         }
         // quad heave damping: Z_w = -4 dT/dclimb / m by hand
         let r0 = &q.rotors[0];
         let hand = -4.0 * hand_dt_dclimb(1287.0 / 4.0, r0.radius_ft, r0.omega_rad_s, 5.73, 0.065)
             / (1287.0 / G_FT_S2);
-        assert!((v.a[W][W] - hand).abs() < 1e-12);
+        assert!((v.a()[(W, W)] - hand).abs() < 1e-12);
     }
 }
 
@@ -165,16 +168,20 @@ fn gust_matrix_is_the_aerodynamic_part() {
         // velocity derivatives are purely aerodynamic: Bt = -A there
         for i in 0..9 {
             for j in 0..3 {
-                assert!((v.bt[i][j] + v.a[i][j]).abs() < 1e-15, "{} Bt[{i}][{j}]", v.name);
+                assert!(
+                    (v.bt()[(i, j)] + v.a()[(i, j)]).abs() < 1e-15,
+                    "{} Bt[{i}][{j}]",
+                    v.name()
+                );
             }
         }
         // kinematic rows take no gust
-        for row in &v.bt[6..9] {
-            assert!(row.iter().all(|x| *x == 0.0));
+        for i in 6..9 {
+            assert!((0..6).all(|j| v.bt()[(i, j)] == 0.0));
         }
         // rotational gusts differ from -A by the gyroscopic disc lag only: pitch damping of
         // a rotor includes the lag, the gust response does not
-        assert!((v.bt[Q][4] + v.a[Q][Q]).abs() > 1e-3, "{}", v.name);
+        assert!((v.bt()[(Q, 4)] + v.a()[(Q, Q)]).abs() > 1e-3, "{}", v.name());
     }
 }
 
@@ -192,22 +199,23 @@ fn hover_eigenstructure_is_plausible() {
         // Heave is real and stable, near Z_w. It is not equal to Z_w: heave couples with yaw
         // through the torque reaction and the tail rotor (UH-60: -0.309 vs Z_w -0.291, 6 %);
         // the quadrotors' heave is decoupled (equal to Z_w to round-off, checked below).
-        let heave = find("heave subsidence").unwrap_or_else(|| panic!("{}: {m:?}", v.name));
-        assert!(heave.im == 0.0 && heave.re < 0.0, "{}: {heave}", v.name);
+        let heave = find("heave subsidence").unwrap_or_else(|| panic!("{}: {m:?}", v.name()));
+        assert!(heave.im == 0.0 && heave.re < 0.0, "{}: {heave}", v.name());
         assert!(
-            (heave.re - v.a[W][W]).abs() < 0.1 * v.a[W][W].abs(),
+            (heave.re - v.a()[(W, W)]).abs() < 0.1 * v.a()[(W, W)].abs(),
             "{}: heave {heave} vs Z_w {}",
-            v.name,
-            v.a[W][W]
+            v.name(),
+            v.a()[(W, W)]
         );
-        if v.name.starts_with("nasa") {
-            assert!((heave.re - v.a[W][W]).abs() < 1e-12, "{}", v.name);
+        if v.name().starts_with("nasa") {
+            assert!((heave.re - v.a()[(W, W)]).abs() < 1e-12, "{}", v.name());
         }
-        assert!(find("yaw subsidence").is_some_and(|l| l.re < 0.0), "{}: {m:?}", v.name);
-        assert!(find("heading integrator").is_some(), "{}: {m:?}", v.name);
-        let pitch = find("hover pitch oscillation").unwrap_or_else(|| panic!("{}: {m:?}", v.name));
-        assert!(pitch.re > 0.0, "{}: the hover pitch oscillation is unstable: {pitch}", v.name);
-        assert!(find("hover roll oscillation").is_some(), "{}: {m:?}", v.name);
+        assert!(find("yaw subsidence").is_some_and(|l| l.re < 0.0), "{}: {m:?}", v.name());
+        assert!(find("heading integrator").is_some(), "{}: {m:?}", v.name());
+        let pitch =
+            find("hover pitch oscillation").unwrap_or_else(|| panic!("{}: {m:?}", v.name()));
+        assert!(pitch.re > 0.0, "{}: the hover pitch oscillation is unstable: {pitch}", v.name());
+        assert!(find("hover roll oscillation").is_some(), "{}: {m:?}", v.name());
     }
 }
 
@@ -215,10 +223,10 @@ fn hover_eigenstructure_is_plausible() {
 fn mirror_stabilization_mirrors_the_unstable_hover_modes() {
     for v in [uh60().unwrap(), nasa_quad().unwrap()] {
         let n = v.n_states();
-        let a = Matrix::from_fn(n, n, |i, j| v.a[i][j]);
+        let a = Matrix::from_fn(n, n, |i, j| v.a()[(i, j)]);
         let open = eigenvalues(&a).unwrap();
         let (_, closed) = stabilize_mirror(&v).unwrap();
-        let ac = Matrix::from_fn(n, n, |i, j| closed.a[i][j]);
+        let ac = Matrix::from_fn(n, n, |i, j| closed.a()[(i, j)]);
         let cl = eigenvalues(&ac).unwrap();
         let tol = 1e-9 * turb_lti_sim::matrix::norm_1(&a).max(1.0);
         let expected: Vec<c64> =
@@ -226,9 +234,9 @@ fn mirror_stabilization_mirrors_the_unstable_hover_modes() {
         assert!(
             turb_lti_sim::state_space::eigenvalue_set_distance(&expected, &cl) < 1e-9,
             "{}: {cl:?}",
-            v.name
+            v.name()
         );
-        assert!(cl.iter().all(|l| l.re <= 1e-9), "{}", v.name);
+        assert!(cl.iter().all(|l| l.re <= 1e-9), "{}", v.name());
     }
 }
 
@@ -240,17 +248,17 @@ fn json_and_toml_round_trip_and_rejections() {
     let bad = v.to_json().replacen("\"provenance\"", "\"colour\": 1, \"provenance\"", 1);
     let e = LinearVehicle::from_json(&bad).unwrap_err().to_string();
     assert!(e.contains("colour"), "{e}");
-    let mut short = v.clone();
+    let mut short = v.to_file();
     short.bt[3].pop();
     let e = LinearVehicle::from_json(&short.to_json()).unwrap_err();
     assert!(matches!(e, VehicleError::Field { field: "bt", .. }), "{e}");
-    let mut rows = v.clone();
+    let mut rows = v.to_file();
     rows.b.pop();
     assert!(matches!(
         LinearVehicle::from_json(&rows.to_json()).unwrap_err(),
         VehicleError::Field { field: "b", .. }
     ));
-    let mut names = v.clone();
+    let mut names = v.to_file();
     names.state_units.pop();
     assert!(matches!(
         LinearVehicle::from_toml(&names.to_toml()).unwrap_err(),
@@ -258,11 +266,51 @@ fn json_and_toml_round_trip_and_rejections() {
     ));
 }
 
+/// A vehicle is a named continuous system plus an n x 6 finite gust matrix: the constructor
+/// refuses the rest, naming the field; lookups go by name and agree with the matrices.
+#[test]
+fn the_vehicle_holds_a_named_system_and_checks_it() {
+    let v = uh60().unwrap();
+    let sys = v.system().clone();
+    let bt = v.bt().clone();
+    let trim = v.trim().clone();
+    let field = |r: Result<LinearVehicle, VehicleError>| match r {
+        Err(VehicleError::Field { field, .. }) => field,
+        other => panic!("expected a field error, got {other:?}"),
+    };
+    let (a, b, c, d, _) = sys.clone().into_parts();
+    let unnamed =
+        turb_lti_sim::StateSpace::new(a.clone(), b.clone(), c.clone(), d.clone()).unwrap();
+    assert_eq!(
+        field(LinearVehicle::new("x", unnamed.clone(), bt.clone(), trim.clone(), "")),
+        "system"
+    );
+    let discrete = turb_lti_sim::c2d(&sys, 0.01, turb_lti_sim::Discretization::Zoh).unwrap();
+    assert_eq!(field(LinearVehicle::new("x", discrete, bt.clone(), trim.clone(), "")), "system");
+    let narrow = Matrix::zeros(9, 5);
+    assert_eq!(field(LinearVehicle::new("x", sys.clone(), narrow, trim.clone(), "")), "bt");
+    let mut nan = bt.clone();
+    nan[(4, 2)] = f64::NAN;
+    assert_eq!(field(LinearVehicle::new("x", sys.clone(), nan, trim.clone(), "")), "bt");
+    let mut bad_trim = trim.clone();
+    bad_trim.insert("thrust_lb".into(), f64::INFINITY);
+    assert_eq!(field(LinearVehicle::new("x", sys.clone(), bt.clone(), bad_trim, "")), "trim");
+    let same = LinearVehicle::new(v.name(), sys, bt, trim, v.provenance()).unwrap();
+    assert_eq!(same, v);
+    assert_eq!(v.derivative("q", "u").unwrap(), v.a()[(Q, U)]);
+    assert_eq!(v.control_derivative("w", "col").unwrap(), v.b()[(W, 3)]);
+    assert!(v.control_derivative("w", "throttle").unwrap_err().to_string().contains("lat, lon"));
+    assert_eq!(LinearVehicle::try_from(v.to_file()).unwrap(), v);
+    let response = v.gust_system().unwrap();
+    assert_eq!(response.names().unwrap().inputs[2], ("w".to_string(), "ft/s".to_string()));
+    assert_eq!(response.names().unwrap().outputs, v.outputs());
+}
+
 #[test]
 fn non_physical_parameters_are_typed_errors() {
     let field = |r: Result<LinearVehicle, VehicleError>| match r {
         Err(VehicleError::InvalidParameter { name, .. }) => name,
-        other => panic!("expected an error, got {:?}", other.map(|v| v.name)),
+        other => panic!("expected an error, got {:?}", other.map(|v| v.name().to_string())),
     };
     let base = nasa_quad_params(RotorControl::Collective);
     let with = |f: &dyn Fn(&mut Multirotor)| {
@@ -291,18 +339,21 @@ fn iris_longitudinal_model_is_read_from_the_hover_model() {
     use turb_vehicles::presets::{iris_longitudinal, iris_plus, preset};
     let h = iris_plus().unwrap();
     let l = iris_longitudinal(&h, Some(0.0), 20.0, 0.02).unwrap();
-    assert_eq!(l.a[0][0], h.a[U][U]);
-    assert_eq!(l.a[0][2], h.a[U][7]);
-    assert_eq!(l.a[1][0], h.a[Q][U]);
-    assert_eq!(l.a[1][1], 0.0);
-    assert_eq!(l.a[1][3], h.b[Q][1]);
-    assert_eq!((l.a[3][3], l.b[3][0]), (-20.0, 20.0));
-    assert_eq!(l.trim["input_delay_s"], 0.02);
+    assert_eq!(l.a()[(0, 0)], h.a()[(U, U)]);
+    assert_eq!(l.a()[(0, 2)], h.a()[(U, 7)]);
+    assert_eq!(l.a()[(1, 0)], h.a()[(Q, U)]);
+    assert_eq!(l.a()[(1, 1)], 0.0);
+    assert_eq!(l.a()[(1, 3)], h.b()[(Q, 1)]);
+    assert_eq!((l.a()[(3, 3)], l.b()[(3, 0)]), (-20.0, 20.0));
+    assert_eq!(l.trim()["input_delay_s"], 0.02);
     // Bt of thesis eq. 22: [[-Xu, 0], [-Mu, -Mq], 0, 0] in the u_g and q_g columns
-    assert_eq!((l.bt[0][0], l.bt[1][0], l.bt[1][4]), (-l.a[0][0], -l.a[1][0], -0.0));
-    assert!(l.bt[2].iter().chain(&l.bt[3]).all(|x| *x == 0.0));
+    assert_eq!(
+        (l.bt()[(0, 0)], l.bt()[(1, 0)], l.bt()[(1, 4)]),
+        (-l.a()[(0, 0)], -l.a()[(1, 0)], -0.0)
+    );
+    assert!((2..4).all(|i| (0..6).all(|j| l.bt()[(i, j)] == 0.0)));
     let keep = iris_longitudinal(&h, None, 20.0, 0.0).unwrap();
-    assert_eq!(keep.a[1][1], h.a[Q][Q]);
+    assert_eq!(keep.a()[(1, 1)], h.a()[(Q, Q)]);
     assert!(iris_longitudinal(&h, None, 0.0, 0.0).is_err());
     assert!(iris_longitudinal(&h, None, 20.0, -0.1).is_err());
     assert_eq!(preset("iris-plus-longitudinal").unwrap().unwrap(), l);
@@ -314,7 +365,7 @@ fn iris_longitudinal_model_is_read_from_the_hover_model() {
     let m = names(&h);
     assert!(m.iter().any(|(n, l)| n == "hover pitch oscillation" && l.re > 0.0), "{m:?}");
     assert!(
-        m.iter().any(|(n, l)| n == "heave subsidence" && (l.re - h.a[W][W]).abs() < 1e-12),
+        m.iter().any(|(n, l)| n == "heave subsidence" && (l.re - h.a()[(W, W)]).abs() < 1e-12),
         "{m:?}"
     );
     // RPM control: thrust per rad/s is 2 T / Omega per rotor, 4 rotors on collective
@@ -322,7 +373,7 @@ fn iris_longitudinal_model_is_read_from_the_hover_model() {
     let hand = -4.0 * 2.0 * (p.airframe.weight_lb / 4.0)
         / p.rotors[0].omega_rad_s
         / (p.airframe.weight_lb / G_FT_S2);
-    assert!((h.b[W][0] - hand).abs() < 1e-12 * hand.abs());
+    assert!((h.b()[(W, 0)] - hand).abs() < 1e-12 * hand.abs());
 }
 
 #[test]
@@ -355,15 +406,15 @@ fn quad_flapping_damping_and_yaw_derivatives_by_hand() {
     let y = r0.hub_ft[1];
     let m = q.airframe.weight_lb / G_FT_S2;
     let rel = |x: f64, y: f64| (x - y).abs() <= 1e-12 * y.abs().max(1e-12);
-    assert!(rel(v.a[U][U], -4.0 * t * b / m), "X_u {} vs {}", v.a[U][U], -4.0 * t * b / m);
-    assert!(rel(v.a[Q][U], 4.0 * b * (k - t * z) / q.airframe.iyy), "M_u");
+    assert!(rel(v.a()[(U, U)], -4.0 * t * b / m), "X_u {} vs {}", v.a()[(U, U)], -4.0 * t * b / m);
+    assert!(rel(v.a()[(Q, U)], 4.0 * b * (k - t * z) / q.airframe.iyy), "M_u");
     assert!(
-        rel(v.a[P][P], 4.0 * (dtdc * y * y + (k - t * z) * (b * z - c)) / q.airframe.ixx),
+        rel(v.a()[(P, P)], 4.0 * (dtdc * y * y + (k - t * z) * (b * z - c)) / q.airframe.ixx),
         "L_p"
     );
     let dtdth = f0 * (8.0 / 3.0) * a * s * l0 / (16.0 * l0 + a * s);
-    assert!(rel(v.b[R][3], 4.0 * 1.5 * l0 * r * dtdth / q.airframe.izz), "N_ped");
-    assert!(v.a[U][U] < 0.0 && v.a[Q][U] > 0.0 && v.a[P][P] < 0.0);
+    assert!(rel(v.b()[(R, 3)], 4.0 * 1.5 * l0 * r * dtdth / q.airframe.izz), "N_ped");
+    assert!(v.a()[(U, U)] < 0.0 && v.a()[(Q, U)] > 0.0 && v.a()[(P, P)] < 0.0);
 }
 
 #[test]
@@ -395,8 +446,8 @@ fn derivatives_are_read_by_state_name() {
     let v = uh60().unwrap();
     assert_eq!(v.derivative("theta", "q").unwrap(), 1.0, "theta' = q");
     let (w, q) = (2, 4);
-    assert_eq!(v.derivative("w", "w").unwrap(), v.a[w][w]);
-    assert_eq!(v.derivative("q", "w").unwrap(), v.a[q][w]);
+    assert_eq!(v.derivative("w", "w").unwrap(), v.a()[(w, w)]);
+    assert_eq!(v.derivative("q", "w").unwrap(), v.a()[(q, w)]);
     let e = v.derivative("q", "delta_lag").unwrap_err().to_string();
     assert!(e.contains("no state 'delta_lag'") && e.contains("u, v, w"), "{e}");
 }

@@ -269,7 +269,7 @@ fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Resul
     if args.diagnostics.is_some() {
         let map = iris_mapping(&iris).map_err(usage)?;
         let mut d = turb_study::sources::mapping_json(&map, &["u_t", "q_t"], &["delta_lag"]);
-        d["vehicle"] = serde_json::json!(iris.name);
+        d["vehicle"] = serde_json::json!(iris.name());
         d["iris_ceti"] = serde_json::json!({"gain": h.iris.gain, "break_rad_s": h.iris.break_rad_s, "lag_per_s": h.lag_per_s});
         if args.ceti == AdeModel::Hybrid {
             d["lateral_scale"] = serde_json::json!(h.lateral_scale);
@@ -288,11 +288,11 @@ pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
         return run_small_quad(args, &outputs, limits);
     }
     let vehicle = load(&args.vehicle)?;
-    if vehicle.input_names != UH60_CHANNELS {
+    if vehicle.input_names() != UH60_CHANNELS {
         return Err(CliError::Usage(format!(
             "{}: the vehicle's inputs ({}) are not the CETI channels lat, lon, ped, col",
             args.vehicle,
-            vehicle.input_names.join(", ")
+            vehicle.input_names().join(", ")
         )));
     }
     let variant = args.bt;
@@ -307,7 +307,7 @@ pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
             &UH60_CHANNELS,
         );
         d["bt_variant"] = serde_json::json!(format!("{variant:?}"));
-        d["vehicle"] = serde_json::json!(vehicle.name);
+        d["vehicle"] = serde_json::json!(vehicle.name());
         let text = serde_json::to_string_pretty(&d).expect("json") + "\n";
         staged.add(target, text.as_bytes())?;
     }

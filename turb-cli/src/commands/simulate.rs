@@ -47,7 +47,7 @@ pub fn run(args: &SimulateArgs, limits: &Limits) -> Result<()> {
     let sys = v.gust_system().map_err(|e| CliError::Usage(e.to_string()))?;
     let interp = args.interp;
     let mut names = vec!["time".to_string()];
-    names.extend(v.output_names.iter().cloned());
+    names.extend(v.output_names().into_iter().map(String::from));
     let sim = Simulation { sys: &sys, time: &time, inputs: &cols, x0: None, interp };
     sim.write(&names, &output, limits)
 }

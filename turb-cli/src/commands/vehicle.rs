@@ -5,6 +5,7 @@ use crate::error::{CliError, Context, Result};
 use crate::model_io::MODEL_EXTENSIONS;
 use crate::output::{Output, stdout_bytes};
 use clap::Args;
+use turb_lti_sim::Matrix;
 use turb_vehicles::{Fidelity, LinearVehicle, Stabilization, modes, presets};
 
 /// Options of `turb vehicle`.
@@ -71,23 +72,24 @@ fn close(spec: &str, v: LinearVehicle, stabilize: Option<Stabilization>) -> Resu
 
 fn describe(v: &LinearVehicle) -> Result<String> {
     let mut s = String::new();
-    let table = |s: &mut String, title: &str, m: &[Vec<f64>], cols: &[String]| {
+    let states = v.state_names();
+    let table = |s: &mut String, title: &str, m: &Matrix, cols: &[String]| {
         s.push_str(&format!("{title} [{}]\n", cols.join(" ")));
-        for (name, row) in v.state_names.iter().zip(m) {
+        for (i, name) in states.iter().enumerate() {
             s.push_str(&format!("  {name:>6}:"));
-            for x in row {
-                s.push_str(&format!(" {x:>11.4e}"));
+            for j in 0..m.ncols() {
+                s.push_str(&format!(" {:>11.4e}", m[(i, j)]));
             }
             s.push('\n');
         }
     };
-    s.push_str(&format!("{}\nprovenance: {}\n", v.name, v.provenance));
-    table(&mut s, "A", &v.a, &v.state_names);
-    let inputs: Vec<String> =
-        v.input_names.iter().zip(&v.input_units).map(|(n, u)| format!("{n} ({u})")).collect();
-    table(&mut s, "B", &v.b, &inputs);
+    s.push_str(&format!("{}\nprovenance: {}\n", v.name(), v.provenance()));
+    let state_cols: Vec<String> = states.iter().map(|n| n.to_string()).collect();
+    table(&mut s, "A", v.a(), &state_cols);
+    let inputs: Vec<String> = v.inputs().iter().map(|(n, u)| format!("{n} ({u})")).collect();
+    table(&mut s, "B", v.b(), &inputs);
     let gusts: Vec<String> = turb_vehicles::GUST_NAMES.iter().map(|g| g.to_string()).collect();
-    table(&mut s, "Bt", &v.bt, &gusts);
+    table(&mut s, "Bt", v.bt(), &gusts);
     s.push_str(&format!("fidelity: {} ({} states)\n", fidelity_of(v), v.n_states()));
     s.push_str("modes by kind (eigenvalues in rad/s):\n");
     s.push_str(&modes_by_kind(v)?);
@@ -97,7 +99,7 @@ fn describe(v: &LinearVehicle) -> Result<String> {
 /// The fidelity level recorded in a model's provenance (`Fidelity: <level> (`), or
 /// `unrecorded` for a model file without it.
 fn fidelity_of(v: &LinearVehicle) -> String {
-    v.provenance
+    v.provenance()
         .split("Fidelity: ")
         .nth(1)
         .and_then(|rest| rest.split([' ', '(']).next())

@@ -2,9 +2,13 @@
 //! `y[k] = C x[k] + H eta[k]`, `x[k+1] = A_d x[k] + G eta[k]`, `eta ~ N(0, I)`,
 //! with at most [`MAX_STATES`] states, two outputs and `MAX_STATES` noise inputs, in fixed
 //! arrays so the per-sample step allocates nothing.
+//!
+//! The gust generators' state-space methods (`turb-filters`) and the CETI histories
+//! (`turb-ceti`) both step one of these per noise channel, each fed by its own seeded stream
+//! ([`crate::noise::channel_rng`]).
 
-use crate::error::{FilterError, Result};
-use turb_lti_sim::{Matrix, covariance_factor, solve_discrete_lyapunov};
+use crate::error::{LtiError, Result};
+use crate::{Matrix, covariance_factor, solve_discrete_lyapunov};
 
 /// Largest channel order: von Karman v (3 states) plus the r filter (1).
 pub const MAX_STATES: usize = 4;
@@ -34,9 +38,21 @@ impl DiscreteChannel {
             || h.nrows() != o
             || h.ncols() != q
         {
-            return Err(FilterError::NotApplicable(format!(
-                "channel dimensions {n} states, {q} noises, {o} outputs exceed the fixed layout"
-            )));
+            return Err(LtiError::Dimension {
+                name: "noise channel",
+                expected: format!(
+                    "at most {MAX_STATES} states and noises, 2 outputs, consistent shapes"
+                ),
+                got: format!(
+                    "{n} states, {q} noises, {o} outputs (g {}x{}, c {}x{}, h {}x{})",
+                    g.nrows(),
+                    g.ncols(),
+                    c.nrows(),
+                    c.ncols(),
+                    h.nrows(),
+                    h.ncols()
+                ),
+            });
         }
         let mut ch = Self {
             n,
@@ -167,15 +183,15 @@ impl DiscreteChannel {
     /// Stationary state covariance `P = A_d P A_d' + G G'` (an error if `A_d` is unstable).
     pub fn stationary_covariance(&self) -> Result<Matrix> {
         let (ad, g, _, _) = self.mats();
-        let eig = turb_lti_sim::state_space::eigenvalues(&ad)?;
+        let eig = crate::state_space::eigenvalues(&ad)?;
         if let Some(l) = eig.iter().find(|l| l.norm() >= 1.0) {
-            return Err(FilterError::InvalidParameter {
+            return Err(LtiError::InvalidParameter {
                 name: "discrete pole magnitude (the step makes the recursion unstable)",
                 requirement: "< 1",
                 value: l.norm(),
             });
         }
-        Ok(solve_discrete_lyapunov(&ad, &(&g * g.transpose()))?)
+        solve_discrete_lyapunov(&ad, &(&g * g.transpose()))
     }
 
     /// Predicted output variances `diag(C P C' + H H')` of the stationary sequence.
@@ -188,6 +204,6 @@ impl DiscreteChannel {
 
     /// A factor of the stationary covariance, to start the state in the stationary law.
     pub fn stationary_factor(&self) -> Result<Matrix> {
-        Ok(covariance_factor(&self.stationary_covariance()?)?)
+        covariance_factor(&self.stationary_covariance()?)
     }
 }
