@@ -18,7 +18,6 @@
 
 pub mod hybrid;
 
-use serde::{Deserialize, Serialize};
 use turb_lti_sim::{Matrix, Signals};
 use turb_vehicles::LinearVehicle;
 
@@ -84,8 +83,9 @@ pub fn pseudo_inverse(a: &Matrix, tol: Option<f64>) -> Result<PseudoInverse> {
 /// the column scaling alone, which leaves a full-column-rank least-squares gust history
 /// unchanged: the mapping (in physical units), the residual and the vehicle response are
 /// unit-invariant.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Weighting {
     /// `W = I`: the thesis's pseudo-inverse, in the model's units.
     #[default]
@@ -285,8 +285,9 @@ impl AdeMapping {
 }
 
 /// Which gust matrix to use (thesis section 2.1 and ceti-ade.md section 4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum BtVariant {
     /// The u..r columns of A, kinematic rows included (thesis variant a).
     Columns,

@@ -28,13 +28,13 @@ use crate::error::{AnalysisError, Result, check_finite, check_positive};
 use crate::window::Window;
 use num_complex::Complex;
 use realfft::{RealFftPlanner, RealToComplex};
-use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use turb_signals::Signals;
 
 /// Detrending applied to each segment before windowing.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Detrend {
     /// Subtract the segment mean (SciPy default).
     #[default]
@@ -46,8 +46,9 @@ pub enum Detrend {
 }
 
 /// Normalization of the estimate.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Scaling {
     /// Power spectral density, units^2 / Hz (SciPy default).
     #[default]
@@ -57,8 +58,9 @@ pub enum Scaling {
 }
 
 /// How segment periodograms are combined.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Average {
     /// Arithmetic mean (SciPy default).
     #[default]
@@ -73,8 +75,9 @@ turb_names::names!(Average, "average", { Mean => "mean", Median => "median" });
 
 /// Welch parameters, as a builder (defaults equal `scipy.signal.welch`'s). Validate them
 /// against a record length with [`WelchParams::check`].
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct WelchParams {
     /// Sampling frequency in Hz (default 1).
     pub fs_hz: f64,

@@ -1,12 +1,12 @@
 //! Periodic (DFT-even) windows, as `scipy.signal.get_window(name, n)` returns them for
 //! spectral estimation (`fftbins=True`): `w[k] = f(2 pi k / n)` for `k = 0..n-1`.
 
-use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Window functions for Welch estimates.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Window {
     /// Hann: `0.5 - 0.5 cos(2 pi k / n)` (SciPy's default for `welch`).
     #[default]

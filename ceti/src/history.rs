@@ -16,15 +16,15 @@
 use crate::error::{CetiError, Result, positive};
 use rand::RngExt;
 use rand_distr::StandardNormal;
-use serde::{Deserialize, Serialize};
 use turb_lti_sim::Signals;
 use turb_lti_sim::channel::{DiscreteChannel, MAX_STATES};
 use turb_lti_sim::channel_rng;
 use turb_lti_sim::{Matrix, TransferFunction, covariance_factor, discretize_noise, zoh_matrices};
 
 /// How the white noise is scaled.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum NoiseConvention {
     /// Continuous noise of unit intensity (default).
     #[default]

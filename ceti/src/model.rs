@@ -20,13 +20,13 @@
 //! followed by the actuator lag and delay `lag e^{-tau s} / (s + lag)` inside the vehicle.
 
 use crate::error::{Result, positive};
-use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use turb_lti_sim::TransferFunction;
 
 /// Coefficients of the UH-60 CETI model.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Uh60Coefficients {
     /// Cyclic gain k_c and exponent p_c.
     pub cyclic: (f64, f64),
@@ -165,8 +165,9 @@ const IRIS_PLUS_GAIN: f64 = 5.115;
 const IRIS_PLUS_BREAK_RAD_S: f64 = 12.68;
 
 /// The small-quadrotor CETI input `delta_lon / W_noise = K / (s + a)`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct FirstOrderCeti {
     /// Gain K (input units per sqrt(s) under unit-intensity noise).
     pub gain: f64,
@@ -204,8 +205,9 @@ impl FirstOrderCeti {
 
 /// A generic second-order CETI input `K (s + z) / ((s + p1)(s + p2))` (the UH-60 collective
 /// form; what [`crate::fit_second_order`] estimates).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct SecondOrderCeti {
     /// Gain K.
     pub gain: f64,

@@ -26,8 +26,9 @@ use crate::matrix::{Matrix, block, check_non_negative, check_positive, eye, put,
 use crate::state_space::StateSpace;
 
 /// Discretization method for [`c2d`].
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase", deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase", deny_unknown_fields))]
 pub enum Discretization {
     /// Zero-order hold on the input (exact for piecewise-constant inputs).
     Zoh,

@@ -6,11 +6,11 @@
 use crate::error::{LtiError, Result};
 use crate::matrix::to_rows;
 use crate::state_space::StateSpace;
-use serde::{Deserialize, Serialize};
 
 /// A linear model as stored in a file, with channel names.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct ModelFile {
     /// State matrix, row-major.
     pub a: Vec<Vec<f64>>,
@@ -21,16 +21,16 @@ pub struct ModelFile {
     /// Feedthrough matrix, row-major.
     pub d: Vec<Vec<f64>>,
     /// Sample time in seconds; `None` (JSON `null` or absent) for continuous time.
-    #[serde(default)]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub dt: Option<f64>,
     /// State names (empty: `x1, x2, ..`).
-    #[serde(default)]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub state_names: Vec<String>,
     /// Input names (empty: `u1, u2, ..`).
-    #[serde(default)]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub input_names: Vec<String>,
     /// Output names (empty: `y1, y2, ..`).
-    #[serde(default)]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub output_names: Vec<String>,
 }
 

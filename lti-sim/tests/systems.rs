@@ -1,9 +1,7 @@
 //! Transfer functions, connections, poles, zeros, DC gain, frequency response, model files
 //! and the validation of every constructor.
 
-use turb_lti_sim::{
-    LtiError, Matrix, ModelFile, StateSpace, TransferFunction, c64, matrix::from_rows,
-};
+use turb_lti_sim::{LtiError, Matrix, StateSpace, TransferFunction, c64, matrix::from_rows};
 
 fn m(rows: &[&[f64]]) -> Matrix {
     let v: Vec<Vec<f64>> = rows.iter().map(|r| r.to_vec()).collect();
@@ -147,8 +145,11 @@ fn constructors_reject_bad_input() {
     assert!(StateSpace::from_rows(&[vec![1.0, 2.0], vec![3.0]], &[], &[], &[], None).is_err());
 }
 
+/// Needs the `serde` feature (on in the workspace test run, which unifies features).
+#[cfg(feature = "serde")]
 #[test]
 fn model_file_round_trip_and_unknown_fields() {
+    use turb_lti_sim::ModelFile;
     let json = r#"{"a": [[0, 1], [-2, -3]], "b": [[0], [1]], "c": [[1, 0]], "d": [[0]],
         "dt": null, "state_names": ["x", "v"], "input_names": ["f"], "output_names": ["x"]}"#;
     let f: ModelFile = serde_json::from_str(json).unwrap();

@@ -26,7 +26,6 @@
 //! 8785C lengths ([`TurbulenceParams::to_spec`]): the physical filter is the same.
 
 use crate::error::{Result, positive};
-use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use turb_lti_sim::{StateSpace, TransferFunction};
 use turb_spectra::{Model, Specification, TurbulenceParams};
@@ -35,7 +34,8 @@ use turb_spectra::{Model, Specification, TurbulenceParams};
 ///
 /// The default is `+q -r`, the upper signs of the specification and MATLAB's default
 /// ("Continuous Dryden (+q -r)"); JSBSim uses `+q +r`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum RateSigns {
     /// `H_q = +(s/V)..`, `H_r = -(s/V)..` (default).
     #[default]

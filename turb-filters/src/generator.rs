@@ -16,7 +16,6 @@ use rand::RngExt;
 use rand_distr::StandardNormal;
 use rand_pcg::Pcg64;
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 use turb_lti_sim::Signals;
 use turb_lti_sim::channel::{DiscreteChannel, MAX_STATES};
 use turb_lti_sim::channel_rng;
@@ -32,8 +31,9 @@ turb_names::names_with!(Method, "method", {
 });
 
 /// Realization method.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Method {
     /// ZOH-discretized forming filters, held noise samples.
     Zoh,

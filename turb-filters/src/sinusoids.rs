@@ -19,13 +19,13 @@ use crate::forming::{RateSigns, rate_time_constants};
 use num_complex::Complex;
 use rand::RngExt;
 use rand_pcg::Pcg64;
-use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use turb_spectra::{Component, Spectra};
 
 /// Frequency placement within each bin.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Spacing {
     /// Bin centres: periodic with period `2 pi / d omega`.
     Uniform,
@@ -35,7 +35,8 @@ pub enum Spacing {
 }
 
 /// Options of the sum-of-sinusoids method.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SinusoidOptions {
     /// Terms per noise channel (default 2048).
     pub n_terms: usize,

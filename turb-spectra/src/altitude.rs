@@ -17,10 +17,10 @@ use crate::error::{Result, SpectraError, positive};
 use crate::model::{Model, Specification};
 use crate::params::TurbulenceParams;
 use crate::units::{FT_S_PER_KNOT, LengthUnit};
-use serde::{Deserialize, Serialize};
 
 /// Probability of exceedance rows of the MIL-F-8785C high-altitude intensity table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Exceedance {
     /// 2e-1
     P2e1,
@@ -77,8 +77,9 @@ impl Exceedance {
 }
 
 /// Turbulence severity presets: W20 and the matching exceedance probability.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Severity {
     /// W20 = 15 kt, exceedance 1e-2.
     Light,

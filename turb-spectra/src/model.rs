@@ -1,10 +1,9 @@
 //! Names: turbulence model, specification and component.
 
-use serde::{Deserialize, Serialize};
-
 /// The spectral form.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Model {
     /// Dryden: rational spectra, exact first/second-order forming filters, slope -2.
     Dryden,
@@ -13,8 +12,9 @@ pub enum Model {
 }
 
 /// Which document's conventions (scale lengths) are used.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Specification {
     /// MIL-F-8785C: `Phi_v = sigma^2 (L_v / pi) ...` with the full scale lengths (default).
     #[default]
@@ -26,8 +26,9 @@ pub enum Specification {
 
 /// A turbulence component: linear velocities u, v, w (length/s) and angular rates p, q, r
 /// (rad/s), body axes aligned with the mean wind.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Component {
     /// Longitudinal gust velocity.
     U,

@@ -4,7 +4,6 @@
 use crate::error::{Result, positive};
 use crate::model::Specification;
 use crate::units::LengthUnit;
-use serde::{Deserialize, Serialize};
 
 /// Intensities `sigma_u, sigma_v, sigma_w` (length/s), scale lengths `L_u, L_v, L_w`
 /// (length) in the convention of `spec`, and the span `b` (length; wingspan, or `4 R` for a
@@ -13,7 +12,8 @@ use serde::{Deserialize, Serialize};
 /// The lengths belong to `spec`: MIL-HDBK-1797's `L_v`, `L_w` are half of MIL-F-8785C's for
 /// the same physical turbulence. Use [`TurbulenceParams::to_spec`] to convert; the spectra
 /// in [`crate::psd`] always read the lengths with the formulas of the same specification.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct TurbulenceParams {
     spec: Specification,
     sigma: [f64; 3],

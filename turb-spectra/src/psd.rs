@@ -25,7 +25,6 @@
 use crate::error::{Result, positive};
 use crate::model::{Component, Model, Specification};
 use crate::params::TurbulenceParams;
-use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// `Gamma(1/3) / (sqrt(pi) Gamma(5/6))`.
@@ -34,8 +33,9 @@ pub const VON_KARMAN_A_EXACT: f64 = 1.3389852790652803;
 pub const VON_KARMAN_A_SPEC: f64 = 1.339;
 
 /// Which von Karman constant to use.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum VonKarmanConstant {
     /// 1.339, as printed in the specifications (default).
     #[default]

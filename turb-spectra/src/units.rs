@@ -2,22 +2,21 @@
 //! ft/s (altitude in ft); everything else is unit-agnostic as long as one length unit is
 //! used throughout (lengths in L, speeds in L/s, spatial frequency in rad/L).
 
-use serde::{Deserialize, Serialize};
-
 /// Metres per foot (exact, international foot).
 pub const M_PER_FT: f64 = 0.3048;
 /// Feet per second per knot (1852 m / 3600 s / 0.3048 m).
 pub const FT_S_PER_KNOT: f64 = 1852.0 / 3600.0 / M_PER_FT;
 
 /// The length unit of a parameter set: lengths in this unit, speeds in this unit per second.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum LengthUnit {
     /// Feet (ft, ft/s): the unit of the MIL specifications and of the thesis.
     #[default]
-    #[serde(rename = "ft", alias = "feet")]
+    #[cfg_attr(feature = "serde", serde(rename = "ft", alias = "feet"))]
     Feet,
     /// Metres (m, m/s).
-    #[serde(rename = "m", alias = "meters")]
+    #[cfg_attr(feature = "serde", serde(rename = "m", alias = "meters"))]
     Meters,
 }
 

@@ -49,11 +49,11 @@
 use crate::descriptor::{Descriptor, Form, Vec3, apply, apply_transpose, const_cross, cross_const};
 use crate::error::{Result, VehicleError, positive};
 use crate::rotor::{ApparentMass, G_FT_S2, Inflow, M22, RotorInput, RotorTrim};
-use serde::{Deserialize, Serialize};
 
 /// Model fidelity levels, from the 9-state quasi-static model up.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize, Default)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Fidelity {
     /// 9 body states; rotors, inflow and actuators quasi-steady (closed form).
     #[default]
@@ -91,8 +91,9 @@ turb_names::names!(Fidelity, "fidelity", {
 });
 
 /// What a state describes (for residualization and mode naming).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum StateKind {
     /// Rigid-body velocity, rate or attitude.
     Body,
@@ -138,8 +139,9 @@ impl StateKind {
 }
 
 /// Servo, motor and delay data with provenance (all optional: absent means ideal).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
-#[serde(deny_unknown_fields, default)]
+#[derive(Debug, Clone, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct Actuation {
     /// Servo time constant per control channel, s: first order `1/(tau s + 1)`, or with
     /// [`Actuation::servo_damping_ratio`] second order with natural frequency `1/tau`.

@@ -21,7 +21,6 @@ use crate::error::{Result, VehicleError, positive};
 use crate::model::LinearVehicle;
 use crate::rotor::{G_FT_S2, Part, RotorInput, RotorParams};
 use crate::vehicle_file::VehicleFile;
-use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use turb_lti_sim::Matrix;
 
@@ -39,8 +38,9 @@ pub const STATES: [(&str, &str); 9] = [
 ];
 
 /// Mass properties (weight in lb, inertias in slug ft^2).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Airframe {
     /// Gross weight, lb (> 0).
     pub weight_lb: f64,
@@ -289,8 +289,9 @@ fn assemble(parts: &HoverParts) -> Result<LinearVehicle> {
 }
 
 /// How multirotor rotors are controlled.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum RotorControl {
     /// Collective pitch per rotor (inputs in rad), fixed speed.
     Collective,
@@ -310,8 +311,9 @@ impl RotorControl {
 
 /// An N-rotor multirotor: rotors, mass properties and the mixer from the four axis inputs
 /// (collective, longitudinal, lateral, directional) to each rotor's pitch or speed.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Multirotor {
     /// Name of the model.
     pub name: String,
@@ -330,7 +332,7 @@ pub struct Multirotor {
     /// Provenance text.
     pub provenance: String,
     /// Servo, motor and delay data (used at [`Fidelity::Full`]).
-    #[serde(default)]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub actuation: Actuation,
 }
 
@@ -407,8 +409,9 @@ impl Multirotor {
 /// flap stiffness coupling (`S = 0`): forward stick gives `theta1s = -lon`, right stick
 /// `theta1c = -lat` (the disc then tilts forward / right by that angle; with `S > 0` it also
 /// tilts sideways, `docs/rotor-dynamics.md` section 4 item 5).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Gearing {
     /// Lateral cyclic, rad/in (disc tilt right per inch right stick).
     pub lat: f64,
@@ -421,8 +424,9 @@ pub struct Gearing {
 }
 
 /// A single-main-rotor helicopter with a tail rotor.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Helicopter {
     /// Name of the model.
     pub name: String,
@@ -439,7 +443,7 @@ pub struct Helicopter {
     /// Provenance text.
     pub provenance: String,
     /// Servo and delay data (used at [`Fidelity::Full`]).
-    #[serde(default)]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub actuation: Actuation,
 }
 

@@ -34,7 +34,6 @@
 //! clockwise rotor tilts right; the cross terms cancel for counter-rotating pairs.
 
 use crate::error::{Result, VehicleError, positive};
-use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Air density at sea level, ISA, slug/ft^3.
@@ -44,8 +43,9 @@ pub const G_FT_S2: f64 = 32.174;
 
 /// Rotation sense about the thrust axis, seen from the side the thrust points to (from
 /// above for a lifting rotor).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Spin {
     /// Counter-clockwise (angular velocity along the thrust axis).
     Ccw,
@@ -64,8 +64,9 @@ impl Spin {
 }
 
 /// The inflow model of a rotor (`docs/rotor-dynamics.md` section 2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Inflow {
     /// Uniform momentum inflow (one state at the dynamic fidelity levels).
     #[default]
@@ -77,8 +78,9 @@ pub enum Inflow {
 }
 
 /// The apparent mass of the uniform inflow row, `M11`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum ApparentMass {
     /// `128 / (75 pi)` = 0.5432 (Pitt and Peters 1981, Table 4).
     #[default]
@@ -106,8 +108,9 @@ pub const M22: f64 = 16.0 / (45.0 * PI);
 /// section 4). The defaults keep all of them; [`RotorTerms::classic`] is the earlier
 /// project model (no stiffness coupling, no coning-speed term, no cyclic-inflow lift
 /// deficiency), kept so that its hand calculations stay testable.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct RotorTerms {
     /// Keep the flap stiffness number `S = 8 (nu_e^2 - 1) / gamma` in the cyclic equations
     /// (off: `nu_e = 1` there, as for a central hinge, while the hub moment still uses
@@ -142,8 +145,9 @@ impl RotorTerms {
 }
 
 /// The physical parameters of one rotor (feet, seconds, radians).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct RotorParams {
     /// Radius R, ft.
     pub radius_ft: f64,
@@ -172,13 +176,13 @@ pub struct RotorParams {
     /// Rotation sense.
     pub spin: Spin,
     /// Pitch-flap coupling `K_P = tan delta_3` (flap up, pitch down), dimensionless.
-    #[serde(default)]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub pitch_flap_coupling: f64,
     /// Inflow model.
-    #[serde(default)]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub inflow: Inflow,
     /// Which terms of the flap and inflow equations to keep.
-    #[serde(default)]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub terms: RotorTerms,
 }
 

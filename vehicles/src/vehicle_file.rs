@@ -1,10 +1,10 @@
 //! The model-file layout of a [`LinearVehicle`]: row-major matrices and parallel name and
-//! unit lists, as JSON or TOML. Unknown fields are rejected; [`VehicleFile::check`] checks
-//! every size and entry (errors name the field) on the way to a [`LinearVehicle`].
+//! unit lists, as JSON or TOML (feature `serde`). Unknown fields are rejected;
+//! [`VehicleFile::check`] checks every size and entry (errors name the field) on the way to a
+//! [`LinearVehicle`].
 
 use crate::error::{Result, VehicleError};
 use crate::model::LinearVehicle;
-use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use turb_lti_sim::matrix::to_rows;
 use turb_lti_sim::state_space::pairs;
@@ -13,8 +13,9 @@ use turb_lti_sim::{Matrix, StateSpace, SystemNames};
 /// A linear vehicle as it is written in a model file: `x' = A x + B u + Bt x_g`,
 /// `y = C x + D u`, every matrix as rows. Convert with `LinearVehicle::try_from` (checked)
 /// and [`LinearVehicle::to_file`].
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct VehicleFile {
     /// Model name (`uh60`, `nasa-quad`, ...).
     pub name: String,
@@ -41,7 +42,7 @@ pub struct VehicleFile {
     /// Output units (p).
     pub output_units: Vec<String>,
     /// Trim condition: named values with units in the key (`thrust_lb`, `airspeed_ft_s`, ...).
-    #[serde(default)]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub trim: BTreeMap<String, f64>,
     /// Where every number came from.
     pub provenance: String,
@@ -114,11 +115,13 @@ impl VehicleFile {
         Ok(())
     }
 
+    #[cfg(feature = "serde")]
     /// Parses JSON (unknown fields rejected); sizes are checked by the conversion.
     pub fn from_json(text: &str) -> Result<Self> {
         serde_json::from_str(text).map_err(|e| VehicleError::Parse(e.to_string()))
     }
 
+    #[cfg(feature = "serde")]
     /// Parses TOML (unknown fields rejected), the parser's message on one line.
     pub fn from_toml(text: &str) -> Result<Self> {
         toml::from_str(text).map_err(|e| {
@@ -126,11 +129,13 @@ impl VehicleFile {
         })
     }
 
+    #[cfg(feature = "serde")]
     /// Pretty JSON with a final newline.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a vehicle file serializes to JSON") + "\n"
     }
 
+    #[cfg(feature = "serde")]
     /// TOML.
     pub fn to_toml(&self) -> String {
         toml::to_string(self).expect("a vehicle file serializes to TOML")
@@ -179,14 +184,17 @@ impl From<&LinearVehicle> for VehicleFile {
     }
 }
 
-impl Serialize for LinearVehicle {
+#[cfg(feature = "serde")]
+impl serde::Serialize for LinearVehicle {
     fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        VehicleFile::from(self).serialize(s)
+        serde::Serialize::serialize(&VehicleFile::from(self), s)
     }
 }
 
-impl<'de> Deserialize<'de> for LinearVehicle {
+#[cfg(feature = "serde")]
+impl<'de> serde::Deserialize<'de> for LinearVehicle {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        LinearVehicle::try_from(VehicleFile::deserialize(d)?).map_err(serde::de::Error::custom)
+        let file = <VehicleFile as serde::Deserialize>::deserialize(d)?;
+        LinearVehicle::try_from(file).map_err(serde::de::Error::custom)
     }
 }

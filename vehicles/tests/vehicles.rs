@@ -240,6 +240,8 @@ fn mirror_stabilization_mirrors_the_unstable_hover_modes() {
     }
 }
 
+/// Needs the `serde` feature (on in the workspace test run, which unifies features).
+#[cfg(feature = "serde")]
 #[test]
 fn json_and_toml_round_trip_and_rejections() {
     let v = uh60().unwrap();
