@@ -10,10 +10,10 @@ use crate::results::Results;
 use crate::schema::{Scenario, Source};
 use crate::series::Signals;
 use crate::spectra::{self, PairCoherence};
+use crate::summary::{AdeRecord, SourceRecord};
 use crate::summary::{FigureFiles, Summary};
 use crate::vehicles::StudyVehicle;
 use crate::{simulate, sources, studies, vehicles};
-use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -209,7 +209,7 @@ impl Plan {
                         .context(|| format!("key 'sources.{k}'"))?;
                     ade.diagnostics.insert(k.clone(), i.clone());
                     ade.singular_values.insert(k.clone(), sv);
-                    (ser, i)
+                    (ser, SourceRecord::Ade(i))
                 }
                 Source::IrisAde(a) => {
                     let v = &vehicles[&a.vehicle].open;
@@ -269,14 +269,14 @@ impl Plan {
 /// The sources stage's results: every source series, its record, and the ADE outputs.
 struct SourceOutputs {
     series: BTreeMap<String, Signals>,
-    info: BTreeMap<String, Value>,
+    info: BTreeMap<String, SourceRecord>,
     ade: AdeOutputs,
 }
 
 /// The ADE sources' diagnostics and gust-matrix singular values.
 #[derive(Default)]
 struct AdeOutputs {
-    diagnostics: BTreeMap<String, Value>,
+    diagnostics: BTreeMap<String, AdeRecord>,
     singular_values: BTreeMap<String, Vec<f64>>,
 }
 

@@ -12,9 +12,8 @@ use crate::error::{Context, Result};
 use crate::series::Signals;
 use crate::spectra::{PairCoherence, psd_table};
 use crate::studies::StudyResult;
-use crate::summary::Summary;
+use crate::summary::{AdeRecord, SourceRecord, Summary};
 use crate::vehicles::StudyVehicle;
-use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::Path;
 use turb_analysis::Spectrum;
@@ -37,7 +36,7 @@ pub struct Results {
     /// Each vehicle, open and closed loop.
     pub vehicles: BTreeMap<String, StudyVehicle>,
     /// The mapping diagnostics of each ADE source.
-    pub ade_diagnostics: BTreeMap<String, Value>,
+    pub ade_diagnostics: BTreeMap<String, AdeRecord>,
     /// The coherence pairs, in the scenario's order.
     pub coherences: Vec<PairCoherence>,
     /// Each study's table, figure and summary.
@@ -70,7 +69,8 @@ impl Results {
             self.write_series(k, ser, out).context(|| format!("key '{item}.{k}'"))?;
         }
         for (k, d) in &self.ade_diagnostics {
-            write_file(&out.join(format!("{k}_diagnostics.json")), json_text(d).as_bytes())?;
+            let record = SourceRecord::Ade(d.clone());
+            write_file(&out.join(format!("{k}_diagnostics.json")), json_text(&record).as_bytes())?;
         }
         for (i, p) in self.coherences.iter().enumerate() {
             p.table()

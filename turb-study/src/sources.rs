@@ -6,7 +6,10 @@ use crate::convert::{gust_config, spectra, uh60_ceti};
 use crate::error::{Context, Result, StudyError};
 use crate::schema::{AdeSource, CetiSource, HybridSource, TheoreticalSource};
 use crate::series::{Signals, gusts};
-use serde_json::{Value, json};
+use crate::summary::{
+    AdeRecord, CetiRecord, HybridRecord, IrisAdeRecord, MappingDiagnostics, SourceRecord,
+    TheoreticalRecord,
+};
 use turb_ceti::{
     CetiKind, FirstOrderCeti, NoiseConvention, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients,
 };
@@ -21,7 +24,7 @@ pub fn theoretical(
     dt_s: f64,
     n: usize,
     seed: u64,
-) -> Result<(Signals, Value)> {
+) -> Result<(Signals, SourceRecord)> {
     let cfg = gust_config(t, t.method, dt_s, seed)?;
     let g = cfg.generate(n, 0)?.samples;
     let p = TurbulenceParams::try_from(t)?;
@@ -34,46 +37,50 @@ pub fn theoretical(
     let airspeed_ft_s = crate::convert::airspeed_ft_s(t)?;
     let tau: Vec<f64> = p.length().iter().map(|l| l / airspeed_ft_s).collect();
     let sampling: Vec<f64> = tau.iter().map(|x| (x / (2.0 * record_s)).sqrt()).collect();
-    let info = json!({
-        "kind": "theoretical",
-        "correlation_time_s": tau,
-        "sigma_sampling_rel_std": sampling,
-        "model": t.model.name(),
-        "spec": t.spec.name(),
-        "method": t.method.name(),
-        "sigma_ft_s": p.sigma(),
-        "length_ft": p.length(),
-        "span_ft": p.span(),
-        "airspeed_ft_s": airspeed_ft_s,
-        "analytic_std": analytic_std,
+    let info = SourceRecord::Theoretical(TheoreticalRecord {
+        model: t.model.name().into(),
+        spec: t.spec.name().into(),
+        method: t.method.name().into(),
+        sigma_ft_s: p.sigma(),
+        length_ft: p.length(),
+        span_ft: p.span(),
+        airspeed_ft_s,
+        analytic_std,
+        correlation_time_s: tau,
+        sigma_sampling_rel_std: sampling,
     });
     Ok((gusts(dt_s, &g)?, info))
 }
 
 /// A CETI source: the control histories of the UH-60 (four channels, in) or the Iris+
 /// (`lon`, rad/s) CETI model driven by unit-intensity white noise.
-pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, Value)> {
+pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, SourceRecord)> {
     let (tfs, channels, info) = if c.model == CetiKind::Uh60 {
         let m = uh60_ceti(c)?;
         let tfs = m.transfer_functions().context(|| "uh60 CETI".into())?.to_vec();
-        let info = json!({
-            "kind": "ceti", "model": "uh60", "sigma_ft_s": c.sigma_ft_s, "u0_ft_s": c.u0_ft_s,
-            "length_ft": c.length_ft, "cyclic_rms_closed_form_in": m.cyclic_rms_closed_form(),
-        });
+        let info = CetiRecord::Uh60 {
+            model: "uh60".into(),
+            sigma_ft_s: c.sigma_ft_s,
+            u0_ft_s: c.u0_ft_s,
+            length_ft: c.length_ft,
+            cyclic_rms_closed_form_in: m.cyclic_rms_closed_form(),
+        };
         let channels = UH60_CHANNELS.map(|c| (c, "in")).to_vec();
         (tfs, channels, info)
     } else {
         let m = FirstOrderCeti::iris_plus_derived();
         let tf = m.transfer_function().context(|| "iris-plus CETI".into())?;
-        let info = json!({
-            "kind": "ceti", "model": "iris-plus", "gain": m.gain, "break_rad_s": m.break_rad_s,
-            "rms_closed_form": m.gain / (2.0 * m.break_rad_s).sqrt(),
-        });
+        let info = CetiRecord::IrisPlus {
+            model: "iris-plus".into(),
+            gain: m.gain,
+            break_rad_s: m.break_rad_s,
+            rms_closed_form: m.gain / (2.0 * m.break_rad_s).sqrt(),
+        };
         (vec![tf], vec![("lon", "rad/s")], info)
     };
     let h = turb_ceti::record(&tfs, &channels, dt_s, n, seed, NoiseConvention::UnitIntensity)
         .context(|| "CETI".into())?;
-    Ok((h, info))
+    Ok((h, SourceRecord::Ceti(info)))
 }
 
 /// The Hybrid model: the Iris+ longitudinal ADE scaled to the UH-60's lateral CETI.
@@ -83,7 +90,7 @@ pub fn hybrid(
     dt_s: f64,
     n: usize,
     seed: u64,
-) -> Result<(Signals, Value)> {
+) -> Result<(Signals, SourceRecord)> {
     let iris = crate::vehicles::load("iris-plus-longitudinal", None)?;
     let uh60 = crate::vehicles::load("uh60", None)?;
     let c = Uh60Ceti::new(Uh60Coefficients::default(), h.sigma_ft_s, h.u0_ft_s, h.length_ft)
@@ -92,13 +99,12 @@ pub fn hybrid(
         turb_ade::hybrid::HybridModel::new(&iris, FirstOrderCeti::iris_plus_derived(), &uh60, c)
             .context(|| k.into())?;
     let g = m.generate(dt_s, n, seed).context(|| k.into())?;
-    let info = json!({
-        "kind": "hybrid",
-        "lateral_scale": m.lateral_scale,
-        "u_per_delta": m.u_per_delta,
-        "w_per_col_ft_s_per_in": m.w_per_col,
-        "iris_gain": m.iris.gain,
-        "iris_break_rad_s": m.iris.break_rad_s,
+    let info = SourceRecord::Hybrid(HybridRecord {
+        lateral_scale: m.lateral_scale,
+        u_per_delta: m.u_per_delta,
+        w_per_col_ft_s_per_in: m.w_per_col,
+        iris_gain: m.iris.gain,
+        iris_break_rad_s: m.iris.break_rad_s,
     });
     Ok((gusts(dt_s, &g)?, info))
 }
@@ -106,23 +112,25 @@ pub fn hybrid(
 /// The diagnostics of an ADE mapping `x_g = M delta` (`<source>_diagnostics.json`, and
 /// `turb ade --diagnostics`): singular values of the weighted gust matrix, rank, tolerance,
 /// condition number, relative residual, weights, `M` by rows, and warnings.
-pub fn mapping_json(map: &turb_ade::AdeMapping, rows: &[&str], cols: &[&str]) -> Value {
-    let m: Vec<Vec<f64>> = (0..map.mapping.nrows())
-        .map(|i| (0..map.mapping.ncols()).map(|j| map.mapping[(i, j)]).collect())
-        .collect();
-    json!({
-        "singular_values": map.pinv.singular_values,
-        "rank": map.pinv.rank,
-        "tolerance": map.pinv.tolerance,
-        "condition_number": map.condition_number,
-        "residual": map.residual,
-        "weighting": map.weighting.name(),
-        "row_weights": map.weights,
-        "mapping": m,
-        "mapping_rows": rows,
-        "mapping_columns": cols,
-        "warnings": map.warnings,
-    })
+pub fn mapping_diagnostics(
+    map: &turb_ade::AdeMapping,
+    rows: &[&str],
+    cols: &[&str],
+) -> MappingDiagnostics {
+    let names = |list: &[&str]| list.iter().map(|s| s.to_string()).collect();
+    MappingDiagnostics {
+        singular_values: map.pinv.singular_values.clone(),
+        rank: map.pinv.rank,
+        tolerance: map.pinv.tolerance,
+        condition_number: map.condition_number,
+        residual: map.residual,
+        weighting: map.weighting.name().into(),
+        row_weights: map.weights.clone(),
+        mapping: turb_lti_sim::matrix::to_rows(&map.mapping),
+        mapping_rows: names(rows),
+        mapping_columns: names(cols),
+        warnings: map.warnings.clone(),
+    }
 }
 
 /// An ADE source: the CETI series `ceti` mapped to gusts through vehicle `v`'s gust matrix;
@@ -133,7 +141,7 @@ pub fn ade(
     a: &AdeSource,
     ceti: &Signals,
     v: &LinearVehicle,
-) -> Result<(Signals, Value, Vec<f64>)> {
+) -> Result<(Signals, AdeRecord, Vec<f64>)> {
     if ceti.names() != v.input_names().as_slice() {
         return Err(StudyError::Invalid(format!(
             "sources.{k}: the CETI channels ({}) are not the inputs of vehicle '{}' ({})",
@@ -146,10 +154,11 @@ pub fn ade(
         turb_ade::vehicle_mapping_weighted(v, a.bt, a.weighting, None).context(|| k.into())?;
     let g = map.map_signals(ceti, v.gust_units()).context(|| k.into())?;
     let cols = v.input_names();
-    let mut info = mapping_json(&map, &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"], &cols);
-    info["kind"] = json!("ade");
-    info["bt"] = json!(a.bt);
-    info["vehicle"] = json!(v.name());
+    let info = AdeRecord {
+        diagnostics: mapping_diagnostics(&map, &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"], &cols),
+        bt: a.bt,
+        vehicle: v.name().into(),
+    };
     Ok((g, info, map.pinv.singular_values.clone()))
 }
 
@@ -160,7 +169,7 @@ pub fn iris_ade(
     ceti_name: &str,
     c: &Signals,
     v: &LinearVehicle,
-) -> Result<(Signals, Value)> {
+) -> Result<(Signals, SourceRecord)> {
     let lon = c.channel("lon").map_err(|_| {
         StudyError::Invalid(format!("sources.{k}: CETI '{ceti_name}' has no lon channel"))
     })?;
@@ -170,15 +179,14 @@ pub fn iris_ade(
     let lagged = lsim(&tf, lon, &c.time_s(), None, Interpolation::Foh)?.output_column(0);
     let (mu, mq) = (map.mapping[(0, 0)], map.mapping[(1, 0)]);
     let rows: Vec<[f64; 6]> = lagged.iter().map(|d| [mu * d, 0.0, 0.0, 0.0, mq * d, 0.0]).collect();
-    let info = json!({
-        "kind": "iris-ade",
-        "u_per_delta": mu,
-        "q_per_delta": mq,
-        "lag_per_s": lag,
-        "singular_values": map.pinv.singular_values,
-        "rank": map.pinv.rank,
-        "residual": map.residual,
-        "warnings": map.warnings,
+    let info = SourceRecord::IrisAde(IrisAdeRecord {
+        u_per_delta: mu,
+        q_per_delta: mq,
+        lag_per_s: lag,
+        singular_values: map.pinv.singular_values.clone(),
+        rank: map.pinv.rank,
+        residual: map.residual,
+        warnings: map.warnings.clone(),
     });
     Ok((gusts(c.dt_s(), &rows)?, info))
 }

@@ -9,8 +9,11 @@ use crate::schema::{
     VarianceStudy,
 };
 use crate::series::GUST_CHANNELS;
+use crate::summary::{
+    CetiFitRecord, IrisCaseRecord, MethodPsdRecord, SlopeRecord, StudyRecord, VarianceRatios,
+    VarianceRecord,
+};
 use rayon::prelude::*;
-use serde_json::{Value, json};
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
 use turb_ceti::FirstOrderCeti;
@@ -28,7 +31,7 @@ pub struct StudyResult {
     /// The figure (`<name>.png`, `<name>.svg`).
     pub figure: LineFigure,
     /// The study's entry in `summary.json`.
-    pub summary: Value,
+    pub summary: StudyRecord,
 }
 
 fn usage(e: impl std::fmt::Display) -> StudyError {
@@ -65,7 +68,7 @@ fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario) -> Result<StudyResul
     let var_a: Vec<f64> = Component::ALL.iter().map(|c| analytic.variance(*c)).collect();
     let mut names = vec!["dt_s".to_string()];
     let mut cols = vec![v.dt_s.clone()];
-    let mut sum = serde_json::Map::new();
+    let mut sum = BTreeMap::new();
     // Every (method, step) configuration, then every realization of each, in parallel; the
     // sums run in a fixed order afterwards, so the numbers do not depend on the thread count.
     let mut cfgs = Vec::new();
@@ -107,24 +110,29 @@ fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario) -> Result<StudyResul
                 predicted[c][i] = predictions[j][c] / var_a[c];
             }
         }
-        let mut ms = serde_json::Map::new();
+        let mut ms = BTreeMap::new();
         for (c, name) in GUST_CHANNELS.iter().enumerate() {
             names.push(format!("{m}_{name}_realized"));
             cols.push(realized[c].clone());
             names.push(format!("{m}_{name}_predicted"));
             cols.push(predicted[c].clone());
-            ms.insert(
-                name.to_string(),
-                json!({"realized_ratio": realized[c], "predicted_ratio": predicted[c]}),
-            );
+            let ratios = VarianceRatios {
+                realized_ratio: realized[c].clone(),
+                predicted_ratio: predicted[c].clone(),
+            };
+            ms.insert(name.to_string(), ratios);
         }
-        sum.insert(m.name().to_string(), Value::Object(ms));
+        sum.insert(m.name().to_string(), ms);
     }
     let figure = variance_figure(v, &names, &cols);
     Ok(StudyResult {
         table: Table::new(names, cols),
         figure,
-        summary: json!({"analytic_variance": var_a, "dt_s": v.dt_s, "methods": sum}),
+        summary: StudyRecord::VarianceVsDt(VarianceRecord {
+            analytic_variance: var_a,
+            dt_s: v.dt_s.clone(),
+            methods: sum,
+        }),
     })
 }
 
@@ -189,7 +197,7 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
     let mut names = vec!["frequency_hz".to_string()];
     let mut cols: Vec<Vec<f64>> = Vec::new();
     let mut lines = Vec::new();
-    let mut sum = serde_json::Map::new();
+    let mut sum = BTreeMap::new();
     let (lo, hi) = (m.slope_band_hz[0], m.slope_band_hz[1]);
     for (i, me) in m.methods.iter().enumerate() {
         let g = theoretical_series(t, *me, dt, n, s.scenario.seed, 0)?;
@@ -199,10 +207,9 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
             cols.push(p.frequency_hz.clone());
         }
         let fit = turb_analysis::spectral_slope(&p.frequency_hz, &p.values, lo, hi)?;
-        sum.insert(
-            me.name().to_string(),
-            json!({"slope": fit.slope, "r_squared": fit.r_squared, "n_points": fit.n_points}),
-        );
+        let record =
+            SlopeRecord { slope: fit.slope, r_squared: fit.r_squared, n_points: fit.n_points };
+        sum.insert(me.name().to_string(), record);
         names.push(me.name().to_string());
         cols.push(p.values.clone());
         lines.push(Line {
@@ -227,7 +234,12 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
         colour: 6,
     });
     let figure = method_psd_figure(m, dt, &f, &analytic, lines);
-    let summary = json!({"component": m.component.name(), "band_hz": m.slope_band_hz, "methods": sum, "analytic_slope": afit.slope});
+    let summary = StudyRecord::MethodPsd(MethodPsdRecord {
+        component: m.component.name().into(),
+        band_hz: m.slope_band_hz,
+        methods: sum,
+        analytic_slope: afit.slope,
+    });
     Ok(StudyResult { table, figure, summary })
 }
 
@@ -349,10 +361,15 @@ fn ceti_fit(
         }],
         columns: 1,
     };
-    let summary = json!({
-        "gain": fit.gain, "break_rad_s": fit.break_rad_s, "gain_rel_std": fit.gain_rel_std,
-        "break_rel_std": fit.break_rel_std, "rms_error_db": fit.rms_error_db, "n_bins": fit.n_bins,
-        "shipped_gain": shipped.gain, "shipped_break_rad_s": shipped.break_rad_s,
+    let summary = StudyRecord::CetiFit(CetiFitRecord {
+        gain: fit.gain,
+        break_rad_s: fit.break_rad_s,
+        gain_rel_std: fit.gain_rel_std,
+        break_rel_std: fit.break_rel_std,
+        rms_error_db: fit.rms_error_db,
+        n_bins: fit.n_bins,
+        shipped_gain: shipped.gain,
+        shipped_break_rad_s: shipped.break_rad_s,
     });
     Ok(StudyResult { table, figure, summary })
 }
@@ -397,7 +414,7 @@ fn iris_frequency(
     let mut cols = vec![w.clone()];
     let mut names = vec!["omega_rad_s".to_string()];
     let mut panels_mag = Vec::new();
-    let mut sum = serde_json::Map::new();
+    let mut sum = BTreeMap::new();
     for (case, mq) in [("mq_hover", None), ("mq_zero", Some(0.0))] {
         let long = turb_vehicles::presets::iris_longitudinal(hover, mq, 20.0, 0.02).map_err(err)?;
         let d = |row: &str, column: &str| long.derivative(row, column);
@@ -427,7 +444,14 @@ fn iris_frequency(
             ceti.push(hce.norm());
             ade.push(had.norm());
         }
-        sum.insert(case.into(), json!({"m_q_per_s": mq_val, "u_t_per_delta": mu, "q_t_per_delta": mqg, "max_rel_diff": max_rel, "residual": map.residual}));
+        let record = IrisCaseRecord {
+            m_q_per_s: mq_val,
+            u_t_per_delta: mu,
+            q_t_per_delta: mqg,
+            max_rel_diff: max_rel,
+            residual: map.residual,
+        };
+        sum.insert(case.to_string(), record);
         names.push(format!("{case}_ceti_mag"));
         cols.push(ceti.clone());
         names.push(format!("{case}_ade_mag"));
@@ -444,5 +468,6 @@ fn iris_frequency(
         panels: panels_mag,
         columns: 2,
     };
-    Ok(StudyResult { table: Table::new(names, cols), figure, summary: Value::Object(sum) })
+    let summary = StudyRecord::IrisFrequencyResponse(sum);
+    Ok(StudyResult { table: Table::new(names, cols), figure, summary })
 }

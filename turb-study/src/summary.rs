@@ -2,7 +2,6 @@
 //! every object's keys are sorted and the file is a function of the scenario alone.
 
 use serde::Serialize;
-use serde_json::Value;
 use std::collections::BTreeMap;
 
 /// The content of `summary.json`.
@@ -22,8 +21,8 @@ pub struct Summary {
     pub seed: u64,
     /// Each vehicle's states, inputs and modes, open and closed loop.
     pub vehicles: BTreeMap<String, VehicleSummary>,
-    /// Each source's parameters and closed forms (one record per kind: see `sources`).
-    pub sources: BTreeMap<String, Value>,
+    /// Each source's parameters and closed forms (one record per kind).
+    pub sources: BTreeMap<String, SourceRecord>,
     /// RMS of each channel of each series (its unit).
     pub rms: BTreeMap<String, BTreeMap<String, f64>>,
     /// `<test>_vs_<reference>`: the RMS of each shared channel of a compared pair.
@@ -31,7 +30,7 @@ pub struct Summary {
     /// `<test>_vs_<reference>`: the mean coherence of each shared channel over 0.1-10 rad/s.
     pub coherence: BTreeMap<String, BTreeMap<String, BandCoherence>>,
     /// Each study's numbers.
-    pub studies: BTreeMap<String, Value>,
+    pub studies: BTreeMap<String, StudyRecord>,
     /// Each figure's title and files.
     pub figures: BTreeMap<String, FigureFiles>,
 }
@@ -101,4 +100,244 @@ pub struct FigureFiles {
     pub png: String,
     /// Vector file name.
     pub svg: String,
+}
+
+/// A source's record in `summary.json`, tagged by `kind`.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum SourceRecord {
+    /// A Dryden or von Karman source.
+    Theoretical(TheoreticalRecord),
+    /// A CETI control-history source.
+    Ceti(CetiRecord),
+    /// The Hybrid model.
+    Hybrid(HybridRecord),
+    /// The ADE mapping of a CETI source through a vehicle.
+    Ade(AdeRecord),
+    /// The Iris longitudinal ADE of a CETI source.
+    IrisAde(IrisAdeRecord),
+}
+
+/// A theoretical source: its parameters, the analytic sigmas and the sampling error of a
+/// realized sigma over the record.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct TheoreticalRecord {
+    /// Spectrum form (`dryden`, `von-karman`).
+    pub model: String,
+    /// Specification (`mil-f-8785c`, `mil-hdbk-1797`).
+    pub spec: String,
+    /// Realization method.
+    pub method: String,
+    /// Intensities `[sigma_u, sigma_v, sigma_w]`, ft/s.
+    pub sigma_ft_s: [f64; 3],
+    /// Scale lengths `[L_u, L_v, L_w]`, ft.
+    pub length_ft: [f64; 3],
+    /// Wing span (rotor diameter) for the rotational gusts, ft.
+    pub span_ft: f64,
+    /// True airspeed, ft/s.
+    pub airspeed_ft_s: f64,
+    /// Analytic standard deviations of `u v w p q r` (ft/s, rad/s).
+    pub analytic_std: Vec<f64>,
+    /// Correlation times `L / V` of `u v w`, s.
+    pub correlation_time_s: Vec<f64>,
+    /// Relative standard error of a realized sigma over the record, `sqrt(tau / (2 T))`.
+    pub sigma_sampling_rel_std: Vec<f64>,
+}
+
+/// A CETI source's model and its closed-form RMS.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+#[serde(untagged)]
+pub enum CetiRecord {
+    /// The UH-60 CETI model.
+    Uh60 {
+        /// `uh60`.
+        model: String,
+        /// Turbulence intensity the model is scaled to, ft/s (the thesis's when absent).
+        sigma_ft_s: Option<f64>,
+        /// Airspeed of the model, ft/s (the thesis's when absent).
+        u0_ft_s: Option<f64>,
+        /// Scale length, ft.
+        length_ft: f64,
+        /// Closed-form RMS of the cyclic channels, in.
+        cyclic_rms_closed_form_in: f64,
+    },
+    /// The Iris+ first-order CETI `K / (s + a)`.
+    IrisPlus {
+        /// `iris-plus`.
+        model: String,
+        /// `K`, rad/s per unit noise.
+        gain: f64,
+        /// `a`, rad/s.
+        break_rad_s: f64,
+        /// `K / sqrt(2 a)`, rad/s.
+        rms_closed_form: f64,
+    },
+}
+
+/// The Hybrid model's constants.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct HybridRecord {
+    /// Scale of the lateral channels.
+    pub lateral_scale: f64,
+    /// `u_t` per lagged Iris input, ft/s per rad/s.
+    pub u_per_delta: f64,
+    /// `w_t` per UH-60 collective, ft/s per in.
+    pub w_per_col_ft_s_per_in: f64,
+    /// Iris CETI gain `K`.
+    pub iris_gain: f64,
+    /// Iris CETI break frequency `a`, rad/s.
+    pub iris_break_rad_s: f64,
+}
+
+/// The diagnostics of an ADE mapping `x_g = M delta` (`<source>_diagnostics.json`, `turb
+/// ade --diagnostics`).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct MappingDiagnostics {
+    /// Singular values of the (weighted) gust matrix.
+    pub singular_values: Vec<f64>,
+    /// Numerical rank.
+    pub rank: usize,
+    /// Rank tolerance on the singular values.
+    pub tolerance: f64,
+    /// Largest over smallest kept singular value.
+    pub condition_number: f64,
+    /// Relative residual `||Bt M - B|| / ||B||` (of the weighted fit).
+    pub residual: f64,
+    /// Row weighting.
+    pub weighting: String,
+    /// The row weights (1 without weighting).
+    pub row_weights: Vec<f64>,
+    /// `M` by rows.
+    pub mapping: Vec<Vec<f64>>,
+    /// Names of the rows of `M` (gusts).
+    pub mapping_rows: Vec<String>,
+    /// Names of the columns of `M` (controls).
+    pub mapping_columns: Vec<String>,
+    /// Warnings (rank deficiency, a large residual).
+    pub warnings: Vec<String>,
+}
+
+/// An ADE source: the mapping's diagnostics, the gust-matrix variant and the vehicle.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct AdeRecord {
+    /// The mapping's diagnostics.
+    #[serde(flatten)]
+    pub diagnostics: MappingDiagnostics,
+    /// The gust-matrix variant.
+    pub bt: turb_ade::BtVariant,
+    /// Vehicle model name.
+    pub vehicle: String,
+}
+
+/// The Iris longitudinal ADE of a CETI source.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct IrisAdeRecord {
+    /// `u_t` per lagged input.
+    pub u_per_delta: f64,
+    /// `q_t` per lagged input.
+    pub q_per_delta: f64,
+    /// Actuator lag, 1/s.
+    pub lag_per_s: f64,
+    /// Singular values of the gust matrix.
+    pub singular_values: Vec<f64>,
+    /// Numerical rank.
+    pub rank: usize,
+    /// Relative residual.
+    pub residual: f64,
+    /// Warnings.
+    pub warnings: Vec<String>,
+}
+
+/// A study's record in `summary.json` (one shape per study kind, untagged).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+#[serde(untagged)]
+pub enum StudyRecord {
+    /// `variance-vs-dt`.
+    VarianceVsDt(VarianceRecord),
+    /// `method-psd`.
+    MethodPsd(MethodPsdRecord),
+    /// `ceti-fit`.
+    CetiFit(CetiFitRecord),
+    /// `iris-frequency-response`: each case (`mq_hover`, `mq_zero`).
+    IrisFrequencyResponse(BTreeMap<String, IrisCaseRecord>),
+}
+
+/// Realized and predicted variance over analytic variance per method, channel and step.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct VarianceRecord {
+    /// Analytic variance of `u v w p q r`.
+    pub analytic_variance: Vec<f64>,
+    /// The steps, s.
+    pub dt_s: Vec<f64>,
+    /// Method -> channel -> ratios (one per step).
+    pub methods: BTreeMap<String, BTreeMap<String, VarianceRatios>>,
+}
+
+/// One method and channel of [`VarianceRecord`].
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct VarianceRatios {
+    /// Mean realized variance over analytic, per step.
+    pub realized_ratio: Vec<f64>,
+    /// The method's predicted variance over analytic, per step.
+    pub predicted_ratio: Vec<f64>,
+}
+
+/// Log-log slopes of each method's PSD of one component over a band.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct MethodPsdRecord {
+    /// The component.
+    pub component: String,
+    /// The fit band, Hz.
+    pub band_hz: [f64; 2],
+    /// Method -> fit.
+    pub methods: BTreeMap<String, SlopeRecord>,
+    /// Slope of the analytic spectrum over the band.
+    pub analytic_slope: f64,
+}
+
+/// A log-log least-squares slope.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct SlopeRecord {
+    /// Slope.
+    pub slope: f64,
+    /// Coefficient of determination.
+    pub r_squared: f64,
+    /// Bins in the band.
+    pub n_points: usize,
+}
+
+/// A first-order fit `2 K^2 / (w^2 + a^2)` of an extracted CETI spectrum.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct CetiFitRecord {
+    /// `K`.
+    pub gain: f64,
+    /// `a`, rad/s.
+    pub break_rad_s: f64,
+    /// Relative standard error of `K`.
+    pub gain_rel_std: f64,
+    /// Relative standard error of `a`.
+    pub break_rel_std: f64,
+    /// RMS misfit, dB.
+    pub rms_error_db: f64,
+    /// Welch bins in the band.
+    pub n_bins: usize,
+    /// The shipped Iris+ `K`.
+    pub shipped_gain: f64,
+    /// The shipped Iris+ `a`, rad/s.
+    pub shipped_break_rad_s: f64,
+}
+
+/// One case of the Iris frequency-response study.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct IrisCaseRecord {
+    /// `M_q`, 1/s.
+    pub m_q_per_s: f64,
+    /// `u_t` per lagged input.
+    pub u_t_per_delta: f64,
+    /// `q_t` per lagged input.
+    pub q_t_per_delta: f64,
+    /// Largest relative difference of the ADE response from the CETI response.
+    pub max_rel_diff: f64,
+    /// Relative residual of the mapping.
+    pub residual: f64,
 }

@@ -268,7 +268,7 @@ fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Resul
     let mut diagnostics = None;
     if args.diagnostics.is_some() {
         let map = iris_mapping(&iris).map_err(usage)?;
-        let mut d = turb_study::sources::mapping_json(&map, &["u_t", "q_t"], &["delta_lag"]);
+        let mut d = diagnostics_value(&map, &["u_t", "q_t"], &["delta_lag"]);
         d["vehicle"] = serde_json::json!(iris.name());
         d["iris_ceti"] = serde_json::json!({"gain": h.iris.gain, "break_rad_s": h.iris.break_rad_s, "lag_per_s": h.lag_per_s});
         if args.ceti == AdeModel::Hybrid {
@@ -301,11 +301,8 @@ pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
     let (n, mut stream) = control_stream(AdeModel::Uh60, &args.common)?;
     let mut staged = Staged::new();
     if let Some(target) = &outputs.diagnostics {
-        let mut d = turb_study::sources::mapping_json(
-            &map,
-            &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"],
-            &UH60_CHANNELS,
-        );
+        let mut d =
+            diagnostics_value(&map, &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"], &UH60_CHANNELS);
         d["bt_variant"] = serde_json::json!(format!("{variant:?}"));
         d["vehicle"] = serde_json::json!(vehicle.name());
         let text = serde_json::to_string_pretty(&d).expect("json") + "\n";
@@ -319,4 +316,14 @@ pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
         values.copy_from_slice(&x);
         Ok(())
     })
+}
+
+/// The mapping's diagnostics as a JSON object, for the command's own keys to join.
+fn diagnostics_value(
+    map: &turb_ade::AdeMapping,
+    rows: &[&str],
+    cols: &[&str],
+) -> serde_json::Value {
+    let d = turb_study::sources::mapping_diagnostics(map, rows, cols);
+    serde_json::to_value(d).expect("diagnostics serialize")
 }
