@@ -13,7 +13,7 @@
 
 use crate::{AdeError, AdeMapping, Result};
 use turb_ceti::{FirstOrderCeti, NoiseConvention, Uh60Ceti, generate};
-use turb_lti_sim::{Matrix, TransferFunction};
+use turb_lti_sim::{Matrix, Signals, TransferFunction};
 use turb_vehicles::LinearVehicle;
 
 /// The Hybrid model's parts.
@@ -103,9 +103,9 @@ impl HybridModel {
             .map_err(err)
     }
 
-    /// `n` samples of `[u_t, v_t, w_t, 0, 0, 0]` at step `dt` (s), seed `seed` (channels:
-    /// u, v, collective), unit-intensity noise.
-    pub fn generate(&self, dt: f64, n: usize, seed: u64) -> Result<Vec<[f64; 6]>> {
+    /// `n` samples of the gusts `u v w p q r` (ft/s, rad/s; `p = q = r = 0`) at step `dt`
+    /// (s), seed `seed` (noise channels: u, v, collective), unit-intensity noise.
+    pub fn generate(&self, dt: f64, n: usize, seed: u64) -> Result<Signals> {
         let err = |e: turb_ceti::CetiError| AdeError::Mismatch(e.to_string());
         let lagged = self
             .iris
@@ -119,6 +119,12 @@ impl HybridModel {
             generate(&[lagged.clone(), lagged, col], dt, n, seed, NoiseConvention::UnitIntensity)
                 .map_err(err)?;
         let k = self.lateral_scale * self.u_per_delta;
-        Ok(h.iter().map(|r| [k * r[0], k * r[1], self.w_per_col * r[2], 0.0, 0.0, 0.0]).collect())
+        let scaled = |j: usize, s: f64| h.iter().map(|r| s * r[j]).collect::<Vec<f64>>();
+        let mut channels = vec![scaled(0, k), scaled(1, k), scaled(2, self.w_per_col)];
+        channels.extend([vec![0.0; n], vec![0.0; n], vec![0.0; n]]);
+        let names = turb_vehicles::GUST_SIGNALS.map(String::from).to_vec();
+        let units = ["ft/s", "ft/s", "ft/s", "rad/s", "rad/s", "rad/s"].map(String::from).to_vec();
+        Signals::from_channels(dt, names, units, channels)
+            .map_err(|e| AdeError::Mismatch(e.to_string()))
     }
 }

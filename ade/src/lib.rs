@@ -356,16 +356,31 @@ pub fn gust_matrix(vehicle: &LinearVehicle, variant: BtVariant) -> Matrix {
 }
 
 /// The inverse direction: the control inputs equivalent to a gust history,
-/// `delta = B+ Bt x_g` per sample (time-major; `B` the vehicle's control matrix, `Bt` its
-/// physics gust matrix). This is the CETI extraction of ceti-ade.md section 6 with exact state
+/// `delta = B+ Bt x_g` per sample (`B` the vehicle's control matrix, `Bt` its physics gust
+/// matrix). This is the CETI extraction of `docs/ceti-ade.md` (section 6) with exact state
 /// derivatives: the input a calm-air vehicle needs to move as the gusts make it move.
-pub fn ceti_equivalent(vehicle: &LinearVehicle, gusts: &[[f64; 6]]) -> Result<Vec<Vec<f64>>> {
+///
+/// `gusts` must carry the channels `u v w p q r` in the vehicle's
+/// [`gust_units`](LinearVehicle::gust_units) (read by name; other channels are ignored); the
+/// result is named and in units as the vehicle's inputs.
+pub fn ceti_equivalent(vehicle: &LinearVehicle, gusts: &Signals) -> Result<Signals> {
     let bp = pseudo_inverse(vehicle.b(), None)?.matrix;
     let m = &bp * vehicle.bt();
-    Ok(gusts
+    let units = vehicle.gust_units();
+    let columns: Vec<&[f64]> = turb_vehicles::GUST_SIGNALS
         .iter()
-        .map(|g| (0..m.nrows()).map(|i| (0..6).map(|j| m[(i, j)] * g[j]).sum()).collect())
-        .collect())
+        .zip(units)
+        .map(|(name, unit)| gusts.require_unit(name, unit))
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|e| AdeError::Mismatch(format!("gust signals: {e}")))?;
+    let controls: Vec<Vec<f64>> = (0..m.nrows())
+        .map(|i| {
+            (0..gusts.len()).map(|k| (0..6).map(|j| m[(i, j)] * columns[j][k]).sum()).collect()
+        })
+        .collect();
+    let (names, units): (Vec<String>, Vec<String>) = vehicle.inputs().iter().cloned().unzip();
+    Signals::from_channels(gusts.dt_s(), names, units, controls)
+        .map_err(|e| AdeError::Mismatch(e.to_string()))
 }
 
 /// The ADE mapping of a vehicle whose controls are the CETI channels (`B_CETI = B`, as in

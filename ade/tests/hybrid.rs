@@ -33,19 +33,25 @@ fn hybrid_components_follow_their_definitions() {
     let col = Uh60Ceti::thesis().transfer_functions().unwrap()[3].clone();
     let tfs = [lagged.clone(), lagged, col];
     let raw = generate(&tfs, dt, n, 77, NoiseConvention::UnitIntensity).unwrap();
-    for (s, r) in g.iter().zip(&raw) {
-        assert_eq!(s[2], h.w_per_col * r[2]);
-        assert_eq!(s[0], 0.2 * h.u_per_delta * r[0]);
-        assert_eq!(&s[3..], &[0.0, 0.0, 0.0]);
+    assert_eq!(g.names(), ["u", "v", "w", "p", "q", "r"]);
+    assert_eq!(g.units(), ["ft/s", "ft/s", "ft/s", "rad/s", "rad/s", "rad/s"]);
+    let (gu, gv, gw) = (g.channel("u").unwrap(), g.channel("v").unwrap(), g.channel("w").unwrap());
+    for (k, r) in raw.iter().enumerate() {
+        assert_eq!(gw[k], h.w_per_col * r[2]);
+        assert_eq!(gu[k], 0.2 * h.u_per_delta * r[0]);
+        for rate in ["p", "q", "r"] {
+            assert_eq!(g.channel(rate).unwrap()[k], 0.0);
+        }
     }
     // u_t and v_t: the same variance (0.2 m)^2 var(delta'), independent noise. Sample
     // correlation of independent series over N_eff ~ N dt / (2 tau) (tau ~ 1 / 1.2 s)
     // samples has standard deviation 1 / sqrt(N_eff); allowed 5 of those.
     let var = predicted_variance(&tfs[..1], dt, NoiseConvention::UnitIntensity).unwrap()[0]
         * (0.2 * h.u_per_delta).powi(2);
-    let su: f64 = g.iter().map(|s| s[0] * s[0]).sum::<f64>() / n as f64;
-    let sv: f64 = g.iter().map(|s| s[1] * s[1]).sum::<f64>() / n as f64;
-    let cuv: f64 = g.iter().map(|s| s[0] * s[1]).sum::<f64>() / n as f64 / (su * sv).sqrt();
+    let mean_product =
+        |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>() / n as f64;
+    let (su, sv) = (mean_product(gu, gu), mean_product(gv, gv));
+    let cuv = mean_product(gu, gv) / (su * sv).sqrt();
     let n_eff = n as f64 * dt * 1.2 / 2.0;
     // sample variance of an OU-like process: relative sd sqrt(2 / N_eff)
     let rel = 5.0 * (2.0 / n_eff).sqrt();
@@ -70,8 +76,14 @@ fn ceti_equivalent_is_the_least_squares_control() {
             ]
         })
         .collect();
-    let d = turb_ade::ceti_equivalent(&v, &gusts).unwrap();
-    for (g, dk) in gusts.iter().zip(&d) {
+    let names = turb_vehicles::GUST_SIGNALS.map(String::from).to_vec();
+    let units = v.gust_units().map(String::from).to_vec();
+    let signals = turb_lti_sim::Signals::from_frames(0.1, names, units, &gusts).unwrap();
+    let d = turb_ade::ceti_equivalent(&v, &signals).unwrap();
+    assert_eq!(d.names(), v.input_names());
+    let mut dk = vec![0.0; 4];
+    for (k, g) in gusts.iter().enumerate() {
+        d.frame(k, &mut dk);
         let r: Vec<f64> = (0..9)
             .map(|i| {
                 (0..4).map(|j| v.b()[(i, j)] * dk[j]).sum::<f64>()
@@ -85,4 +97,14 @@ fn ceti_equivalent_is_the_least_squares_control() {
             assert!(dot.abs() <= 1e-12 * scale.max(1e-12), "B' r != 0: {dot}");
         }
     }
+    // gusts in other units are refused, naming the channel
+    let metres = turb_lti_sim::Signals::from_frames(
+        0.1,
+        turb_vehicles::GUST_SIGNALS.map(String::from).to_vec(),
+        ["m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"].map(String::from).to_vec(),
+        &gusts,
+    )
+    .unwrap();
+    let e = turb_ade::ceti_equivalent(&v, &metres).unwrap_err().to_string();
+    assert!(e.contains("'u'") && e.contains("m/s"), "{e}");
 }

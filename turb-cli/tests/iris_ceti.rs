@@ -27,11 +27,12 @@ fn iris_plus_ceti_parameters_are_reproducible() {
         .seed(1)
         .check()
         .unwrap()
-        .generate(1 << 20, 0)
+        .record(1 << 20, 0)
         .unwrap();
-    let d = turb_ade::ceti_equivalent(&iris, &g.samples).unwrap();
-    let lon: Vec<f64> = d.iter().map(|r| r[1]).collect();
-    let psd = turb_analysis::welch(&lon, &WelchParams::new(1.0 / dt).nperseg(4096)).unwrap();
+    let d = turb_ade::ceti_equivalent(&iris, &g).unwrap();
+    assert_eq!(d.unit("lon").unwrap(), iris.inputs()[0].1, "named and in units as the input");
+    let lon = d.channel("lon").unwrap();
+    let psd = turb_analysis::welch(lon, &WelchParams::new(1.0 / dt).nperseg(4096)).unwrap();
     let fit = turb_ceti::fit_first_order(&psd, 0.01, 5.0).unwrap();
     eprintln!("Iris+ CETI from physics: {fit:?}");
     let shipped = FirstOrderCeti::iris_plus_derived();

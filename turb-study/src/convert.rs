@@ -4,6 +4,7 @@
 
 use crate::error::{Context, Result, StudyError};
 use crate::schema::{CetiSource, TheoreticalSource, WelchSpec};
+use crate::series::Signals;
 use serde::Serialize;
 use std::f64::consts::PI;
 use turb_analysis::{Average, Scaling, WelchParams};
@@ -60,8 +61,8 @@ pub fn gust_config(
         .check()?)
 }
 
-/// Gust samples (`n` rows of `u v w p q r`) of a theoretical source: realization
-/// `realization` of the stream `seed`.
+/// Gust signals (`n` samples of `u v w p q r`, ft/s and rad/s) of a theoretical source:
+/// realization `realization` of the stream `seed`.
 pub fn theoretical_series(
     t: &TheoreticalSource,
     method: Method,
@@ -69,9 +70,9 @@ pub fn theoretical_series(
     n: usize,
     seed: u64,
     realization: u64,
-) -> Result<Vec<[f64; 6]>> {
+) -> Result<Signals> {
     let cfg = gust_config(t, method, dt_s, seed)?;
-    Ok(cfg.generate(n, realization)?.samples)
+    Ok(cfg.record(n, realization)?)
 }
 
 /// Analytic one-sided PSD per Hz of component `c` at frequencies `f_hz`:

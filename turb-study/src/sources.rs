@@ -26,7 +26,7 @@ pub fn theoretical(
     seed: u64,
 ) -> Result<(Signals, SourceRecord)> {
     let cfg = gust_config(t, t.method, dt_s, seed)?;
-    let g = cfg.generate(n, 0)?.samples;
+    let g = cfg.record(n, 0)?;
     let p = TurbulenceParams::try_from(t)?;
     let sp = spectra(t)?;
     let analytic_std: Vec<f64> = Component::ALL.iter().map(|c| sp.variance(*c).sqrt()).collect();
@@ -49,7 +49,7 @@ pub fn theoretical(
         correlation_time_s: tau,
         sigma_sampling_rel_std: sampling,
     });
-    Ok((gusts(dt_s, &g)?, info))
+    Ok((g, info))
 }
 
 /// A CETI source: the control histories of the UH-60 (four channels, in) or the Iris+
@@ -106,7 +106,7 @@ pub fn hybrid(
         iris_gain: m.iris.gain,
         iris_break_rad_s: m.iris.break_rad_s,
     });
-    Ok((gusts(dt_s, &g)?, info))
+    Ok((g, info))
 }
 
 /// The diagnostics of an ADE mapping `x_g = M delta` (`<source>_diagnostics.json`, and

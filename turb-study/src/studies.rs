@@ -192,7 +192,6 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
     let dt = s.scenario.dt_s;
     let n = (m.duration_s / dt).round() as usize;
     let comp = m.component;
-    let ci = comp.index();
     let wp = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?;
     let mut names = vec!["frequency_hz".to_string()];
     let mut cols: Vec<Vec<f64>> = Vec::new();
@@ -201,8 +200,7 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
     let (lo, hi) = (m.slope_band_hz[0], m.slope_band_hz[1]);
     for (i, me) in m.methods.iter().enumerate() {
         let g = theoretical_series(t, *me, dt, n, s.scenario.seed, 0)?;
-        let x: Vec<f64> = g.iter().map(|r| r[ci]).collect();
-        let p = wp.psd(&x)?;
+        let p = wp.psd(g.channel(comp.name())?)?;
         if cols.is_empty() {
             cols.push(p.frequency_hz.clone());
         }
@@ -297,7 +295,7 @@ fn ceti_fit(
 ) -> Result<StudyResult> {
     let t = source(s, &c.source);
     let v = &vehicles[&c.vehicle];
-    let j = v.input_index(&c.channel).map_err(|_| {
+    v.input_index(&c.channel).map_err(|_| {
         StudyError::Invalid(format!(
             "ceti-fit: vehicle '{}' has no input '{}'",
             c.vehicle, c.channel
@@ -307,8 +305,7 @@ fn ceti_fit(
     let n = (s.scenario.duration_s / dt).round() as usize + 1;
     let g = theoretical_series(t, t.method, dt, n, s.scenario.seed, 0)?;
     let d = turb_ade::ceti_equivalent(v, &g).map_err(usage)?;
-    let x: Vec<f64> = d.iter().map(|r| r[j]).collect();
-    let p = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?.psd(&x)?;
+    let p = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?.psd(d.channel(&c.channel)?)?;
     let fit = turb_ceti::fit_first_order(&p, c.band_hz[0], c.band_hz[1]).map_err(usage)?;
     let model: Vec<f64> = p
         .frequency_hz
@@ -323,7 +320,7 @@ fn ceti_fit(
         vec!["frequency_hz".into(), "extracted".into(), "fit".into()],
         vec![p.frequency_hz.clone(), p.values.clone(), model.clone()],
     );
-    let unit = v.inputs()[j].1.clone();
+    let unit = d.unit(&c.channel)?.to_string();
     let figure = LineFigure {
         title: format!(
             "CETI extraction on {} ({}), first-order fit over {}-{} Hz",

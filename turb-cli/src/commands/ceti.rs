@@ -236,13 +236,6 @@ impl AdeOutputs {
     }
 }
 
-fn gust_table(time: Vec<f64>, gusts: &[[f64; 6]]) -> Table {
-    let names = ["time", "u", "v", "w", "p", "q", "r"].map(String::from).to_vec();
-    let mut cols = vec![time];
-    cols.extend((0..6).map(|i| gusts.iter().map(|g| g[i]).collect::<Vec<f64>>()));
-    Table::new(names, cols)
-}
-
 /// `turb ade --ceti iris-plus|hybrid`: the Iris ADE (M_q = 0: u_t only) and the Hybrid model.
 fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Result<()> {
     let usage = |e: turb_ade::AdeError| CliError::Usage(e.to_string());
@@ -256,14 +249,15 @@ fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Resul
     )
     .map_err(usage)?;
     let n = steps(&args.common, limits)?;
-    let time: Vec<f64> = (0..n).map(|k| k as f64 * args.common.dt).collect();
-    let gusts: Vec<[f64; 6]> = if args.ceti == AdeModel::Hybrid {
+    let gusts = if args.ceti == AdeModel::Hybrid {
         h.generate(args.common.dt, n, args.common.seed).map_err(usage)?
     } else {
         let tf = h.lagged_input().map_err(usage)?;
         let d = generate(&[tf], args.common.dt, n, args.common.seed, args.common.noise)
             .map_err(|e| CliError::Usage(e.to_string()))?;
-        d.iter().map(|r| [h.u_per_delta * r[0], 0.0, 0.0, 0.0, 0.0, 0.0]).collect()
+        let rows: Vec<[f64; 6]> =
+            d.iter().map(|r| [h.u_per_delta * r[0], 0.0, 0.0, 0.0, 0.0, 0.0]).collect();
+        turb_study::series::gusts(args.common.dt, &rows)?
     };
     let mut diagnostics = None;
     if args.diagnostics.is_some() {
@@ -277,7 +271,7 @@ fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Resul
         }
         diagnostics = Some(d);
     }
-    outputs.write(&gust_table(time, &gusts), diagnostics)
+    outputs.write(&turb_study::series::table(&gusts), diagnostics)
 }
 
 /// Runs `turb ade`: `time,u,v,w,p,q,r` (ft/s, rad/s) from the same histories `turb ceti`
