@@ -3,8 +3,9 @@
 //! embedded in the binary, so no system font is needed and a figure renders the same on
 //! every machine. Both renderings are deterministic: the same data give the same bytes.
 
-use crate::figure::{BarFigure, Figure, LineFigure, LineStyle, Panel};
+use crate::figure::{BarFigure, Figure, Line, LineFigure, LineStyle, Panel};
 use crate::{PlotError, Result};
+use plotters::chart::{ChartContext, SeriesAnno};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
@@ -13,6 +14,9 @@ use std::sync::Once;
 /// The embedded font (DejaVu Sans, Bitstream Vera license: `assets/DejaVuSans-LICENSE.txt`).
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 static REGISTER: Once = Once::new();
+
+/// A chart on two ranged f64 axes (linear or logarithmic).
+type Chart<'a, DB, X, Y> = ChartContext<'a, DB, Cartesian2d<X, Y>>;
 
 fn register_font() {
     REGISTER.call_once(|| {
@@ -249,39 +253,49 @@ where
         .map_err(e)?;
     let mut any_label = false;
     for line in &p.lines {
-        let c = colour(line.colour);
-        let pts: Vec<(f64, f64)> = line
-            .x
-            .iter()
-            .zip(&line.y)
-            .filter(|(a, b)| {
-                a.is_finite() && b.is_finite() && (!p.log_x || **a > 0.0) && (!p.log_y || **b > 0.0)
-            })
-            .map(|(a, b)| (*a, *b))
-            .collect();
-        // Dense lines: plotters' rasterizer drops pixels of near-vertical segments, so the
-        // line is drawn and its pixel-column envelope filled over it.
-        if pts.len() > DENSE && line.style != LineStyle::Points {
-            let base = area.get_base_pixel();
-            let px: Vec<(i32, i32)> = pts.iter().map(|q| chart.backend_coord(q)).collect();
-            let style = if line.style == LineStyle::Dashed { c.mix(0.6) } else { c.mix(1.0) };
-            for (x, lo, hi) in envelope(&px) {
-                let r = Rectangle::new(
-                    [(x - base.0, lo - base.1), (x + 1 - base.0, hi + 1 - base.1)],
-                    style.filled(),
-                );
-                area.draw(&r).map_err(e)?;
-            }
-            let anno = chart.draw_series(LineSeries::new(pts, style.stroke_width(1))).map_err(e)?;
-            if !line.label.is_empty() {
-                any_label = true;
-                anno.label(&line.label).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 22, y)], c.stroke_width(3))
-                });
-            }
-            continue;
-        }
-        let anno = match line.style {
+        any_label |= draw_line(&mut chart, area, line, visible_points(p, line))?;
+    }
+    if any_label {
+        let position = if p.legend_lower_left {
+            SeriesLabelPosition::LowerLeft
+        } else {
+            SeriesLabelPosition::UpperRight
+        };
+        draw_legend(&mut chart, 14, position)?;
+    }
+    Ok(())
+}
+
+/// The finite points of `line` that the panel's axes can show (positive on log axes).
+fn visible_points(p: &Panel, line: &Line) -> Vec<(f64, f64)> {
+    line.x
+        .iter()
+        .zip(&line.y)
+        .filter(|(a, b)| {
+            a.is_finite() && b.is_finite() && (!p.log_x || **a > 0.0) && (!p.log_y || **b > 0.0)
+        })
+        .map(|(a, b)| (*a, *b))
+        .collect()
+}
+
+/// Draws one line of a panel in its style; true if it has a legend entry.
+fn draw_line<'a, DB, X, Y>(
+    chart: &mut Chart<'a, DB, X, Y>,
+    area: &DrawingArea<DB, Shift>,
+    line: &Line,
+    pts: Vec<(f64, f64)>,
+) -> std::result::Result<bool, String>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    let c = colour(line.colour);
+    let anno = if pts.len() > DENSE && line.style != LineStyle::Points {
+        draw_dense(chart, area, line, pts)?
+    } else {
+        match line.style {
             LineStyle::Solid => {
                 chart.draw_series(LineSeries::new(pts, c.stroke_width(2))).map_err(e)?
             }
@@ -291,29 +305,63 @@ where
             LineStyle::Points => chart
                 .draw_series(pts.into_iter().map(|q| Circle::new(q, 4, c.filled())))
                 .map_err(e)?,
-        };
-        if !line.label.is_empty() {
-            any_label = true;
-            anno.label(&line.label).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 22, y)], c.stroke_width(3))
-            });
         }
+    };
+    if line.label.is_empty() {
+        return Ok(false);
     }
-    if any_label {
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(160, 160, 160))
-            .label_font(("sans-serif", 14))
-            .position(if p.legend_lower_left {
-                SeriesLabelPosition::LowerLeft
-            } else {
-                SeriesLabelPosition::UpperRight
-            })
-            .draw()
-            .map_err(e)?;
+    anno.label(&line.label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], c.stroke_width(3)));
+    Ok(true)
+}
+
+/// A dense line: plotters' rasterizer drops pixels of near-vertical segments, so its
+/// pixel-column envelope ([`envelope`]) is filled and the line drawn over it.
+fn draw_dense<'c, 'a, DB, X, Y>(
+    chart: &'c mut Chart<'a, DB, X, Y>,
+    area: &DrawingArea<DB, Shift>,
+    line: &Line,
+    pts: Vec<(f64, f64)>,
+) -> std::result::Result<&'c mut SeriesAnno<'a, DB>, String>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    let c = colour(line.colour);
+    let base = area.get_base_pixel();
+    let px: Vec<(i32, i32)> = pts.iter().map(|q| chart.backend_coord(q)).collect();
+    let style = if line.style == LineStyle::Dashed { c.mix(0.6) } else { c.mix(1.0) };
+    for (x, lo, hi) in envelope(&px) {
+        let r = Rectangle::new(
+            [(x - base.0, lo - base.1), (x + 1 - base.0, hi + 1 - base.1)],
+            style.filled(),
+        );
+        area.draw(&r).map_err(e)?;
     }
-    Ok(())
+    chart.draw_series(LineSeries::new(pts, style.stroke_width(1))).map_err(e)
+}
+
+/// The legend box of a chart, labels in `font_px` pixels.
+fn draw_legend<'a, DB, X, Y>(
+    chart: &mut Chart<'a, DB, X, Y>,
+    font_px: u32,
+    position: SeriesLabelPosition,
+) -> std::result::Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(160, 160, 160))
+        .label_font(("sans-serif", font_px))
+        .position(position)
+        .draw()
+        .map_err(|e| e.to_string())
 }
 
 impl BarFigure {
@@ -375,15 +423,6 @@ impl BarFigure {
             .y_label_area_size(80)
             .build_cartesian_2d(x, y)
             .map_err(e)?;
-        let cats = self.categories.clone();
-        let cat_label = move |v: &f64| {
-            let i = v.floor() as usize;
-            if (v - v.floor() - 0.5).abs() < 1e-9 {
-                cats.get(i).cloned().unwrap_or_default()
-            } else {
-                String::new()
-            }
-        };
         chart
             .configure_mesh()
             .disable_x_mesh()
@@ -395,7 +434,23 @@ impl BarFigure {
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(e)?;
-        // Category names under their groups, drawn at the group centres.
+        self.draw_category_labels(root, &chart, base)?;
+        self.draw_bars(&mut chart, base)?;
+        draw_legend(&mut chart, 15, SeriesLabelPosition::UpperRight)
+    }
+
+    /// The category names under their groups, centred.
+    fn draw_category_labels<'a, DB, X, Y>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        chart: &Chart<'a, DB, X, Y>,
+        base: f64,
+    ) -> std::result::Result<(), String>
+    where
+        DB: DrawingBackend + 'a,
+        X: Ranged<ValueType = f64>,
+        Y: Ranged<ValueType = f64>,
+    {
         let label_style = TextStyle::from(("sans-serif", 17).into_font()).color(&BLACK).pos(
             plotters::style::text_anchor::Pos::new(
                 plotters::style::text_anchor::HPos::Center,
@@ -403,15 +458,25 @@ impl BarFigure {
             ),
         );
         let ymin_px = chart.backend_coord(&(0.0, base)).1;
-        for (i, _) in self.categories.iter().enumerate() {
+        for (i, name) in self.categories.iter().enumerate() {
             let (px, _) = chart.backend_coord(&(i as f64 + 0.5, base));
-            root.draw(&Text::new(
-                cat_label(&(i as f64 + 0.5)),
-                (px, ymin_px + 8),
-                label_style.clone(),
-            ))
-            .map_err(e)?;
+            root.draw(&Text::new(name.clone(), (px, ymin_px + 8), label_style.clone()))
+                .map_err(|e| e.to_string())?;
         }
+        Ok(())
+    }
+
+    /// One group of bars per category, one bar per series, from `base` up (or down).
+    fn draw_bars<'a, DB, X, Y>(
+        &self,
+        chart: &mut Chart<'a, DB, X, Y>,
+        base: f64,
+    ) -> std::result::Result<(), String>
+    where
+        DB: DrawingBackend + 'a,
+        X: Ranged<ValueType = f64>,
+        Y: Ranged<ValueType = f64>,
+    {
         let k = self.series.len().max(1) as f64;
         let width = 0.8 / k;
         for (s, (label, values)) in self.series.iter().enumerate() {
@@ -422,18 +487,10 @@ impl BarFigure {
             });
             chart
                 .draw_series(bars)
-                .map_err(e)?
+                .map_err(|e| e.to_string())?
                 .label(label)
                 .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], c.filled()));
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(160, 160, 160))
-            .label_font(("sans-serif", 15))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(e)?;
         Ok(())
     }
 }

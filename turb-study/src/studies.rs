@@ -16,6 +16,7 @@ use crate::summary::{
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
+use turb_analysis::Spectrum;
 use turb_ceti::FirstOrderCeti;
 use turb_lti_sim::Matrix;
 use turb_output::Table;
@@ -320,15 +321,37 @@ fn ceti_fit(
         vec!["frequency_hz".into(), "extracted".into(), "fit".into()],
         vec![p.frequency_hz.clone(), p.values.clone(), model.clone()],
     );
-    let unit = d.unit(&c.channel)?.to_string();
-    let figure = LineFigure {
-        title: format!(
-            "CETI extraction on {} ({}), first-order fit over {}-{} Hz",
-            v.name(),
-            c.channel,
-            c.band_hz[0],
-            c.band_hz[1]
-        ),
+    let title = format!(
+        "CETI extraction on {} ({}), first-order fit over {}-{} Hz",
+        v.name(),
+        c.channel,
+        c.band_hz[0],
+        c.band_hz[1]
+    );
+    let figure = ceti_fit_figure(title, d.unit(&c.channel)?, &p, &fit, &model);
+    let summary = StudyRecord::CetiFit(CetiFitRecord {
+        gain: fit.gain,
+        break_rad_s: fit.break_rad_s,
+        gain_rel_std: fit.gain_rel_std,
+        break_rel_std: fit.break_rel_std,
+        rms_error_db: fit.rms_error_db,
+        n_bins: fit.n_bins,
+        shipped_gain: shipped.gain,
+        shipped_break_rad_s: shipped.break_rad_s,
+    });
+    Ok(StudyResult { table, figure, summary })
+}
+
+/// The extracted CETI spectrum `p` (unit `unit`) with its first-order fit `model`.
+fn ceti_fit_figure(
+    title: String,
+    unit: &str,
+    p: &Spectrum,
+    fit: &turb_ceti::FirstOrderFit,
+    model: &[f64],
+) -> LineFigure {
+    LineFigure {
+        title,
         panels: vec![Panel {
             title: format!(
                 "K = {:.3}, a = {:.2} rad/s, fit error {:.2} dB RMS",
@@ -357,18 +380,7 @@ fn ceti_fit(
             ..Default::default()
         }],
         columns: 1,
-    };
-    let summary = StudyRecord::CetiFit(CetiFitRecord {
-        gain: fit.gain,
-        break_rad_s: fit.break_rad_s,
-        gain_rel_std: fit.gain_rel_std,
-        break_rel_std: fit.break_rel_std,
-        rms_error_db: fit.rms_error_db,
-        n_bins: fit.n_bins,
-        shipped_gain: shipped.gain,
-        shipped_break_rad_s: shipped.break_rad_s,
-    });
-    Ok(StudyResult { table, figure, summary })
+    }
 }
 
 /// `|q / W_noise|` of the CETI and the CETI-ADE path against frequency `w` (rad/s).

@@ -1,18 +1,15 @@
 //! Provenance of the shipped Iris+ CETI parameters (`FirstOrderCeti::iris_plus_derived`):
 //! the CETI input the physics Iris+ model needs to reproduce its response to von Karman
-//! turbulence (delta = B+ Bt x_g, the extraction of ceti-ade.md section 6 with exact state
+//! turbulence (delta = B+ Bt x_g, the extraction of docs/ceti-ade.md section 6 with exact state
 //! derivatives), fitted with K / (s + a). This test recomputes the fit and requires the
 //! shipped values to lie within 5 of its standard errors.
 
-use turb_analysis::WelchParams;
-use turb_ceti::FirstOrderCeti;
-use turb_filters::{GustConfig, Method};
-use turb_spectra::{LengthUnit, Model, Specification, TurbulenceParams};
+use turb::prelude::*;
 
 #[test]
 fn iris_plus_ceti_parameters_are_reproducible() {
-    let iris = turb_vehicles::presets::iris_plus().unwrap();
-    let r = turb_vehicles::presets::iris_plus_params().rotors[0].radius_ft;
+    let iris = turb::vehicles::presets::iris_plus().unwrap();
+    let r = turb::vehicles::presets::iris_plus_params().rotors[0].radius_ft;
     let p = TurbulenceParams::low_altitude(
         Specification::MilF8785C,
         20.0,
@@ -29,11 +26,11 @@ fn iris_plus_ceti_parameters_are_reproducible() {
         .unwrap()
         .record(1 << 20, 0)
         .unwrap();
-    let d = turb_ade::ceti_equivalent(&iris, &g).unwrap();
+    let d = turb::ade::ceti_equivalent(&iris, &g).unwrap();
     assert_eq!(d.unit("lon").unwrap(), iris.inputs()[0].1, "named and in units as the input");
     let lon = d.channel("lon").unwrap();
-    let psd = turb_analysis::welch(lon, &WelchParams::new(1.0 / dt).nperseg(4096)).unwrap();
-    let fit = turb_ceti::fit_first_order(&psd, 0.01, 5.0).unwrap();
+    let psd = turb::analysis::welch(lon, &WelchParams::new(1.0 / dt).nperseg(4096)).unwrap();
+    let fit = turb::ceti::fit_first_order(&psd, 0.01, 5.0).unwrap();
     eprintln!("Iris+ CETI from physics: {fit:?}");
     let shipped = FirstOrderCeti::iris_plus_derived();
     assert!(
