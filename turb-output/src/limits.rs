@@ -29,13 +29,16 @@ pub struct Limits {
     pub max_memory_bytes: u64,
     /// Whether the cap came from `--max-memory` (else the machine's memory).
     pub from_option: bool,
+    /// How a user sets the cap, named in the refusal: `--max-memory` on the command line,
+    /// `turb.set_max_memory()` in Python.
+    pub setting: &'static str,
 }
 
 impl Default for Limits {
     fn default() -> Self {
         let cap = machine_memory_bytes()
             .map_or(FALLBACK_CAP_BYTES, |m| (m as f64 * DEFAULT_FRACTION) as u64);
-        Self { max_memory_bytes: cap, from_option: false }
+        Self { max_memory_bytes: cap, from_option: false, setting: "--max-memory" }
     }
 }
 
@@ -44,8 +47,18 @@ impl Limits {
     pub fn new(max_memory: Option<&str>) -> Result<Self> {
         match max_memory {
             None => Ok(Self::default()),
-            Some(s) => Ok(Self { max_memory_bytes: parse_size(s)?, from_option: true }),
+            Some(s) => Ok(Self { from_option: true, ..Self::with_cap(parse_size(s)?) }),
         }
+    }
+
+    /// A cap of `bytes`, set by the user (through [`Limits::setting`]).
+    pub fn with_cap(bytes: u64) -> Self {
+        Self { max_memory_bytes: bytes, from_option: true, ..Self::default() }
+    }
+
+    /// The same cap, with `setting` named as the way to change it.
+    pub fn named(self, setting: &'static str) -> Self {
+        Self { setting, ..self }
     }
 
     /// Refuses `bytes` (an estimate; any non-negative number, even one beyond u64) above the
@@ -54,14 +67,15 @@ impl Limits {
         if bytes <= self.max_memory_bytes as f64 {
             return Ok(());
         }
+        let setting = self.setting;
         let source = if self.from_option {
-            "set by --max-memory".to_string()
+            format!("set by {setting}")
         } else {
             match machine_memory_bytes() {
                 Some(m) => {
-                    format!("half of this machine's {}; --max-memory to change it", human(m as f64))
+                    format!("half of this machine's {}; {setting} to change it", human(m as f64))
                 }
-                None => "the default; --max-memory to change it".to_string(),
+                None => format!("the default; {setting} to change it"),
             }
         };
         Err(OutputError::Limit(format!(
@@ -218,7 +232,7 @@ mod tests {
 
     #[test]
     fn the_cap_names_the_estimate_and_its_source() {
-        let l = Limits { max_memory_bytes: 1_000_000, from_option: true };
+        let l = Limits::with_cap(1_000_000);
         assert!(l.check("x", 1e6, "d").is_ok());
         let e = l.check("gust", 5.6e12, "1e11 samples x 56 B").unwrap_err().to_string();
         assert!(
@@ -226,5 +240,7 @@ mod tests {
             "{e}"
         );
         assert_eq!(human(f64::INFINITY), "inf B");
+        let py = l.named("turb.set_max_memory()").check("gust", 5.6e12, "d").unwrap_err();
+        assert!(py.to_string().contains("set by turb.set_max_memory()"), "{py}");
     }
 }

@@ -4,7 +4,7 @@
 //!   `scenarios/thesis/` into `results/` (figures, CSV, JSON, `summary.json`,
 //!   `timings.json`, `REPORT.md`). The reproduction is timed, so an unoptimized xtask runs
 //!   itself again in release.
-//! - `cargo xtask ci`: what `.ci/run` runs (rustfmt check, clippy with warnings as errors,
+//! - `cargo xtask ci`: the Rust part of `.ci/run` (rustfmt check, clippy with warnings as errors,
 //!   the workspace tests), from the dev-profile xtask: nothing is built in release first.
 
 mod report;

@@ -1,0 +1,104 @@
+"""Type stubs of the compiled core ``turb._turb`` (see the Rust docs of turb-py for the
+maths). Units: ``units="ft"`` gives ft and ft/s, ``"m"`` m and m/s; rates rad/s; times s."""
+
+from typing import Any, Optional, Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+F64 = npt.NDArray[np.float64]
+
+class Turbulence:
+    def __init__(
+        self,
+        model: str,
+        *,
+        airspeed: float,
+        span: float,
+        spec: str = "mil-f-8785c",
+        altitude: Optional[float] = None,
+        w20: Optional[float] = None,
+        severity: Optional[str] = None,
+        exceedance: Optional[str] = None,
+        sigma: Optional[float] = None,
+        length: Optional[float] = None,
+        units: str = "ft",
+    ) -> None: ...
+    @property
+    def sigma(self) -> list[float]:
+        """[sigma_u, sigma_v, sigma_w], length unit / s."""
+    @property
+    def length(self) -> list[float]:
+        """[L_u, L_v, L_w], length unit."""
+    @property
+    def span(self) -> float: ...
+    @property
+    def airspeed(self) -> float: ...
+    @property
+    def units(self) -> str: ...
+    def spectrum(self, component: str, omega_rad_s: F64) -> F64:
+        """One-sided temporal PSD at omega (rad/s): integral over 0..inf = sigma^2."""
+    def config(
+        self, *, dt: float, method: str = "zoh", seed: int = 0, signs: str = "+q-r", terms: int = 2048
+    ) -> GustConfig: ...
+
+class GustConfig:
+    @property
+    def dt(self) -> float: ...
+    def record(self, duration: float, realization: int = 0) -> tuple[F64, F64, list[str]]:
+        """(time s, (n, 6) gusts, names)."""
+    def generator(self, realization: int = 0) -> GustGenerator: ...
+    def predicted_variance(self, n_steps: Optional[int] = None) -> F64: ...
+    def statistics(self, duration: float, realization: int = 0) -> dict[str, Any]: ...
+
+class GustGenerator:
+    def step(self) -> F64: ...
+    def fill(self, n: int) -> F64: ...
+
+class Vehicle:
+    name: str
+    provenance: str
+    A: F64
+    B: F64
+    C: F64
+    D: F64
+    Bt: F64
+    state_names: list[str]
+    state_units: list[str]
+    input_names: list[str]
+    input_units: list[str]
+    output_names: list[str]
+    output_units: list[str]
+    gust_units: list[str]
+    trim: dict[str, float]
+    def modes(self) -> list[tuple[str, complex]]:
+        """[(mode name, eigenvalue rad/s)]."""
+    def stabilize_mirror(self) -> tuple[Vehicle, F64]:
+        """(closed loop, gain K (m, n)), delta = -K x."""
+    def to_json(self) -> str: ...
+
+def welch(x: F64, options: Any) -> tuple[F64, F64]: ...
+def csd(x: F64, y: F64, options: Any) -> tuple[F64, npt.NDArray[np.complex128]]: ...
+def coherence(x: F64, y: F64, options: Any) -> tuple[F64, F64]: ...
+def c2d(a: F64, b: F64, c: F64, d: F64, dt: float, method: str = "zoh") -> tuple[F64, F64, F64, F64, float]: ...
+def lsim(
+    a: F64, b: F64, c: F64, d: F64, u: F64, t: F64, x0: Optional[F64] = None, interp: str = "foh"
+) -> tuple[F64, F64]: ...
+def vehicle(spec: str, fidelity: Optional[str] = None) -> Vehicle: ...
+def ceti(
+    model: str = "uh60",
+    *,
+    dt: float,
+    duration: float,
+    sigma: Optional[float] = None,
+    u0: Optional[float] = None,
+    length: float = 26.83,
+    alternative: bool = False,
+    seed: int = 0,
+    noise: str = "unit-intensity",
+) -> tuple[F64, F64, list[str]]: ...
+def ade(controls: F64, vehicle: Vehicle, *, bt: str = "columns", weighting: str = "none") -> tuple[F64, dict[str, Any]]: ...
+def run_scenario(path: Any, out: Any, quick: Optional[float] = None) -> dict[str, Any]: ...
+def set_max_memory(size: Optional[str] = None) -> int: ...

@@ -1,0 +1,104 @@
+//! Spectral analysis with SciPy's definitions and defaults (`scipy.signal.welch`, `csd`,
+//! `coherence`; see turb-analysis): one-dimensional records here, the Python layer handles
+//! `axis` and array-likes. Computed without the GIL.
+
+use crate::arrays::{Vector, vec_array};
+use crate::errors::{IntoPyResult, value_error};
+use crate::gusts::parse;
+use numpy::{Complex64, PyArray1, PyReadonlyArray1};
+use pyo3::prelude::*;
+use turb::analysis::{Average, Detrend, Scaling, WelchParams, Window};
+
+/// The Welch options as SciPy spells them; `detrend` is a name or `False`.
+#[derive(FromPyObject)]
+pub struct WelchOptions {
+    fs: f64,
+    window: String,
+    nperseg: Option<usize>,
+    noverlap: Option<usize>,
+    nfft: Option<usize>,
+    detrend: DetrendArg,
+    return_onesided: bool,
+    scaling: String,
+    average: String,
+}
+
+/// `detrend=`: a name, or `False` for none.
+#[derive(FromPyObject)]
+pub enum DetrendArg {
+    /// `False` (or `True`, refused).
+    Flag(bool),
+    /// `"constant"`, `"linear"`.
+    Name(String),
+}
+
+impl WelchOptions {
+    fn params(&self) -> PyResult<WelchParams> {
+        if !(self.fs.is_finite() && self.fs > 0.0) {
+            return Err(value_error(format!("fs must be finite and > 0, got {}", self.fs)));
+        }
+        let detrend = match &self.detrend {
+            DetrendArg::Flag(false) => Detrend::None,
+            DetrendArg::Flag(true) => {
+                return Err(value_error("detrend must be 'constant', 'linear' or False"));
+            }
+            DetrendArg::Name(s) => parse::<Detrend>(s)?,
+        };
+        let mut p = WelchParams::new(self.fs)
+            .window(parse::<Window>(&self.window)?)
+            .nperseg(self.nperseg.unwrap_or(256))
+            .detrend(detrend)
+            .scaling(parse::<Scaling>(&self.scaling)?)
+            .average(parse::<Average>(&self.average)?)
+            .onesided(self.return_onesided);
+        if let Some(o) = self.noverlap {
+            p = p.noverlap(o);
+        }
+        if let Some(f) = self.nfft {
+            p = p.nfft(f);
+        }
+        Ok(p)
+    }
+}
+
+/// `(f, Pxx)`: Welch's PSD of `x` (SciPy `welch`), frequencies in Hz.
+#[pyfunction]
+pub fn welch<'py>(
+    py: Python<'py>,
+    x: PyReadonlyArray1<'py, f64>,
+    options: WelchOptions,
+) -> PyResult<(Vector<'py>, Vector<'py>)> {
+    let p = options.params()?;
+    let x = x.as_slice()?;
+    let s = py.detach(|| p.check(x.len())?.psd(x)).py()?;
+    Ok((vec_array(py, s.frequency_hz), vec_array(py, s.values)))
+}
+
+/// `(f, Pxy)`: the cross spectral density of `x` and `y` (SciPy `csd`, `conj(X) Y`).
+#[pyfunction]
+pub fn csd<'py>(
+    py: Python<'py>,
+    x: PyReadonlyArray1<'py, f64>,
+    y: PyReadonlyArray1<'py, f64>,
+    options: WelchOptions,
+) -> PyResult<(Vector<'py>, Bound<'py, PyArray1<Complex64>>)> {
+    let p = options.params()?;
+    let (x, y) = (x.as_slice()?, y.as_slice()?);
+    let s = py.detach(|| p.check(x.len())?.csd(x, y)).py()?;
+    let values: Vec<Complex64> = s.values.iter().map(|c| Complex64::new(c.re, c.im)).collect();
+    Ok((vec_array(py, s.frequency_hz), PyArray1::from_vec(py, values)))
+}
+
+/// `(f, Cxy)`: the magnitude-squared coherence `|Pxy|^2 / (Pxx Pyy)` (SciPy `coherence`).
+#[pyfunction]
+pub fn coherence<'py>(
+    py: Python<'py>,
+    x: PyReadonlyArray1<'py, f64>,
+    y: PyReadonlyArray1<'py, f64>,
+    options: WelchOptions,
+) -> PyResult<(Vector<'py>, Vector<'py>)> {
+    let p = options.params()?;
+    let (x, y) = (x.as_slice()?, y.as_slice()?);
+    let s = py.detach(|| p.check(x.len())?.coherence(x, y)).py()?;
+    Ok((vec_array(py, s.frequency_hz), vec_array(py, s.values)))
+}

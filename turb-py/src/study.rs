@@ -1,0 +1,55 @@
+//! Studies from Python: `run_scenario(path, out)` runs a scenario file as `turb run` does
+//! (same checks, same safe output folder: checked and locked before any work, replaced whole
+//! only when the study succeeded, never a folder turb did not write) and returns the summary
+//! as a dict (the content of `summary.json`). Run without the GIL.
+
+use crate::errors::{IntoPyResult, value_error};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::{Path, PathBuf};
+use turb::study::{Context, Plan, StudyError};
+
+/// Loads, checks and resolves the scenario file `path`, `quick` capping every duration (s).
+fn plan(path: &str, quick: Option<f64>) -> Result<Plan, turb::Error> {
+    let mut s = turb::study::load(path)?;
+    if let Some(q) = quick {
+        s = s.quick(q);
+        turb::study::validate(&s).map_err(|m| StudyError::Format {
+            path: path.to_string(),
+            message: format!("with quick={q}: {m}"),
+        })?;
+    }
+    let base = Path::new(path).parent().unwrap_or(Path::new("."));
+    let context = || path.to_string();
+    let plan = Plan::resolve(s, base).context(context)?;
+    plan.check_memory(&crate::limits::limits()).context(context)?;
+    Ok(plan)
+}
+
+/// Runs the scenario file `path` (TOML) into the output folder `out` and returns its summary
+/// (`summary.json` as a dict). `quick` caps every duration at that many seconds, one
+/// realization per study point (a quick look). Raises `ValueError` for a bad scenario and
+/// `OSError` for a folder that cannot be written or is refused.
+#[pyfunction]
+#[pyo3(signature = (path, out, quick=None))]
+pub fn run_scenario<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    out: PathBuf,
+    quick: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    if let Some(q) = quick
+        && !(q.is_finite() && q > 0.0)
+    {
+        return Err(value_error(format!("quick must be finite and > 0, got {q}")));
+    }
+    let file = path.to_string_lossy().into_owned();
+    let results = py
+        .detach(|| -> Result<_, turb::Error> {
+            let plan = plan(&file, quick)?;
+            Ok(turb::study::run_to_folder(&plan, &path, &out, &mut |_| {})?)
+        })
+        .py()?;
+    let text = results.summary.to_json();
+    Ok(py.import("json")?.call_method1("loads", (text,))?.cast_into::<PyDict>()?)
+}
