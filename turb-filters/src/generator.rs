@@ -260,7 +260,8 @@ impl ValidGustConfig {
 
     /// Predicted variance of each output `[u, v, w, p, q, r]` for this method: the discrete
     /// Lyapunov solution of the recursion (state-space methods), the realization-0 sum of
-    /// line powers (sinusoids), or the grid sum for an `n_steps` record (fft).
+    /// line powers (sinusoids), or the grid sum for an `n_steps` record (fft; an error for
+    /// `n_steps < 2`, where it would be an empty sum).
     pub fn predicted_variance(&self, n_steps: usize) -> Result<[f64; 6]> {
         let mut out = [0.0; 6];
         match (&self.channels, self.cfg.method) {
@@ -273,6 +274,13 @@ impl ValidGustConfig {
             }
             (None, Method::Sinusoids(o)) => {
                 out = self.cfg.sinusoid_bank(&o, &mut self.cfg.rngs(0))?.predicted_variance();
+            }
+            _ if n_steps < 2 => {
+                return Err(FilterError::InvalidParameter {
+                    name: "n_steps",
+                    requirement: ">= 2 for the fft method (its variance is that of an n_steps record)",
+                    value: n_steps as f64,
+                });
             }
             _ => out = self.cfg.fft_record(n_steps, 0)?.1,
         }

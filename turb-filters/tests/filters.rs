@@ -271,3 +271,22 @@ fn bad_configurations_are_typed_errors() {
     let mut g = GustConfig::new(Model::Dryden, p, V, 0.01).check().unwrap().generator(0).unwrap();
     assert!(g.set_airspeed(-1.0).is_err());
 }
+
+/// The fft method's predicted variance is that of an `n_steps` record: with no record (0 or
+/// 1 steps) it is an error naming `n_steps`, never an empty sum of zeros; with a record, the
+/// variance of u is positive and below sigma^2 (the grid drops the band above Nyquist).
+#[test]
+fn fft_predicted_variance_needs_a_record_length() {
+    let p = table2(Specification::MilF8785C);
+    let cfg = GustConfig::new(Model::VonKarman, p, V, 0.01).method(Method::Fft).check().unwrap();
+    for n in [0, 1] {
+        match cfg.predicted_variance(n) {
+            Err(FilterError::InvalidParameter { name: "n_steps", value, .. }) => {
+                assert_eq!(value, n as f64)
+            }
+            other => panic!("n_steps {n}: {other:?}"),
+        }
+    }
+    let v = cfg.predicted_variance(4096).unwrap()[0];
+    assert!(v > 0.0 && v < p.sigma()[0].powi(2), "{v}");
+}

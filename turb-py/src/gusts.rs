@@ -251,7 +251,12 @@ impl GustConfig {
         py: Python<'py>,
         n_steps: Option<usize>,
     ) -> PyResult<Vector<'py>> {
-        let v = self.cfg.predicted_variance(n_steps.unwrap_or(0)).py()?;
+        let n = n_steps.unwrap_or(0);
+        // fft synthesizes the record: six components and two half-length complex spectra
+        crate::limits::limits()
+            .check(&format!("n_steps {n}"), n as f64 * 72.0, &format!("{n} samples x 72 B"))
+            .py()?;
+        let v = py.detach(|| self.cfg.predicted_variance(n)).py()?;
         Ok(vec_array(py, v.to_vec()))
     }
 

@@ -58,6 +58,22 @@ def test_non_finite_arrays_name_the_argument():
         turb.welch(np.ones(100), nperseg=50, fs=-1.0)
 
 
+def test_counts_and_empty_records_are_value_errors():
+    base = {k: v for k, v in GUST.items() if k != "duration"}
+    with pytest.raises(ValueError, match="seed must be an integer >= 0, got -1"):
+        turb.gust("dryden", seed=-1, **GUST)
+    with pytest.raises(ValueError, match="realization must be an integer >= 0, got 1.5"):
+        turb.gust("dryden", realization=1.5, **GUST)
+    with pytest.raises(ValueError, match="n must be an integer >= 0, got -1"):
+        turb.GustGenerator("dryden", **base).fill(-1)
+    with pytest.raises(ValueError, match="at least one sample"):
+        turb.welch(np.array([]))
+    # fft's variance is that of a record: without its length it is an error, not zeros
+    with pytest.raises(ValueError, match="n_steps must be >= 2 for the fft method"):
+        turb.predicted_variance("von-karman", method="fft", **base)
+    assert np.all(turb.predicted_variance("von-karman", method="fft", n_steps=4096, **base) > 0)
+
+
 def test_files_raise_oserror(tmp_path):
     scenario = tmp_path / "s.toml"
     scenario.write_text(SCENARIO)

@@ -78,10 +78,11 @@ def turbulence(model, *, airspeed, span, **description):
     return Turbulence(model, airspeed=airspeed, span=span, **description)
 
 
-def _split(kwargs):
-    """(turbulence options, the rest)."""
-    desc = {k: kwargs.pop(k) for k in list(kwargs) if k in _TURBULENCE_KEYS}
-    return desc, kwargs
+def _count(name, value):
+    """``value`` as an integer >= 0, or ``ValueError`` naming ``name``."""
+    if isinstance(value, bool) or int(value) != value or value < 0:
+        raise ValueError(f"{name} must be an integer >= 0, got {value}")
+    return int(value)
 
 
 def gust_config(model, *, airspeed, span, dt, method="zoh", seed=0, signs="+q-r", terms=2048, **description):
@@ -90,7 +91,7 @@ def gust_config(model, *, airspeed, span, dt, method="zoh", seed=0, signs="+q-r"
     ``fft``) from noise ``seed``, rate-filter ``signs`` (``+q-r``, ``+q+r``, ``-q+r``) and
     ``terms`` per channel for ``sinusoids``."""
     t = turbulence(model, airspeed=airspeed, span=span, **description)
-    return t.config(dt=dt, method=method, seed=seed, signs=signs, terms=terms)
+    return t.config(dt=dt, method=method, seed=_count("seed", seed), signs=signs, terms=_count("terms", terms))
 
 
 def gust(model, *, airspeed, span, dt, duration, method="zoh", seed=0, signs="+q-r", terms=2048, realization=0, **description):
@@ -102,7 +103,7 @@ def gust(model, *, airspeed, span, dt, duration, method="zoh", seed=0, signs="+q
     picks an independent stream of the same seed (``turb gust`` writes realization 0).
     """
     cfg = gust_config(model, airspeed=airspeed, span=span, dt=dt, method=method, seed=seed, signs=signs, terms=terms, **description)
-    return cfg.record(duration, realization)
+    return cfg.record(duration, _count("realization", realization))
 
 
 class GustGenerator:
@@ -114,13 +115,13 @@ class GustGenerator:
     """
 
     def __init__(self, model, *, realization=0, **options):
-        self._inner = gust_config(model, **options).generator(realization)
+        self._inner = gust_config(model, **options).generator(_count("realization", realization))
 
     @classmethod
     def from_config(cls, config, realization=0):
         """The stream of realization ``realization`` of a :class:`GustConfig`."""
         g = cls.__new__(cls)
-        g._inner = config.generator(realization)
+        g._inner = config.generator(_count("realization", realization))
         return g
 
     def step(self):
@@ -129,7 +130,7 @@ class GustGenerator:
 
     def fill(self, n):
         """The next ``n`` samples as an ``(n, 6)`` float64 array."""
-        return self._inner.fill(int(n))
+        return self._inner.fill(_count("n", n))
 
 
 def spectrum(component, omega, model, *, airspeed, span, **description):
@@ -148,7 +149,7 @@ def predicted_variance(model, *, airspeed, span, dt, method="zoh", n_steps=None,
     stationary variance of the discrete recursion (state-space methods), the line powers
     (``sinusoids``) or of an ``n_steps`` record (``fft``, which needs ``n_steps``)."""
     cfg = gust_config(model, airspeed=airspeed, span=span, dt=dt, method=method, **options)
-    return cfg.predicted_variance(n_steps)
+    return cfg.predicted_variance(None if n_steps is None else _count("n_steps", n_steps))
 
 
 # --- spectral analysis: scipy.signal's signatures ---------------------------------------
@@ -181,7 +182,10 @@ def _rows(a, axis):
     """``a`` with ``axis`` moved last, as C-contiguous float64 rows, and the leading shape."""
     a = np.moveaxis(np.asarray(a, dtype=np.float64), axis, -1)
     lead = a.shape[:-1]
-    return np.ascontiguousarray(a.reshape(-1, a.shape[-1])), lead
+    rows = int(np.prod(lead, dtype=np.int64))
+    if rows == 0 or a.shape[-1] == 0:
+        raise ValueError(f"x must hold at least one sample along axis {axis}, got shape {a.shape}")
+    return np.ascontiguousarray(a.reshape(rows, a.shape[-1])), lead
 
 
 def _stack(f, values, lead, axis, ndim):
