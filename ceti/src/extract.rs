@@ -73,6 +73,7 @@ fn band_points(psd: &Spectrum, f_lo_hz: f64, f_hi_hz: f64) -> Vec<(f64, f64, f64
 
 /// A first-order fit `K / (s + a)` with its quality.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FirstOrderFit {
     /// Gain K.
     pub gain: f64,

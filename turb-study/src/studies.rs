@@ -330,12 +330,7 @@ fn ceti_fit(
     );
     let figure = ceti_fit_figure(title, d.unit(&c.channel)?, &p, &fit, &model);
     let summary = StudyRecord::CetiFit(CetiFitRecord {
-        gain: fit.gain,
-        break_rad_s: fit.break_rad_s,
-        gain_rel_std: fit.gain_rel_std,
-        break_rel_std: fit.break_rel_std,
-        rms_error_db: fit.rms_error_db,
-        n_bins: fit.n_bins,
+        fit,
         shipped_gain: shipped.gain,
         shipped_break_rad_s: shipped.break_rad_s,
     });

@@ -306,21 +306,14 @@ pub struct SlopeRecord {
     pub n_points: usize,
 }
 
-/// A first-order fit `2 K^2 / (w^2 + a^2)` of an extracted CETI spectrum.
+/// A first-order fit `2 K^2 / (w^2 + a^2)` of an extracted CETI spectrum: the fit's fields
+/// (`gain`, `break_rad_s`, their relative standard errors, `rms_error_db`, `n_bins`) beside
+/// the shipped Iris+ model.
 #[derive(Debug, Clone, Copy, Serialize, PartialEq)]
 pub struct CetiFitRecord {
-    /// `K`.
-    pub gain: f64,
-    /// `a`, rad/s.
-    pub break_rad_s: f64,
-    /// Relative standard error of `K`.
-    pub gain_rel_std: f64,
-    /// Relative standard error of `a`.
-    pub break_rel_std: f64,
-    /// RMS misfit, dB.
-    pub rms_error_db: f64,
-    /// Welch bins in the band.
-    pub n_bins: usize,
+    /// The fit and its quality.
+    #[serde(flatten)]
+    pub fit: turb_ceti::FirstOrderFit,
     /// The shipped Iris+ `K`.
     pub shipped_gain: f64,
     /// The shipped Iris+ `a`, rad/s.
