@@ -14,8 +14,12 @@ use turb::spectra::{
     TurbulenceSpec,
 };
 
-/// Bytes held per sample by a whole record: six components and the time column.
-const RECORD_BYTES_PER_SAMPLE: f64 = 56.0;
+/// Bytes held per sample by a whole record: six components and the time column (56 B),
+/// and for `fft` its two half-length complex spectra and real buffer (24 B), as `turb gust`
+/// estimates them.
+fn record_bytes_per_sample(method: Method) -> f64 {
+    if method == Method::Fft { 56.0 + 24.0 } else { 56.0 }
+}
 
 /// Bytes of the sinusoid bank per term (as `turb gust --terms`): four channels of rotor,
 /// coefficient and phasor (16 B each), two of them with a rate coefficient.
@@ -166,7 +170,7 @@ impl Turbulence {
             .seed(seed)
             .check()
             .py()?;
-        Ok(GustConfig { cfg, dt })
+        Ok(GustConfig { cfg })
     }
 
     fn __repr__(&self) -> String {
@@ -186,7 +190,6 @@ impl Turbulence {
 #[derive(Clone)]
 pub struct GustConfig {
     cfg: ValidGustConfig,
-    dt: f64,
 }
 
 /// The number of samples of a record of `duration` s at `dt` s (`round(duration / dt) + 1`),
@@ -204,6 +207,12 @@ pub fn record_samples(duration: f64, dt: f64, bytes_per_sample: f64) -> PyResult
 }
 
 impl GustConfig {
+    /// The number of samples of a `duration` s record, checked against the memory cap.
+    fn record_samples(&self, duration: f64) -> PyResult<usize> {
+        let c = self.cfg.config();
+        record_samples(duration, c.dt, record_bytes_per_sample(c.method))
+    }
+
     /// Realization `realization` of `n` samples, computed without the GIL.
     fn samples(&self, py: Python<'_>, n: usize, realization: u64) -> PyResult<Vec<[f64; 6]>> {
         py.detach(|| self.cfg.generate(n, realization).map(|g| g.samples)).py()
@@ -215,7 +224,7 @@ impl GustConfig {
     /// Step, s.
     #[getter]
     fn dt(&self) -> f64 {
-        self.dt
+        self.cfg.config().dt
     }
 
     /// `(time, gusts, names)`: `time` in s (`k dt`), `gusts` an `(n, 6)` float64 array of
@@ -229,9 +238,10 @@ impl GustConfig {
         duration: f64,
         realization: u64,
     ) -> PyResult<Record<'py>> {
-        let n = record_samples(duration, self.dt, RECORD_BYTES_PER_SAMPLE)?;
+        let n = self.record_samples(duration)?;
         let samples = self.samples(py, n, realization)?;
-        let time = (0..n).map(|k| k as f64 * self.dt).collect();
+        let dt = self.cfg.config().dt;
+        let time = (0..n).map(|k| k as f64 * dt).collect();
         let names = ["u", "v", "w", "p", "q", "r"].map(String::from).to_vec();
         Ok((vec_array(py, time), frames_array(py, samples)?, names))
     }
@@ -271,7 +281,7 @@ impl GustConfig {
         duration: f64,
         realization: u64,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let n = record_samples(duration, self.dt, RECORD_BYTES_PER_SAMPLE)?;
+        let n = self.record_samples(duration)?;
         let samples = self.samples(py, n, realization)?;
         let (mean, std, rms) = moments(&samples);
         let d = PyDict::new(py);

@@ -6,25 +6,7 @@
 use crate::errors::{IntoPyResult, value_error};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use std::path::{Path, PathBuf};
-use turb::study::{Context, Plan, StudyError};
-
-/// Loads, checks and resolves the scenario file `path`, `quick` capping every duration (s).
-fn plan(path: &str, quick: Option<f64>) -> Result<Plan, turb::Error> {
-    let mut s = turb::study::load(path)?;
-    if let Some(q) = quick {
-        s = s.quick(q);
-        turb::study::validate(&s).map_err(|m| StudyError::Format {
-            path: path.to_string(),
-            message: format!("with quick={q}: {m}"),
-        })?;
-    }
-    let base = Path::new(path).parent().unwrap_or(Path::new("."));
-    let context = || path.to_string();
-    let plan = Plan::resolve(s, base).context(context)?;
-    plan.check_memory(&crate::limits::limits()).context(context)?;
-    Ok(plan)
-}
+use std::path::PathBuf;
 
 /// Runs the scenario file `path` (TOML) into the output folder `out` and returns its summary
 /// (`summary.json` as a dict). `quick` caps every duration at that many seconds, one
@@ -46,7 +28,7 @@ pub fn run_scenario<'py>(
     let file = path.to_string_lossy().into_owned();
     let results = py
         .detach(|| -> Result<_, turb::Error> {
-            let plan = plan(&file, quick)?;
+            let plan = turb::study::plan_file(&file, quick, &crate::limits::limits())?;
             Ok(turb::study::run_to_folder(&plan, &path, &out, &mut |_| {})?)
         })
         .py()?;

@@ -257,17 +257,8 @@ pub fn ade<'py>(
         Ok(())
     })
     .py()?;
-    let inputs = v.input_names();
-    let d = turb::study::sources::mapping_diagnostics(
-        &map,
-        &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"],
-        &inputs,
-    );
-    let mut value = serde_json::to_value(d).map_err(|e| value_error(e.to_string()))?;
-    value["bt_variant"] = serde_json::json!(bt);
-    value["weighting"] = serde_json::json!(weighting.to_string());
-    value["vehicle"] = serde_json::json!(v.name());
-    let text = serde_json::to_string(&value).map_err(|e| value_error(e.to_string()))?;
+    let record = turb::study::sources::ade_record(&map, v, variant);
+    let text = serde_json::to_string(&record).map_err(|e| value_error(e.to_string()))?;
     let dict = py.import("json")?.call_method1("loads", (text,))?.cast_into::<PyDict>()?;
     Ok((matrix_array(py, n, 6, gusts)?, dict))
 }

@@ -62,9 +62,8 @@ def test_ade_equals_turb_ade_and_its_mapping(turb_cli, tmp_path):
     _, c, _ = turb.ceti("uh60", **CETI)
     gusts, d = turb.ade(c, turb.vehicle("uh60"), bt="columns-no-kinematics")
     assert np.array_equal(gusts, np.load(out)[:, 1:])
-    cli = json.loads(diag.read_text())
-    for key in ("singular_values", "condition_number", "residual", "mapping", "rank"):
-        assert d[key] == cli[key], key
+    assert d == json.loads(diag.read_text()), "the diagnostics of turb ade --diagnostics"
+    assert d["bt"] == "columns-no-kinematics" and d["vehicle"] == "uh60"
     m = np.array(d["mapping"])
     assert m.shape == (6, 4)
     np.testing.assert_allclose(gusts, c @ m.T, rtol=1e-12, atol=1e-14)

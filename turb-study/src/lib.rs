@@ -53,7 +53,7 @@ pub use summary::Summary;
 pub use validate::validate;
 
 use std::path::{Path, PathBuf};
-use turb_output::limits::{MAX_SMALL_FILE_BYTES, read_text};
+use turb_output::limits::{Limits, MAX_SMALL_FILE_BYTES, read_text};
 
 /// Line (1-based) of a byte offset.
 fn line_of(text: &str, offset: usize) -> usize {
@@ -105,6 +105,26 @@ pub fn load(path: &str) -> Result<Scenario> {
     let s = parse(&text, path)?;
     inputs(&s, Path::new(path))?;
     Ok(s)
+}
+
+/// The plan of the scenario file `path`: read and checked ([`load`]), with every duration
+/// capped at `quick` s (finite and > 0; the caller checks it under its own option name) and
+/// checked again, resolved relative to the file's folder, and its memory estimate checked
+/// against `limits`. What `turb run`, the reproduction and Python's `run_scenario` execute;
+/// errors name the file.
+pub fn plan_file(path: &str, quick: Option<f64>, limits: &Limits) -> Result<Plan> {
+    let mut s = load(path)?;
+    if let Some(q) = quick {
+        s = s.quick(q);
+        validate(&s).map_err(|m| StudyError::Format {
+            path: path.to_string(),
+            message: format!("with durations capped at {q} s: {m}"),
+        })?;
+    }
+    let base = Path::new(path).parent().unwrap_or(Path::new("."));
+    let plan = Plan::resolve(s, base).context(|| path.to_string())?;
+    plan.check_memory(limits).context(|| path.to_string())?;
+    Ok(plan)
 }
 
 /// Runs `plan` (resolved from the scenario file `scenario_file`) and writes it into the

@@ -153,13 +153,24 @@ pub fn ade(
     let map =
         turb_ade::vehicle_mapping_weighted(v, a.bt, a.weighting, None).context(|| k.into())?;
     let g = map.map_signals(ceti, v.gust_units()).context(|| k.into())?;
-    let cols = v.input_names();
-    let info = AdeRecord {
-        diagnostics: mapping_diagnostics(&map, &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"], &cols),
-        bt: a.bt,
-        vehicle: v.name().into(),
-    };
+    let info = ade_record(&map, v, a.bt);
     Ok((g, info, map.pinv.singular_values.clone()))
+}
+
+/// The record of the ADE mapping `map` of vehicle `v` through the gust matrix `bt`: its
+/// diagnostics (rows `u_t .. r_t`, columns the vehicle's controls), the variant and the
+/// vehicle; the same in a study's summary, `turb ade --diagnostics` and Python's `turb.ade`.
+pub fn ade_record(
+    map: &turb_ade::AdeMapping,
+    v: &LinearVehicle,
+    bt: turb_ade::BtVariant,
+) -> AdeRecord {
+    let cols = v.input_names();
+    AdeRecord {
+        diagnostics: mapping_diagnostics(map, &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"], &cols),
+        bt,
+        vehicle: v.name().into(),
+    }
 }
 
 /// The Iris ADE: the lagged longitudinal CETI `lag / (s + lag) delta_lon` (thesis eq. 23-24;

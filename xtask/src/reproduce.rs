@@ -42,14 +42,8 @@ fn scenarios(o: &Options) -> Result<Vec<(PathBuf, Plan)>, String> {
     files
         .into_iter()
         .map(|f| {
-            let s = turb_study::load(&f.to_string_lossy()).map_err(|e| e.to_string())?;
-            let s = match o.quick {
-                Some(q) => s.quick(q),
-                None => s,
-            };
-            let plan = Plan::resolve(s, &o.scenarios)
-                .and_then(|p| p.check_memory(&limits).map(|()| p))
-                .map_err(|e| format!("{}: {e}", f.display()))?;
+            let plan = turb_study::plan_file(&f.to_string_lossy(), o.quick, &limits)
+                .map_err(|e| e.to_string())?;
             Ok((f, plan))
         })
         .collect()

@@ -295,10 +295,7 @@ pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
     let (n, mut stream) = control_stream(AdeModel::Uh60, &args.common)?;
     let mut staged = Staged::new();
     if let Some(target) = &outputs.diagnostics {
-        let mut d =
-            diagnostics_value(&map, &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"], &UH60_CHANNELS);
-        d["bt_variant"] = serde_json::json!(format!("{variant:?}"));
-        d["vehicle"] = serde_json::json!(vehicle.name());
+        let d = turb_study::sources::ade_record(&map, &vehicle, variant);
         let text = serde_json::to_string_pretty(&d).expect("json") + "\n";
         staged.add(target, text.as_bytes())?;
     }

@@ -1,11 +1,10 @@
 //! `turb run SCENARIO.toml`: a whole study from a scenario file.
 
-use crate::error::{CliError, Context, Result};
+use crate::error::{CliError, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::path::{Path, PathBuf};
 use turb_output::limits::Limits;
-use turb_study::Plan;
 
 /// Options of `turb run`.
 #[derive(Debug, Args)]
@@ -25,21 +24,13 @@ pub struct RunArgs {
 /// the whole study has run (see [`turb_study::run_to_folder`]); a spinner names the stage on
 /// a terminal, nothing is printed otherwise.
 pub fn run(args: &RunArgs, limits: &Limits) -> Result<()> {
-    let mut s = turb_study::load(&args.scenario)?;
-    if let Some(q) = args.quick {
-        if !(q.is_finite() && q > 0.0) {
-            return Err(CliError::Usage(format!("--quick must be finite and > 0, got {q}")));
-        }
-        s = s.quick(q);
-        turb_study::validate(&s).map_err(|m| CliError::Format {
-            path: args.scenario.clone(),
-            message: format!("with --quick {q}: {m}"),
-        })?;
+    if let Some(q) = args.quick
+        && !(q.is_finite() && q > 0.0)
+    {
+        return Err(CliError::Usage(format!("--quick must be finite and > 0, got {q}")));
     }
+    let plan = turb_study::plan_file(&args.scenario, args.quick, limits)?;
     let file = Path::new(&args.scenario);
-    let base = file.parent().unwrap_or(Path::new("."));
-    let plan = Plan::resolve(s, base).context(|| args.scenario.clone())?;
-    plan.check_memory(limits).context(|| args.scenario.clone())?;
     let name = plan.scenario().scenario.name.clone();
     let out = args.out.as_ref().map_or_else(|| PathBuf::from("results").join(&name), PathBuf::from);
     let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());

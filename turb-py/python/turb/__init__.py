@@ -168,7 +168,7 @@ def _welch_options(n, fs, window, nperseg, noverlap, nfft, detrend, return_onesi
     return types.SimpleNamespace(
         fs=float(fs),
         window=window,
-        nperseg=min(length, n) if n > 0 else length,
+        nperseg=length,  # the core cuts it to the record, as SciPy does
         noverlap=None if noverlap is None else int(noverlap),
         nfft=None if nfft is None else int(nfft),
         detrend=detrend,
@@ -207,7 +207,7 @@ def csd(x, y, fs=1.0, window="hann", nperseg=None, noverlap=None, nfft=None, det
     """``(f, Pxy)``: the cross spectral density ``conj(X) Y``, as ``scipy.signal.csd``
     (complex; ``x`` and ``y`` of one shape)."""
     xr, lead = _rows(x, axis)
-    yr, lead_y = _rows(y, axis)
+    yr, _ = _rows(y, axis)
     if xr.shape != yr.shape:
         raise ValueError(f"x and y must have the same shape, got {np.shape(x)} and {np.shape(y)}")
     opt = _welch_options(xr.shape[1], fs, window, nperseg, noverlap, nfft, detrend, return_onesided, scaling, average)
