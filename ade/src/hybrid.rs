@@ -3,7 +3,9 @@
 //! - `u_t` and `v_t` from the small-quadrotor ADE: the CETI input `delta_lon = K / (s + a) W`
 //!   through the actuator lag `lag / (s + lag)`, mapped by the Iris 3-state ADE with
 //!   `M_q = 0` (`u_t = m delta'`, thesis eq. 25), `v_t` the same with independent noise
-//!   (lateral symmetry), both scaled by 0.2 for light turbulence;
+//!   (lateral symmetry), both scaled by 0.2 for light turbulence (the thesis's scale, chosen
+//!   for the identified Iris K; [`HybridModel::calibrated_scale`] gives the scale that makes
+//!   the u_t RMS a chosen sigma, such as the von Karman sigma_u at the same conditions);
 //! - `w_t = (Z_delta_col / Z_w) delta_col` from the UH-60 collective CETI (the thesis's
 //!   `w' = Z_w w + Z_delta_col delta_col = Z_w w + Z_w w_t`, with its +A sign convention);
 //! - `p_t = q_t = r_t = 0`.
@@ -86,10 +88,50 @@ impl HybridModel {
             iris,
             lag_per_s: lag,
             u_per_delta: map.mapping[(0, 0)],
-            lateral_scale: 0.2,
+            lateral_scale: Self::THESIS_LATERAL_SCALE,
             uh60,
             w_per_col: z_col / zw,
         })
+    }
+
+    /// The thesis's scale of `u_t` and `v_t`.
+    pub const THESIS_LATERAL_SCALE: f64 = 0.2;
+
+    /// The RMS of `u_t` (and `v_t`) in closed form, ft/s: the lagged input
+    /// `K lag / ((s + a)(s + lag))` driven by unit-intensity noise has variance
+    /// `K^2 lag / (2 a (a + lag))` (for `c / ((s + a)(s + b))`, `c^2 / (2 a b (a + b))`), times
+    /// `(lateral_scale u_per_delta)^2`.
+    pub fn u_rms_closed_form(&self) -> f64 {
+        let (k, a, lag) = (self.iris.gain, self.iris.break_rad_s, self.lag_per_s);
+        let var = k * k * lag / (2.0 * a * (a + lag));
+        (self.lateral_scale * self.u_per_delta).abs() * var.sqrt()
+    }
+
+    /// The lateral scale that makes the `u_t` and `v_t` RMS equal `sigma_ft_s` (finite and
+    /// > 0): `sigma / (|u_per_delta| sqrt(var))`, [`Self::u_rms_closed_form`] at scale 1.
+    pub fn calibrated_scale(&self, sigma_ft_s: f64) -> Result<f64> {
+        if !(sigma_ft_s.is_finite() && sigma_ft_s > 0.0) {
+            return Err(AdeError::Mismatch(format!(
+                "the sigma to calibrate the Hybrid scale to must be finite and > 0, got {sigma_ft_s}"
+            )));
+        }
+        let unit = Self { lateral_scale: 1.0, ..self.clone() }.u_rms_closed_form();
+        if !(unit.is_finite() && unit > 0.0) {
+            return Err(AdeError::Mismatch(format!(
+                "the Hybrid u_t has no power at scale 1 (RMS {unit}): no scale reaches a sigma"
+            )));
+        }
+        Ok(sigma_ft_s / unit)
+    }
+
+    /// The same model with `u_t` and `v_t` scaled by `scale` (finite and > 0).
+    pub fn with_lateral_scale(self, scale: f64) -> Result<Self> {
+        if !(scale.is_finite() && scale > 0.0) {
+            return Err(AdeError::Mismatch(format!(
+                "the Hybrid lateral scale must be finite and > 0, got {scale}"
+            )));
+        }
+        Ok(Self { lateral_scale: scale, ..self })
     }
 
     /// The lagged Iris CETI input `K lag / ((s + a)(s + lag))`.

@@ -402,3 +402,45 @@ pub fn vehicle_mapping_weighted(
 ) -> Result<AdeMapping> {
     AdeMapping::weighted(&gust_matrix(vehicle, variant), vehicle.b(), weighting, tol)
 }
+
+/// Whether a state is an actuator state (servo, motor speed, Pade delay), by its name as the
+/// vehicle builder writes it ([`turb_vehicles::StateKind::of`]).
+fn is_actuator(name: &str) -> bool {
+    use turb_vehicles::StateKind;
+    matches!(StateKind::of(name), StateKind::Servo | StateKind::Motor | StateKind::Delay)
+}
+
+/// The control matrix at the actuator outputs: the controls' effect once the servo, motor
+/// and delay states `a` are residualized, with the other states `s` dynamic,
+///
+/// `B_eff[s] = B_s - A_sa A_aa^-1 B_a`, `B_eff[a] = 0`,
+///
+/// the singular-perturbation step of `docs/rotor-dynamics.md` (section 4) applied to the
+/// actuators alone. An actuator of unit DC gain gives `-A_aa^-1 B_a = I`, so `B_eff[s]` is
+/// `A_sa`: how the actuator outputs drive the rotor and the body. A model without actuator
+/// states gives its own `B`.
+///
+/// This is the `B_CETI` for an ADE of a vehicle whose controls act through actuators: there
+/// `B` is zero outside the actuator rows, which no gust column reaches, so `Bt+ B = 0` and the
+/// ADE through `B` itself is identically zero (residual 1). Through `B_eff` the ADE asks the
+/// gusts for what the actuator outputs do; what the actuators' own lag adds to the CETI
+/// response is then the part it cannot match.
+pub fn control_matrix_at_actuator_outputs(vehicle: &LinearVehicle) -> Result<Matrix> {
+    let names = vehicle.state_names();
+    let fast: Vec<usize> = (0..names.len()).filter(|&i| is_actuator(names[i])).collect();
+    let (a, b) = (vehicle.a(), vehicle.b());
+    if fast.is_empty() {
+        return Ok(b.clone());
+    }
+    let m = b.ncols();
+    let a_aa = Matrix::from_fn(fast.len(), fast.len(), |i, j| a[(fast[i], fast[j])]);
+    let b_a = Matrix::from_fn(fast.len(), m, |i, j| b[(fast[i], j)]);
+    let steady = turb_lti_sim::matrix::solve(&a_aa, &b_a, "the actuator block A_aa")
+        .map_err(|e| AdeError::Mismatch(e.to_string()))?;
+    Ok(Matrix::from_fn(b.nrows(), m, |i, j| {
+        if fast.contains(&i) {
+            return 0.0;
+        }
+        b[(i, j)] - fast.iter().enumerate().map(|(k, &c)| a[(i, c)] * steady[(k, j)]).sum::<f64>()
+    }))
+}

@@ -108,3 +108,23 @@ fn ceti_equivalent_is_the_least_squares_control() {
     let e = turb_ade::ceti_equivalent(&v, &metres).unwrap_err().to_string();
     assert!(e.contains("'u'") && e.contains("m/s"), "{e}");
 }
+
+#[test]
+fn the_closed_form_u_rms_is_the_lyapunov_variance_and_the_calibration_hits_its_sigma() {
+    let (h, _) = model();
+    // oracle: the covariance-exact variance of the lagged input (Lyapunov, turb-ceti)
+    let lag = TransferFunction::new(&[h.lag_per_s], &[1.0, h.lag_per_s]).unwrap();
+    let lagged = h.iris.transfer_function().unwrap().series(&lag).unwrap();
+    let var = predicted_variance(&[lagged], 0.01, NoiseConvention::UnitIntensity).unwrap()[0];
+    let expected = HybridModel::THESIS_LATERAL_SCALE * h.u_per_delta.abs() * var.sqrt();
+    assert!((h.u_rms_closed_form() / expected - 1.0).abs() < 1e-12);
+    let sigma = 2.06;
+    let scale = h.calibrated_scale(sigma).unwrap();
+    let calibrated = h.clone().with_lateral_scale(scale).unwrap();
+    assert!((calibrated.u_rms_closed_form() / sigma - 1.0).abs() < 1e-12);
+    assert_eq!(calibrated.lateral_scale, scale);
+    for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(h.calibrated_scale(bad).is_err(), "{bad}");
+        assert!(h.clone().with_lateral_scale(bad).is_err(), "{bad}");
+    }
+}

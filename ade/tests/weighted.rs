@@ -15,35 +15,11 @@ use turb_vehicles::{LinearVehicle, presets, stabilize_mirror};
 
 const M_PER_FT: f64 = 0.3048;
 
+/// The vehicle in m/s ([`LinearVehicle::with_velocities_in_m_s`]) and the diagonal of `S`.
 fn in_meters(v: &LinearVehicle) -> (LinearVehicle, Vec<f64>) {
-    let ft = v.to_file();
-    let scale = |u: &String| if u == "ft/s" { M_PER_FT } else { 1.0 };
-    let s: Vec<f64> = ft.state_units.iter().map(scale).collect();
-    let sy: Vec<f64> = ft.output_units.iter().map(scale).collect();
-    let n = v.n_states();
-    let mut m = ft.clone();
-    for i in 0..n {
-        for j in 0..n {
-            m.a[i][j] = s[i] * ft.a[i][j] / s[j];
-        }
-        for j in 0..v.n_inputs() {
-            m.b[i][j] = s[i] * ft.b[i][j];
-        }
-        for j in 0..6 {
-            m.bt[i][j] = s[i] * ft.bt[i][j];
-        }
-    }
-    for (i, row) in m.c.iter_mut().enumerate() {
-        for (j, x) in row.iter_mut().enumerate() {
-            *x = sy[i] * ft.c[i][j] / s[j];
-        }
-    }
-    for u in m.state_units.iter_mut().chain(m.output_units.iter_mut()) {
-        if u == "ft/s" {
-            *u = "m/s".into();
-        }
-    }
-    (LinearVehicle::try_from(m).unwrap(), s)
+    let s =
+        v.to_file().state_units.iter().map(|u| if u == "ft/s" { M_PER_FT } else { 1.0 }).collect();
+    (v.with_velocities_in_m_s().unwrap(), s)
 }
 
 /// `P = Bt M`, the input matrix through which the ADE drives the vehicle, the residual and

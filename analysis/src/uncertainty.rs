@@ -125,6 +125,39 @@ impl ValidBatchMeans {
         self.average(x, |v| v * v)
     }
 
+    /// The ratio `rms(y) / rms(x)` of two records sampled together (a test response over its
+    /// reference), with its standard error by the delta method on the two mean squares, their
+    /// correlation kept: with `A = mean(x^2)`, `C = mean(y^2)` over the used samples and
+    /// `R = sqrt(C / A)`, the batch means of `z_i = (R / 2) (y_i^2 / C - x_i^2 / A)` give
+    /// `se(R)` (and the correlation time, of `z`). Records driven by one noise have a ratio
+    /// far better determined than either RMS. An identically zero `x` is an error.
+    pub fn rms_ratio(&self, x: &[f64], y: &[f64]) -> Result<Estimate> {
+        if x.len() != y.len() {
+            return Err(AnalysisError::LengthMismatch {
+                name: "x, y",
+                left: x.len(),
+                right: y.len(),
+            });
+        }
+        let used = (self.batches * self.length).min(x.len());
+        let (a, c) = (self.mean_square(x)?.value, self.mean_square(y)?.value);
+        if a <= 0.0 {
+            return Err(AnalysisError::InvalidParameter {
+                name: "x",
+                requirement: "not identically zero (the reference of a ratio)".into(),
+                value: "0".into(),
+            });
+        }
+        let r = (c / a).sqrt();
+        let z: Vec<f64> = x[..used]
+            .iter()
+            .zip(&y[..used])
+            .map(|(p, q)| 0.5 * r * (q * q / c - p * p / a))
+            .collect();
+        let e = self.mean(&z)?;
+        Ok(Estimate { value: r, ..e })
+    }
+
     /// The RMS of `x` (mean not removed) and its standard error by the delta method,
     /// `se(mean(x^2)) / (2 rms)` (the correlation time is that of `x^2`).
     pub fn rms(&self, x: &[f64]) -> Result<Estimate> {

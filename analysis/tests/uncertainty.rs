@@ -108,3 +108,39 @@ fn bad_settings_are_errors() {
     let e = bm.mean(&x).unwrap();
     assert_eq!((e.value, e.standard_error, e.correlation_time_s), (0.5, 0.0, 0.0));
 }
+
+/// `y = k (rho x + sqrt(1 - rho^2) x')`, x and x' independent unit AR(1) records: the RMS
+/// ratio is k, and to first order `Var(R) = (k^2 / 4) Var(mean x~^2 - mean x^2)`
+/// `= k^2 (1 - rho^2) Var(mean x^2) / 2` (`x~ = y / k`), because
+/// `Cov(x_t^2, x~_s^2) = 2 rho^2 phi^(2|t-s|)` removes the shared part of the two mean
+/// squares. Same bounds as above (the delta method adds relative errors of order 1/N).
+#[test]
+fn the_rms_ratio_of_correlated_records_has_the_delta_method_variance_and_covers_the_truth() {
+    const RHO: f64 = 0.9;
+    const K: f64 = 1.7;
+    let bm = BatchMeans { batches: B, dt_s: 0.01 }.check(N).unwrap();
+    let m = (N / B) as f64;
+    let tau = (1.0 + PHI) / (2.0 * (1.0 - PHI));
+    let tol = 4.0 * (2.0 / ((B - 1) as f64 * R as f64)).sqrt() + 3.0 * 2.0 * tau / m;
+    let cover_lo = 0.95 - 4.0 * (0.95 * 0.05 / R as f64).sqrt() - 3.0 * 2.0 * tau / m;
+    let exact = K * K * (1.0 - RHO * RHO) * var_mean(PHI * PHI, B as f64 * m);
+    let (mut se2, mut cover) = (0.0, 0);
+    for r in 0..R {
+        let (x, x2) = (record(5000 + 2 * r as u64), record(5001 + 2 * r as u64));
+        let y: Vec<f64> =
+            x.iter().zip(&x2).map(|(a, b)| K * (RHO * a + (1.0 - RHO * RHO).sqrt() * b)).collect();
+        let e = bm.rms_ratio(&x, &y).unwrap();
+        se2 += e.standard_error.powi(2) / R as f64;
+        cover += usize::from((e.value - K).abs() <= T19 * e.standard_error);
+    }
+    assert!((se2 / exact - 1.0).abs() < tol, "ratio: {se2} vs {exact}");
+    let f = cover as f64 / R as f64;
+    assert!(f >= cover_lo, "coverage {f} below {cover_lo}");
+    // exact identities: a scaled copy has the ratio |k| and no error; a zero reference fails
+    let x = record(1);
+    let y: Vec<f64> = x.iter().map(|v| -2.5 * v).collect();
+    let e = bm.rms_ratio(&x, &y).unwrap();
+    assert!((e.value - 2.5).abs() < 1e-14 && e.standard_error < 1e-14);
+    assert!(bm.rms_ratio(&vec![0.0; N], &x).is_err());
+    assert!(bm.rms_ratio(&x[..N - 1], &x).is_err());
+}

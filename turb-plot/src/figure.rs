@@ -46,8 +46,14 @@ pub struct Panel {
     pub lines: Vec<Line>,
     /// Lower limit of the y axis (default: the data's).
     pub y_min: Option<f64>,
-    /// Legend in the lower-left corner instead of the upper right.
-    pub legend_lower_left: bool,
+    /// A fixed y range `[low, high]` (one range for a set of panels, such as coherence in
+    /// [0, 1]); overrides `y_min` and the data's range.
+    pub y_range: Option<[f64; 2]>,
+    /// A fixed x range `[low, high]` (the band that carries information); lines are clipped
+    /// to it.
+    pub x_range: Option<[f64; 2]>,
+    /// An x interval shaded behind the lines (an analysis band), with its legend text.
+    pub shade_x: Option<([f64; 2], String)>,
 }
 
 /// A grid of line panels under one title.

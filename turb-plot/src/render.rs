@@ -134,14 +134,23 @@ fn draw_panel_dispatch<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     p: &Panel,
 ) -> std::result::Result<(), String> {
-    let xs = range(p.lines.iter().flat_map(|l| l.x.iter().copied()), p.log_x);
-    let ys = range(
-        p.lines
-            .iter()
-            .flat_map(|l| l.y.iter().copied())
-            .filter(|y| p.y_min.is_none_or(|m| *y >= m)),
-        p.log_y,
-    );
+    let in_x = |x: f64| p.x_range.is_none_or(|[lo, hi]| x >= lo && x <= hi);
+    let xs = match p.x_range {
+        Some([lo, hi]) => (lo, hi),
+        None => range(p.lines.iter().flat_map(|l| l.x.iter().copied()), p.log_x),
+    };
+    let ys = match p.y_range {
+        Some([lo, hi]) => (lo, hi),
+        None => range(
+            p.lines
+                .iter()
+                .flat_map(|l| l.x.iter().zip(&l.y))
+                .filter(|(x, _)| in_x(**x))
+                .map(|(_, y)| *y)
+                .filter(|y| p.y_min.is_none_or(|m| *y >= m)),
+            p.log_y,
+        ),
+    };
     let spans = (xs.1 - xs.0, ys.1 - ys.0);
     match (p.log_x, p.log_y) {
         (false, false) => draw_panel(area, p, xs.0..xs.1, ys.0..ys.1, spans),
@@ -166,6 +175,20 @@ fn sci(v: &f64) -> String {
     } else {
         let s = format!("{v:.3}");
         s.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+}
+
+/// `v` to `digits` significant digits: fixed notation from 1e-3 to 1e5, else scientific.
+fn significant(v: f64, digits: usize) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let magnitude = v.abs().log10().floor() as i32;
+    if (-3..5).contains(&magnitude) {
+        let decimals = (digits as i32 - 1 - magnitude).max(0) as usize;
+        format!("{v:.decimals$}")
+    } else {
+        format!("{v:.*e}", digits - 1)
     }
 }
 
@@ -233,8 +256,22 @@ where
     Y::CoordDescType: ValueFormatter<f64>,
 {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-    let mut chart = ChartBuilder::on(area)
-        .caption(&p.title, ("sans-serif", 19))
+    let body = area.titled(&p.title, ("sans-serif", 19)).map_err(e)?;
+    let mut entries: Vec<LegendEntry> = p
+        .lines
+        .iter()
+        .filter(|l| !l.label.is_empty())
+        .map(|l| LegendEntry {
+            label: l.label.clone(),
+            colour: colour(l.colour),
+            mark: l.style.into(),
+        })
+        .collect();
+    if let Some((_, label)) = &p.shade_x {
+        entries.push(LegendEntry { label: label.clone(), colour: SHADE, mark: Mark::Box });
+    }
+    let body = legend_strip(&body, &entries, 14)?;
+    let mut chart = ChartBuilder::on(&body)
         .margin(10)
         .x_label_area_size(48)
         .y_label_area_size(78)
@@ -251,19 +288,108 @@ where
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(e)?;
-    let mut any_label = false;
-    for line in &p.lines {
-        any_label |= draw_line(&mut chart, area, line, visible_points(p, line))?;
+    if let Some(([lo, hi], _)) = &p.shade_x {
+        let (y0, y1) = (chart.y_range().start, chart.y_range().end);
+        let band = Rectangle::new([(*lo, y0), (*hi, y1)], SHADE.filled());
+        chart.draw_series(std::iter::once(band)).map_err(e)?;
     }
-    if any_label {
-        let position = if p.legend_lower_left {
-            SeriesLabelPosition::LowerLeft
-        } else {
-            SeriesLabelPosition::UpperRight
-        };
-        draw_legend(&mut chart, 14, position)?;
+    for line in &p.lines {
+        draw_line(&mut chart, &body, line, visible_points(p, line))?;
     }
     Ok(())
+}
+
+/// The fill of a shaded band.
+const SHADE: RGBColor = RGBColor(236, 239, 246);
+
+/// How a legend entry is marked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Mark {
+    /// A solid line sample.
+    Line,
+    /// A dashed line sample.
+    Dashed,
+    /// A dot.
+    Dot,
+    /// A filled box (bars, shaded bands).
+    Box,
+}
+
+impl From<LineStyle> for Mark {
+    fn from(s: LineStyle) -> Self {
+        match s {
+            LineStyle::Solid => Mark::Line,
+            LineStyle::Dashed => Mark::Dashed,
+            LineStyle::Points => Mark::Dot,
+        }
+    }
+}
+
+/// One entry of a legend strip.
+struct LegendEntry {
+    label: String,
+    colour: RGBColor,
+    mark: Mark,
+}
+
+/// Draws the entries in rows across the top of `area`, outside the data, and returns the
+/// area below them (`area` itself when there is none).
+fn legend_strip<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[LegendEntry],
+    font_px: u32,
+) -> std::result::Result<DrawingArea<DB, Shift>, String> {
+    if entries.is_empty() {
+        return Ok(area.clone());
+    }
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    let font = TextStyle::from(("sans-serif", font_px).into_font()).color(&BLACK);
+    let (width, _) = area.dim_in_pixel();
+    let (left, sample, gap, row_h) = (88i32, 24i32, 18i32, font_px as i32 + 8);
+    // place the entries in rows
+    let mut placed = Vec::new();
+    let (mut x, mut row) = (left, 0i32);
+    for entry in entries {
+        let (tw, _) = area.estimate_text_size(&entry.label, &font).map_err(e)?;
+        let w = sample + 6 + tw as i32;
+        if x > left && x + w > width as i32 - 10 {
+            x = left;
+            row += 1;
+        }
+        placed.push((entry, x, row));
+        x += w + gap;
+    }
+    let (strip, rest) = area.split_vertically((row + 1) * row_h + 4);
+    for (entry, x, row) in placed {
+        let y = row * row_h + row_h / 2 + 2;
+        let c = entry.colour;
+        match entry.mark {
+            Mark::Line => {
+                strip.draw(&PathElement::new(vec![(x, y), (x + sample, y)], c.stroke_width(3)))
+            }
+            Mark::Dashed => {
+                for k in 0..3 {
+                    let x0 = x + k * 9;
+                    strip
+                        .draw(&PathElement::new(vec![(x0, y), (x0 + 5, y)], c.stroke_width(3)))
+                        .map_err(e)?;
+                }
+                Ok(())
+            }
+            Mark::Dot => strip.draw(&Circle::new((x + sample / 2, y), 4, c.filled())),
+            Mark::Box => {
+                strip.draw(&Rectangle::new([(x + 4, y - 6), (x + sample - 4, y + 6)], c.filled()))
+            }
+        }
+        .map_err(e)?;
+        let text = Text::new(
+            entry.label.clone(),
+            (x + sample + 6, y - font_px as i32 / 2 - 1),
+            font.clone(),
+        );
+        strip.draw(&text).map_err(e)?;
+    }
+    Ok(rest)
 }
 
 /// The finite points of `line` that the panel's axes can show (positive on log axes).
@@ -274,17 +400,19 @@ fn visible_points(p: &Panel, line: &Line) -> Vec<(f64, f64)> {
         .filter(|(a, b)| {
             a.is_finite() && b.is_finite() && (!p.log_x || **a > 0.0) && (!p.log_y || **b > 0.0)
         })
+        .filter(|(a, _)| p.x_range.is_none_or(|[lo, hi]| **a >= lo && **a <= hi))
         .map(|(a, b)| (*a, *b))
         .collect()
 }
 
-/// Draws one line of a panel in its style; true if it has a legend entry.
+/// Draws one line of a panel in its style (a dashed line stays dashed however dense, so a
+/// curve drawn over another one shows both).
 fn draw_line<'a, DB, X, Y>(
     chart: &mut Chart<'a, DB, X, Y>,
     area: &DrawingArea<DB, Shift>,
     line: &Line,
     pts: Vec<(f64, f64)>,
-) -> std::result::Result<bool, String>
+) -> std::result::Result<(), String>
 where
     DB: DrawingBackend + 'a,
     X: Ranged<ValueType = f64>,
@@ -292,8 +420,8 @@ where
 {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     let c = colour(line.colour);
-    let anno = if pts.len() > DENSE && line.style != LineStyle::Points {
-        draw_dense(chart, area, line, pts)?
+    if pts.len() > DENSE && line.style == LineStyle::Solid {
+        draw_dense(chart, area, line, pts)?;
     } else {
         match line.style {
             LineStyle::Solid => {
@@ -305,14 +433,9 @@ where
             LineStyle::Points => chart
                 .draw_series(pts.into_iter().map(|q| Circle::new(q, 4, c.filled())))
                 .map_err(e)?,
-        }
-    };
-    if line.label.is_empty() {
-        return Ok(false);
+        };
     }
-    anno.label(&line.label)
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], c.stroke_width(3)));
-    Ok(true)
+    Ok(())
 }
 
 /// A dense line: plotters' rasterizer drops pixels of near-vertical segments, so its
@@ -341,27 +464,6 @@ where
         area.draw(&r).map_err(e)?;
     }
     chart.draw_series(LineSeries::new(pts, style.stroke_width(1))).map_err(e)
-}
-
-/// The legend box of a chart, labels in `font_px` pixels.
-fn draw_legend<'a, DB, X, Y>(
-    chart: &mut Chart<'a, DB, X, Y>,
-    font_px: u32,
-    position: SeriesLabelPosition,
-) -> std::result::Result<(), String>
-where
-    DB: DrawingBackend + 'a,
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(160, 160, 160))
-        .label_font(("sans-serif", font_px))
-        .position(position)
-        .draw()
-        .map_err(|e| e.to_string())
 }
 
 impl BarFigure {
@@ -394,6 +496,8 @@ impl Draw for BarFigure {
         let n = self.categories.len().max(1) as f64;
         let vals = self.series.iter().flat_map(|(_, v)| v.iter().copied());
         let (lo, hi) = range(vals.chain([if self.log_y { f64::NAN } else { 0.0 }]), self.log_y);
+        // headroom for the value printed over each bar
+        let hi = if self.log_y { hi * (hi / lo).powf(0.08) } else { hi + 0.08 * (hi - lo) };
         if self.log_y {
             self.draw_with(root, 0.0..n, (lo..hi).log_scale(), lo)
         } else {
@@ -416,8 +520,15 @@ impl BarFigure {
         Y::CoordDescType: ValueFormatter<f64>,
     {
         let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-        let mut chart = ChartBuilder::on(root)
-            .caption(&self.title, ("sans-serif", 24))
+        let body = root.titled(&self.title, ("sans-serif", 24)).map_err(e)?;
+        let entries: Vec<LegendEntry> = self
+            .series
+            .iter()
+            .enumerate()
+            .map(|(i, (l, _))| LegendEntry { label: l.clone(), colour: colour(i), mark: Mark::Box })
+            .collect();
+        let body = legend_strip(&body, &entries, 15)?;
+        let mut chart = ChartBuilder::on(&body)
             .margin(14)
             .x_label_area_size(50)
             .y_label_area_size(80)
@@ -435,8 +546,7 @@ impl BarFigure {
             .draw()
             .map_err(e)?;
         self.draw_category_labels(root, &chart, base)?;
-        self.draw_bars(&mut chart, base)?;
-        draw_legend(&mut chart, 15, SeriesLabelPosition::UpperRight)
+        self.draw_bars(&mut chart, base)
     }
 
     /// The category names under their groups, centred.
@@ -479,17 +589,23 @@ impl BarFigure {
     {
         let k = self.series.len().max(1) as f64;
         let width = 0.8 / k;
-        for (s, (label, values)) in self.series.iter().enumerate() {
+        let value_style = TextStyle::from(("sans-serif", 11).into_font()).color(&BLACK).pos(
+            plotters::style::text_anchor::Pos::new(
+                plotters::style::text_anchor::HPos::Center,
+                plotters::style::text_anchor::VPos::Bottom,
+            ),
+        );
+        for (s, (_, values)) in self.series.iter().enumerate() {
             let c = colour(s);
-            let bars = values.iter().enumerate().map(move |(i, v)| {
-                let x0 = i as f64 + 0.1 + s as f64 * width;
-                Rectangle::new([(x0, base), (x0 + width * 0.92, *v)], c.filled())
+            let x0 = |i: usize| i as f64 + 0.1 + s as f64 * width;
+            let bars = values.iter().enumerate().map(|(i, v)| {
+                Rectangle::new([(x0(i), base), (x0(i) + width * 0.92, *v)], c.filled())
             });
-            chart
-                .draw_series(bars)
-                .map_err(|e| e.to_string())?
-                .label(label)
-                .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], c.filled()));
+            chart.draw_series(bars).map_err(|e| e.to_string())?;
+            let labels = values.iter().enumerate().map(|(i, v)| {
+                Text::new(significant(*v, 3), (x0(i) + width * 0.46, *v), value_style.clone())
+            });
+            chart.draw_series(labels).map_err(|e| e.to_string())?;
         }
         Ok(())
     }
@@ -526,5 +642,11 @@ mod tests {
         assert_eq!(sci_log(&0.02), "0.02");
         assert_eq!(sci_log(&0.03), "");
         assert_eq!(sci_log(&1e-6), "1e-6");
+        assert_eq!(significant(0.012345, 3), "0.0123");
+        assert_eq!(significant(4.6712, 3), "4.67");
+        assert_eq!(significant(1234.5, 3), "1234");
+        assert_eq!(significant(43631.0, 3), "43631");
+        assert_eq!(significant(2.5e-5, 3), "2.50e-5");
+        assert_eq!(significant(-0.5, 3), "-0.500");
     }
 }

@@ -61,6 +61,13 @@ pub fn check_study_sizes(s: &Scenario) -> std::result::Result<(), String> {
                     ));
                 }
             }
+            Study::CetiAdeFidelity(f) if f.realizations > MAX_REALIZATIONS => {
+                return Err(format!(
+                    "key 'studies.{k}.realizations': {} is above {MAX_REALIZATIONS}",
+                    f.realizations
+                ));
+            }
+            Study::CetiAdeFidelity(_) => {}
             Study::IrisFrequencyResponse(f) => {
                 let [lo, hi] = f.omega_rad_s;
                 if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
@@ -250,6 +257,9 @@ pub fn memory_estimate(s: &Scenario, states_of: &dyn Fn(&str) -> usize) -> (f64,
                 threads.min(jobs) * longest * 2.0 * 48.0 + jobs * (16.0 + 48.0)
             }
             Study::MethodPsd(m) => 2.0 * 48.0 * m.duration_s / s.scenario.dt_s,
+            Study::CetiAdeFidelity(f) => {
+                crate::fidelity::memory_bytes(f, n, s.analysis.welch.nperseg, threads)
+            }
             _ => 4.0 * 48.0 * n,
         })
         .fold(0.0, f64::max);

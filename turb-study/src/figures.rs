@@ -38,16 +38,32 @@ impl<'a> FigureData<'a> {
     }
 }
 
-/// Builds figure `k` from `f`.
+/// The highest frequency a PSD or coherence panel shows, as a fraction of the sample rate:
+/// above it the first-order-hold interpolation of the inputs notches the response towards
+/// the Nyquist frequency, which carries no information about the turbulence.
+pub const PSD_MAX_FRACTION_OF_FS: f64 = 0.4;
+
+/// The thesis's analysis band, 0.1-10 rad/s, in Hz: shaded on PSD and coherence panels.
+pub const ANALYSIS_BAND_HZ: [f64; 2] =
+    [0.1 / (2.0 * std::f64::consts::PI), 10.0 / (2.0 * std::f64::consts::PI)];
+
+/// Builds figure `k` from `f`. Time, PSD and coherence figures leave out the channels that
+/// are identically zero in every series (such as the Hybrid model's p, q, r) and say so in
+/// the title.
 pub fn build(k: &str, f: &FigureSpec, d: &FigureData) -> Result<Figure> {
     let first = d.get(&f.series[0]);
     let channels: Vec<String> = f.channels.clone().unwrap_or_else(|| first.names().to_vec());
     if f.kind != FigureKind::SingularValues {
         check_channels(k, f, &channels, d)?;
     }
+    let (channels, title) = if f.kind.is_bar() {
+        (channels, f.title.clone())
+    } else {
+        drop_zero_channels(f, channels, d)
+    };
     let grid = |panels: Vec<Panel>| {
         let columns = if panels.len() > 3 { 2 } else { 1 };
-        Figure::Line(LineFigure { title: f.title.clone(), panels, columns })
+        Figure::Line(LineFigure { title: title.clone(), panels, columns })
     };
     Ok(match f.kind {
         FigureKind::Time => grid(channels.iter().map(|c| time_panel(f, c, d)).collect()),
@@ -60,12 +76,10 @@ pub fn build(k: &str, f: &FigureSpec, d: &FigureData) -> Result<Figure> {
                 panels.push(time_panel(f, c, d));
                 panels.push(psd_panel(f, c, d)?);
             }
-            Figure::Line(LineFigure { title: f.title.clone(), panels, columns: 2 })
+            Figure::Line(LineFigure { title: title.clone(), panels, columns: 2 })
         }
         FigureKind::Rms => Figure::Bar(rms_figure(k, f, &channels, first, d.rms)?),
-        FigureKind::Coherence => {
-            grid(channels.iter().map(|c| coherence_panel(f, c, d.coherences)).collect())
-        }
+        FigureKind::Coherence => grid(channels.iter().map(|c| coherence_panel(f, c, d)).collect()),
         FigureKind::SingularValues => Figure::Bar(singular_value_figure(k, f, d.singular_values)?),
     })
 }
@@ -81,6 +95,42 @@ fn check_channels(k: &str, f: &FigureSpec, channels: &[String], d: &FigureData) 
         }
     }
     Ok(())
+}
+
+/// `channels` without those identically zero in every series of `f`, and the title with a
+/// note of what was left out.
+fn drop_zero_channels(
+    f: &FigureSpec,
+    channels: Vec<String>,
+    d: &FigureData,
+) -> (Vec<String>, String) {
+    let zero = |ch: &String| {
+        f.series.iter().all(|s| d.get(s).channel(ch).is_ok_and(|x| x.iter().all(|v| *v == 0.0)))
+    };
+    let (dropped, kept): (Vec<String>, Vec<String>) = channels.into_iter().partition(zero);
+    if dropped.is_empty() || kept.is_empty() {
+        let mut all = kept;
+        all.extend(dropped);
+        return (all, f.title.clone());
+    }
+    (kept, format!("{} ({} identically zero, not drawn)", f.title, dropped.join(", ")))
+}
+
+/// Series after the first are dashed, so a curve drawn over another one still shows.
+fn style_of(i: usize) -> LineStyle {
+    if i == 0 { LineStyle::Solid } else { LineStyle::Dashed }
+}
+
+/// The frequency range of a spectral panel: the first nonzero bin to
+/// [`PSD_MAX_FRACTION_OF_FS`] of the sample rate.
+fn spectral_range(lines: &[Line], fs_hz: f64) -> Option<[f64; 2]> {
+    let lo = lines.iter().filter_map(|l| l.x.first().copied()).fold(f64::INFINITY, f64::min);
+    lo.is_finite().then_some([lo, PSD_MAX_FRACTION_OF_FS * fs_hz])
+}
+
+/// The shaded analysis band of spectral panels.
+fn analysis_band() -> Option<([f64; 2], String)> {
+    Some((ANALYSIS_BAND_HZ, "0.1-10 rad/s (analysis band)".into()))
 }
 
 fn label_of(f: &FigureSpec, i: usize) -> String {
@@ -111,13 +161,19 @@ fn time_panel(f: &FigureSpec, ch: &str, d: &FigureData) -> Panel {
                 label: label_of(f, i),
                 x: time[..m].to_vec(),
                 y: ser.channel(ch).expect("checked")[..m].to_vec(),
-                style: LineStyle::Solid,
+                style: style_of(i),
                 colour: i,
             }
         })
         .collect();
+    let record = first.time_s().last().copied().unwrap_or(0.0);
+    let window = if record > t_max + 1e-9 {
+        format!("first {t_max:.0} s of {record:.0} s")
+    } else {
+        format!("{record:.0} s")
+    };
     Panel {
-        title: format!("{ch}: time history"),
+        title: format!("{ch}: time history, {window}"),
         x_label: "time, s".into(),
         y_label: y_label(ch, first.unit(ch).unwrap_or("")),
         log_x: false,
@@ -142,7 +198,7 @@ fn psd_panel(f: &FigureSpec, ch: &str, d: &FigureData) -> Result<Panel> {
                 label: label_of(f, i),
                 x: p.frequency_hz[1..].to_vec(),
                 y: p.values[1..].to_vec(),
-                style: LineStyle::Solid,
+                style: style_of(i),
                 colour: i,
             }
         })
@@ -165,6 +221,8 @@ fn psd_panel(f: &FigureSpec, ch: &str, d: &FigureData) -> Result<Panel> {
         y_label: psd_unit(first.unit(ch).unwrap_or("")),
         log_x: true,
         log_y: true,
+        x_range: spectral_range(&lines, 1.0 / first.dt_s()),
+        shade_x: analysis_band(),
         lines,
         ..Default::default()
     })
@@ -217,8 +275,9 @@ fn rms_figure(
 }
 
 /// The coherence of channel `ch` of each series with its reference (the last pair that
-/// tests the series).
-fn coherence_panel(f: &FigureSpec, ch: &str, coherences: &[PairCoherence]) -> Panel {
+/// tests the series), on one y range, [0, 1], in every panel.
+fn coherence_panel(f: &FigureSpec, ch: &str, d: &FigureData) -> Panel {
+    let coherences = d.coherences;
     let lines = f
         .series
         .iter()
@@ -230,17 +289,21 @@ fn coherence_panel(f: &FigureSpec, ch: &str, coherences: &[PairCoherence]) -> Pa
                 label: label_of(f, i),
                 x: pair.spectra[j].frequency_hz[1..].to_vec(),
                 y: pair.spectra[j].values[1..].to_vec(),
-                style: LineStyle::Solid,
+                style: style_of(i),
                 colour: i,
             })
         })
-        .collect();
+        .collect::<Vec<_>>();
+    let fs = 1.0 / d.get(&f.series[0]).dt_s();
     Panel {
         title: format!("{ch}: magnitude-squared coherence"),
         x_label: "frequency, Hz".into(),
         y_label: "coherence".into(),
         log_x: true,
         log_y: false,
+        x_range: spectral_range(&lines, fs),
+        y_range: Some([0.0, 1.02]),
+        shade_x: analysis_band(),
         lines,
         ..Default::default()
     }

@@ -31,6 +31,7 @@
 pub mod checks;
 pub mod convert;
 pub mod error;
+pub mod fidelity;
 pub mod figures;
 pub mod plan;
 pub mod results;

@@ -202,7 +202,13 @@ impl Plan {
                     })
                 }
                 Source::Ceti(c) => sources::ceti(c, dt, n, seed_of(c.seed)),
-                Source::Hybrid(h) => sources::hybrid(k, h, dt, n, seed_of(h.seed)),
+                Source::Hybrid(h) => {
+                    let target = h.calibrate_to.as_deref().map(|t| match &s.sources[t] {
+                        Source::Theoretical(th) => (t, th),
+                        _ => unreachable!("validated"),
+                    });
+                    sources::hybrid(k, h, target, (dt, n, seed_of(h.seed)))
+                }
                 Source::Ade(_) | Source::IrisAde(_) => continue,
             };
             let (ser, i) = made.context(|| format!("key 'sources.{k}'"))?;

@@ -59,6 +59,7 @@ impl Kinded for Study {
             "method-psd" => variant(v).map(Study::MethodPsd),
             "ceti-fit" => variant(v).map(Study::CetiFit),
             "iris-frequency-response" => variant(v).map(Study::IrisFrequencyResponse),
+            "ceti-ade-fidelity" => variant(v).map(Study::CetiAdeFidelity),
             _ => return None,
         })
     }
@@ -152,7 +153,8 @@ impl Scenario {
                     v.realizations = 1;
                 }
                 Study::MethodPsd(m) => m.duration_s = m.duration_s.min(max_duration_s),
-                Study::CetiFit(_) | Study::IrisFrequencyResponse(_) => {}
+                Study::CetiFit(_) | Study::IrisFrequencyResponse(_) | Study::CetiAdeFidelity(_) => {
+                }
             }
         }
         self
@@ -446,6 +448,23 @@ pub struct AdeSource {
     /// (unit-invariant).
     #[serde(default)]
     pub weighting: turb_ade::Weighting,
+    /// Units of the vehicle's velocity states in the fit: `ft` (default, the model's) or `m`
+    /// ([`turb_vehicles::LinearVehicle::with_velocities_in_m_s`]). The gusts come out in
+    /// ft/s and rad/s either way; the unweighted fit moves with the units, the row-norm one
+    /// does not.
+    #[serde(default)]
+    pub fit_units: FitUnits,
+}
+
+/// The units of a vehicle's velocity states in an ADE fit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FitUnits {
+    /// ft/s, as the model is written.
+    #[default]
+    Ft,
+    /// m/s.
+    M,
 }
 
 /// `kind = "iris-ade"`.
@@ -469,6 +488,10 @@ pub struct HybridSource {
     /// UH-60 CETI length, ft.
     #[serde(default = "default_length")]
     pub length_ft: f64,
+    /// Scale of u_t and v_t (default the thesis's 0.2, chosen for the identified Iris K).
+    pub lateral_scale: Option<f64>,
+    /// Or a theoretical source whose analytic sigma_u the u_t and v_t RMS are calibrated to.
+    pub calibrate_to: Option<String>,
     /// Seed (default: the scenario's).
     pub seed: Option<u64>,
 }
@@ -578,6 +601,9 @@ pub enum Study {
     CetiFit(CetiFitStudy),
     /// W_noise -> q frequency response of the Iris CETI and CETI-ADE paths (thesis fig. 12).
     IrisFrequencyResponse(IrisFrequencyStudy),
+    /// The CETI-ADE comparison of a vehicle preset at each fidelity level, over independent
+    /// realizations.
+    CetiAdeFidelity(FidelityStudy),
 }
 
 /// `kind = "variance-vs-dt"`.
@@ -637,6 +663,24 @@ pub struct IrisFrequencyStudy {
     pub hover_vehicle: String,
     /// Frequency range, rad/s.
     pub omega_rad_s: [f64; 2],
+}
+
+/// `kind = "ceti-ade-fidelity"`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FidelityStudy {
+    /// The CETI source (its model, parameters and seed; realization `r` uses seed + r, so
+    /// realization 0 is the source's own record).
+    pub ceti: String,
+    /// The vehicle preset (its inputs must be the CETI channels), stabilized by pole
+    /// mirroring at every level.
+    pub preset: String,
+    /// Fidelity levels compared, in order.
+    pub levels: Vec<turb_vehicles::Fidelity>,
+    /// Gust matrices compared.
+    pub bt: Vec<BtVariant>,
+    /// Independent realizations of the CETI noise at every level (>= 2).
+    pub realizations: usize,
 }
 
 /// What a figure shows.

@@ -4,7 +4,7 @@
 
 use crate::convert::{gust_config, spectra, uh60_ceti};
 use crate::error::{Context, Result, StudyError};
-use crate::schema::{AdeSource, CetiSource, HybridSource, TheoreticalSource, WindSource};
+use crate::schema::{AdeSource, CetiSource, FitUnits, HybridSource, TheoreticalSource, WindSource};
 use crate::series::{Signals, gusts};
 use crate::summary::{
     AdeRecord, CetiRecord, EnsembleComponent, EnsembleRecord, HybridRecord, IrisAdeRecord,
@@ -116,13 +116,14 @@ pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, 
     Ok((h, SourceRecord::Ceti(info)))
 }
 
-/// The Hybrid model: the Iris+ longitudinal ADE scaled to the UH-60's lateral CETI.
+/// The Hybrid model: the Iris+ longitudinal ADE scaled to the UH-60's lateral CETI; its
+/// lateral scale the thesis's 0.2, the one given, or the one that makes the u_t RMS the
+/// analytic sigma_u of `calibrate` (a theoretical source, with its name).
 pub fn hybrid(
     k: &str,
     h: &HybridSource,
-    dt_s: f64,
-    n: usize,
-    seed: u64,
+    calibrate: Option<(&str, &TheoreticalSource)>,
+    (dt_s, n, seed): (f64, usize, u64),
 ) -> Result<(Signals, SourceRecord)> {
     let iris = crate::vehicles::load("iris-plus-longitudinal", None)?;
     let uh60 = crate::vehicles::load("uh60", None)?;
@@ -131,9 +132,21 @@ pub fn hybrid(
     let m =
         turb_ade::hybrid::HybridModel::new(&iris, FirstOrderCeti::iris_plus_derived(), &uh60, c)
             .context(|| k.into())?;
+    let (scale, basis) = match (h.lateral_scale, calibrate) {
+        (Some(x), _) => (x, "given".to_string()),
+        (None, Some((name, t))) => {
+            let sigma = crate::convert::spectra(t)?.variance(turb_spectra::Component::U).sqrt();
+            let x = m.calibrated_scale(sigma).context(|| k.into())?;
+            (x, format!("calibrated to sigma_u = {sigma:.4} ft/s of '{name}'"))
+        }
+        (None, None) => (turb_ade::hybrid::HybridModel::THESIS_LATERAL_SCALE, "thesis".into()),
+    };
+    let m = m.with_lateral_scale(scale).context(|| k.into())?;
     let g = m.generate(dt_s, n, seed).context(|| k.into())?;
     let info = SourceRecord::Hybrid(HybridRecord {
         lateral_scale: m.lateral_scale,
+        lateral_scale_basis: basis,
+        u_rms_closed_form_ft_s: m.u_rms_closed_form(),
         u_per_delta: m.u_per_delta,
         w_per_col_ft_s_per_in: m.w_per_col,
         iris_gain: m.iris.gain,
@@ -183,8 +196,21 @@ pub fn ade(
             v.input_names().join(", ")
         )));
     }
-    let map =
-        turb_ade::vehicle_mapping_weighted(v, a.bt, a.weighting, None).context(|| k.into())?;
+    let fit = match a.fit_units {
+        FitUnits::Ft => v.clone(),
+        FitUnits::M => v.with_velocities_in_m_s().context(|| k.into())?,
+    };
+    let mut map =
+        turb_ade::vehicle_mapping_weighted(&fit, a.bt, a.weighting, None).context(|| k.into())?;
+    if a.fit_units == FitUnits::M && a.bt != turb_ade::BtVariant::Physics {
+        // A-column gust matrices take u_t, v_t, w_t in the units of the velocity states
+        // (m/s here); the physics Bt takes ft/s. The gusts leave in ft/s either way.
+        for i in 0..3 {
+            for j in 0..map.mapping.ncols() {
+                map.mapping[(i, j)] /= turb_spectra::units::M_PER_FT;
+            }
+        }
+    }
     let g = map.map_signals(ceti, v.gust_units()).context(|| k.into())?;
     let info = ade_record(&map, v, a.bt);
     Ok((g, info, map.pinv.singular_values.clone()))

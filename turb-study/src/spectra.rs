@@ -3,7 +3,7 @@
 
 use crate::error::{Result, StudyError};
 use crate::series::{Signals, shared_channels};
-use crate::summary::{BandCoherence, RmsComparison};
+use crate::summary::{BandCoherence, RmsComparison, RmsStandardErrors};
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
 use turb_analysis::{Spectrum, ValidWelch};
@@ -32,13 +32,21 @@ pub fn rms(ser: &Signals) -> Result<BTreeMap<String, f64>> {
     Ok(r)
 }
 
-/// The RMS of each channel two series share.
+/// The RMS of each channel two series share, with batch-means standard errors
+/// ([`RmsStandardErrors`]).
 pub fn compare(reference: &Signals, test: &Signals) -> Result<BTreeMap<String, RmsComparison>> {
     let mut c = BTreeMap::new();
+    let dt = reference.dt_s();
+    let bm = turb_analysis::BatchMeans::new(dt).check(reference.len().min(test.len())).ok();
     for name in shared_channels(reference, test) {
-        let ra = turb_analysis::rms(reference.channel(&name)?)?;
-        let rb = turb_analysis::rms(test.channel(&name)?)?;
+        let (x, y) = (reference.channel(&name)?, test.channel(&name)?);
+        let ra = turb_analysis::rms(x)?;
+        let rb = turb_analysis::rms(y)?;
         let diff = rb - ra;
+        let standard_errors = match &bm {
+            Some(bm) => Some(standard_errors(bm, x, y, dt)?),
+            None => None,
+        };
         c.insert(
             name,
             RmsComparison {
@@ -46,10 +54,31 @@ pub fn compare(reference: &Signals, test: &Signals) -> Result<BTreeMap<String, R
                 test_rms: rb,
                 abs_diff: diff.abs(),
                 rel_diff: diff / ra,
+                standard_errors,
             },
         );
     }
     Ok(c)
+}
+
+/// The batch-means standard errors of the RMS of `x` (reference) and `y` (test) and of
+/// their relative difference.
+fn standard_errors(
+    bm: &turb_analysis::ValidBatchMeans,
+    x: &[f64],
+    y: &[f64],
+    dt: f64,
+) -> Result<RmsStandardErrors> {
+    let (ea, eb) = (bm.rms(x)?, bm.rms(y)?);
+    let ratio = bm.rms_ratio(x, y)?;
+    Ok(RmsStandardErrors {
+        reference_rms: ea.standard_error,
+        test_rms: eb.standard_error,
+        rel_diff: ratio.standard_error,
+        reference_correlation_time_s: ea.correlation_time_s,
+        rel_diff_correlation_time_s: ratio.correlation_time_s,
+        batch_length_s: ea.batch_length as f64 * dt,
+    })
 }
 
 /// The coherence of each channel a (reference, test) pair shares.

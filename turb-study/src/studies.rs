@@ -58,6 +58,7 @@ pub fn run_study(
         Study::MethodPsd(m) => method_psd(m, s),
         Study::CetiFit(c) => ceti_fit(c, s, vehicles),
         Study::IrisFrequencyResponse(f) => iris_frequency(f, vehicles),
+        Study::CetiAdeFidelity(f) => crate::fidelity::ceti_ade_fidelity(k, f, s),
     }
 }
 
@@ -281,7 +282,7 @@ fn method_psd_figure(
                 .fold(f64::INFINITY, f64::min)
                 .is_finite()
                 .then(|| analytic[1..].iter().copied().fold(f64::INFINITY, f64::min) / 10.0),
-            legend_lower_left: true,
+            ..Panel::default()
         }],
         columns: 1,
     }
@@ -379,7 +380,8 @@ fn ceti_fit_figure(
 }
 
 /// `|q / W_noise|` of the CETI and the CETI-ADE path against frequency `w` (rad/s).
-fn ceti_ade_panel(title: String, w: &[f64], ceti: Vec<f64>, ade: Vec<f64>) -> Panel {
+/// The CETI and CETI-ADE curves of one case: magnitude (log) or phase (deg, linear).
+fn ceti_ade_panel(title: String, w: &[f64], ceti: Vec<f64>, ade: Vec<f64>, phase: bool) -> Panel {
     let line = |label: &str, y: Vec<f64>, style, colour| Line {
         label: label.into(),
         x: w.to_vec(),
@@ -387,12 +389,14 @@ fn ceti_ade_panel(title: String, w: &[f64], ceti: Vec<f64>, ade: Vec<f64>) -> Pa
         style,
         colour,
     };
+    let y_label =
+        if phase { "phase of q / W_noise, deg" } else { "|q / W_noise|, rad/s per unit noise" };
     Panel {
         title,
         x_label: "ω, rad/s".into(),
-        y_label: "|q / W_noise|, rad/s per unit noise".into(),
+        y_label: y_label.into(),
         log_x: true,
-        log_y: true,
+        log_y: !phase,
         lines: vec![
             line("CETI", ceti, LineStyle::Solid, 0),
             line("CETI-ADE", ade, LineStyle::Dashed, 1),
@@ -401,15 +405,72 @@ fn ceti_ade_panel(title: String, w: &[f64], ceti: Vec<f64>, ade: Vec<f64>) -> Pa
     }
 }
 
+/// Phase in degrees, unwrapped along the frequency grid (steps above 180 deg removed).
+fn unwrapped_phase_deg(h: &[turb_lti_sim::c64]) -> Vec<f64> {
+    let mut out: Vec<f64> = Vec::with_capacity(h.len());
+    for z in h {
+        let mut p = z.arg().to_degrees();
+        if let Some(prev) = out.last() {
+            p -= 360.0 * ((p - prev) / 360.0).round();
+        }
+        out.push(p);
+    }
+    out
+}
+
+/// The two frequency responses of one Iris case (`mq`: `None` the hover M_q, or a value),
+/// with its record.
+fn iris_case(
+    hover: &LinearVehicle,
+    mq: Option<f64>,
+    w: &[f64],
+    gw: &[turb_lti_sim::c64],
+) -> Result<(IrisCaseRecord, Vec<turb_lti_sim::c64>, Vec<turb_lti_sim::c64>)> {
+    let long = turb_vehicles::presets::iris_longitudinal(hover, mq, 20.0, 0.02).map_err(usage)?;
+    let d = |row: &str, column: &str| long.derivative(row, column);
+    let lag = -d("delta_lag", "delta_lag")?;
+    let (xu, mu, mq_val) = (d("u", "u")?, d("q", "u")?, d("q", "q")?);
+    let bt = Matrix::from_fn(3, 2, |i, j| match (i, j) {
+        (0, 0) => -xu,
+        (1, 0) => -mu,
+        (1, 1) => -mq_val,
+        _ => 0.0,
+    });
+    let control = [d("u", "delta_lag")?, d("q", "delta_lag")?, d("theta", "delta_lag")?];
+    let b = Matrix::from_fn(3, 1, |i, _| control[i]);
+    let map = turb_ade::AdeMapping::new(&bt, &b, None).map_err(usage)?;
+    let (mu, mqg) = (map.mapping[(0, 0)], map.mapping[(1, 0)]);
+    let hc = long.system().freq_response(w)?;
+    let hg = long.gust_system().map_err(usage)?.freq_response(w)?;
+    let (mut ceti, mut ade, mut max_rel) = (Vec::new(), Vec::new(), 0.0f64);
+    for i in 0..w.len() {
+        let s = turb_lti_sim::c64::new(0.0, w[i]);
+        let lagw = turb_lti_sim::c64::new(lag, 0.0) / (s + lag);
+        let hce = gw[i] * hc[i][(1, 0)];
+        let had = gw[i] * lagw * (hg[i][(1, 0)] * mu + hg[i][(1, 4)] * mqg);
+        max_rel = max_rel.max((had - hce).norm() / hce.norm());
+        ceti.push(hce);
+        ade.push(had);
+    }
+    let record = IrisCaseRecord {
+        m_q_per_s: mq_val,
+        u_t_per_delta: mu,
+        q_t_per_delta: mqg,
+        max_rel_diff: max_rel,
+        residual: map.residual,
+    };
+    Ok((record, ceti, ade))
+}
+
 /// `W_noise -> q` of the Iris CETI path `G(s) H_q,lon(s)` and of the ADE path
 /// `G(s) lag/(s+lag) [m_u H_q,ug(s) + m_q H_q,qg(s)]`, for the model with the hover M_q
-/// (exactly equal: the q_t column of Bt is parallel to B) and with M_q = 0 (u_t only: not equal).
+/// (exactly equal: the q_t column of Bt is parallel to B) and with M_q = 0 (u_t only: not
+/// equal), in magnitude and phase.
 fn iris_frequency(
     f: &IrisFrequencyStudy,
     vehicles: &BTreeMap<String, LinearVehicle>,
 ) -> Result<StudyResult> {
     let hover = &vehicles[&f.hover_vehicle];
-    let err = usage;
     let n = 200;
     let (w0, w1) = (f.omega_rad_s[0].ln(), f.omega_rad_s[1].ln());
     let w: Vec<f64> = (0..n).map(|i| (w0 + (w1 - w0) * i as f64 / (n - 1) as f64).exp()).collect();
@@ -417,59 +478,36 @@ fn iris_frequency(
     let gw = g.freq_response(&w);
     let mut cols = vec![w.clone()];
     let mut names = vec!["omega_rad_s".to_string()];
-    let mut panels_mag = Vec::new();
+    let (mut magnitude, mut phase) = (Vec::new(), Vec::new());
     let mut sum = BTreeMap::new();
     for (case, mq) in [("mq_hover", None), ("mq_zero", Some(0.0))] {
-        let long = turb_vehicles::presets::iris_longitudinal(hover, mq, 20.0, 0.02).map_err(err)?;
-        let d = |row: &str, column: &str| long.derivative(row, column);
-        let lag = -d("delta_lag", "delta_lag")?;
-        let (xu, mu, mq_val) = (d("u", "u")?, d("q", "u")?, d("q", "q")?);
-        let bt = Matrix::from_fn(3, 2, |i, j| match (i, j) {
-            (0, 0) => -xu,
-            (1, 0) => -mu,
-            (1, 1) => -mq_val,
-            _ => 0.0,
-        });
-        let control = [d("u", "delta_lag")?, d("q", "delta_lag")?, d("theta", "delta_lag")?];
-        let b = Matrix::from_fn(3, 1, |i, _| control[i]);
-        let map = turb_ade::AdeMapping::new(&bt, &b, None).map_err(usage)?;
-        let (mu, mqg) = (map.mapping[(0, 0)], map.mapping[(1, 0)]);
-        let hc = long.system().freq_response(&w)?;
-        let hg = long.gust_system().map_err(err)?.freq_response(&w)?;
-        let mut ceti = Vec::new();
-        let mut ade = Vec::new();
-        let mut max_rel = 0.0f64;
-        for i in 0..n {
-            let s = turb_lti_sim::c64::new(0.0, w[i]);
-            let lagw = turb_lti_sim::c64::new(lag, 0.0) / (s + lag);
-            let hce = gw[i] * hc[i][(1, 0)];
-            let had = gw[i] * lagw * (hg[i][(1, 0)] * mu + hg[i][(1, 4)] * mqg);
-            max_rel = max_rel.max((had - hce).norm() / hce.norm());
-            ceti.push(hce.norm());
-            ade.push(had.norm());
-        }
-        let record = IrisCaseRecord {
-            m_q_per_s: mq_val,
-            u_t_per_delta: mu,
-            q_t_per_delta: mqg,
-            max_rel_diff: max_rel,
-            residual: map.residual,
-        };
+        let (record, ceti, ade) = iris_case(hover, mq, &w, &gw)?;
+        let (mq_val, max_rel) = (record.m_q_per_s, record.max_rel_diff);
         sum.insert(case.to_string(), record);
-        names.push(format!("{case}_ceti_mag"));
-        cols.push(ceti.clone());
-        names.push(format!("{case}_ade_mag"));
-        cols.push(ade.clone());
+        let mags = [&ceti, &ade].map(|h| h.iter().map(|z| z.norm()).collect::<Vec<f64>>());
+        let phases = [&ceti, &ade].map(|h| unwrapped_phase_deg(h));
+        for (what, v) in [("ceti_mag", &mags[0]), ("ade_mag", &mags[1])] {
+            names.push(format!("{case}_{what}"));
+            cols.push(v.clone());
+        }
+        for (what, v) in [("ceti_phase_deg", &phases[0]), ("ade_phase_deg", &phases[1])] {
+            names.push(format!("{case}_{what}"));
+            cols.push(v.clone());
+        }
         let title = if mq.is_none() {
             format!("M_q = {mq_val:.3} 1/s (hover): q_t only, max |ΔH|/|H| = {max_rel:.1e}")
         } else {
             format!("M_q = 0 (thesis): u_t only, max |ΔH|/|H| = {max_rel:.2}")
         };
-        panels_mag.push(ceti_ade_panel(title, &w, ceti, ade));
+        let [cm, am] = mags;
+        let [cp, ap] = phases;
+        magnitude.push(ceti_ade_panel(title.clone(), &w, cm, am, false));
+        phase.push(ceti_ade_panel(format!("{title}: phase"), &w, cp, ap, true));
     }
+    magnitude.extend(phase);
     let figure = LineFigure {
         title: "Iris W_noise → q frequency response, CETI and CETI-ADE (open loop)".into(),
-        panels: panels_mag,
+        panels: magnitude,
         columns: 2,
     };
     let summary = StudyRecord::IrisFrequencyResponse(sum);

@@ -82,6 +82,33 @@ pub struct RmsComparison {
     pub abs_diff: f64,
     /// `(test - reference) / reference`.
     pub rel_diff: f64,
+    /// Sampling uncertainty of this one record: batch means
+    /// ([`turb_analysis::BatchMeans`], 20 batches); absent for a record of fewer than 40
+    /// samples.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub standard_errors: Option<RmsStandardErrors>,
+}
+
+/// Batch-means standard errors of an [`RmsComparison`]: each RMS by the delta method on its
+/// mean square, and `rel_diff` through the RMS ratio of the two records, whose correlation
+/// (one noise drives both) is kept ([`turb_analysis::ValidBatchMeans::rms_ratio`]). They are
+/// consistent when a batch is much longer than the correlation times stated beside them;
+/// a lightly damped mode with a time constant near the batch length makes them low, so
+/// independent realizations (`ceti-ade-fidelity`) are the better judge where offered.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct RmsStandardErrors {
+    /// Standard error of `reference_rms`.
+    pub reference_rms: f64,
+    /// Standard error of `test_rms`.
+    pub test_rms: f64,
+    /// Standard error of `rel_diff`.
+    pub rel_diff: f64,
+    /// Integrated correlation time of the reference's square, s.
+    pub reference_correlation_time_s: f64,
+    /// Integrated correlation time of the ratio's linearized series, s.
+    pub rel_diff_correlation_time_s: f64,
+    /// Length of one batch, s.
+    pub batch_length_s: f64,
 }
 
 /// Mean magnitude-squared coherence of one channel pair over the thesis's band of interest.
@@ -275,6 +302,10 @@ pub enum CetiRecord {
 pub struct HybridRecord {
     /// Scale of the lateral channels.
     pub lateral_scale: f64,
+    /// Where the scale comes from: `thesis` (0.2), `given`, or `calibrated to sigma_u = ..`.
+    pub lateral_scale_basis: String,
+    /// The u_t (and v_t) RMS in closed form, ft/s.
+    pub u_rms_closed_form_ft_s: f64,
     /// `u_t` per lagged Iris input, ft/s per rad/s.
     pub u_per_delta: f64,
     /// `w_t` per UH-60 collective, ft/s per in.
@@ -356,6 +387,85 @@ pub enum StudyRecord {
     CetiFit(CetiFitRecord),
     /// `iris-frequency-response`: each case (`mq_hover`, `mq_zero`).
     IrisFrequencyResponse(BTreeMap<String, IrisCaseRecord>),
+    /// `ceti-ade-fidelity`.
+    CetiAdeFidelity(FidelityRecord),
+}
+
+/// A mean over independent realizations and its standard error (`sd / sqrt(R)`, sd with
+/// `R - 1` in the denominator: Student's t with `R - 1` degrees of freedom).
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct MeanSe {
+    /// Mean over the realizations.
+    pub mean: f64,
+    /// Its standard error.
+    pub standard_error: f64,
+    /// The spread of one realization (`sd`): the sampling error of a single record.
+    pub standard_deviation: f64,
+}
+
+/// The CETI-ADE experiment across fidelity levels (`ceti-ade-fidelity`).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FidelityRecord {
+    /// The vehicle preset.
+    pub preset: String,
+    /// Independent realizations per level (seeds `seed` .. `seed + realizations - 1`).
+    pub realizations: usize,
+    /// The first seed (the CETI source's).
+    pub seed: u64,
+    /// Length of each realization, s.
+    pub duration_s: f64,
+    /// The levels in the study's order.
+    pub level_order: Vec<String>,
+    /// Each level's results, by level name.
+    pub levels: BTreeMap<String, FidelityLevelRecord>,
+}
+
+/// One fidelity level of a [`FidelityRecord`].
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FidelityLevelRecord {
+    /// Number of states.
+    pub states: usize,
+    /// `inputs` (B_CETI = B) or `actuator-outputs` (B_CETI = B with the actuator states
+    /// residualized, [`turb_ade::control_matrix_at_actuator_outputs`]).
+    pub b_ceti: String,
+    /// Largest |A(i, p)|, |A(i, q)| over the rows other than the kinematic ones (1/s, ft/s
+    /// per rad/s ...): the scale the unit kinematic entries compete with.
+    pub max_abs_pq_column_entry: f64,
+    /// Relative Frobenius difference of the mappings of `columns` and
+    /// `columns-no-phi-theta`, when both are studied: zero means identical gust components.
+    pub variant_mapping_rel_diff: Option<f64>,
+    /// CETI response RMS per axis (ft/s, rad/s).
+    pub ceti_rms: BTreeMap<String, MeanSe>,
+    /// Each gust matrix's results, by variant name.
+    pub bt: BTreeMap<String, FidelityBtRecord>,
+}
+
+/// One gust matrix at one fidelity level.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FidelityBtRecord {
+    /// Relative residual of the fit.
+    pub residual: f64,
+    /// Relative residual with B_CETI = B itself (1 when the controls reach only actuator
+    /// rows).
+    pub residual_through_inputs: f64,
+    /// Singular values of Bt.
+    pub singular_values: Vec<f64>,
+    /// Condition number of Bt.
+    pub condition_number: f64,
+    /// RMS of the gust components u_t .. r_t (ft/s, rad/s).
+    pub gust_rms: BTreeMap<String, MeanSe>,
+    /// ADE response RMS per axis.
+    pub ade_rms: BTreeMap<String, MeanSe>,
+    /// (ADE RMS - CETI RMS) / CETI RMS per axis, per realization, then averaged.
+    pub rel_diff: BTreeMap<String, MeanSe>,
+    /// Mean coherence of the two responses over 0.1-10 rad/s per axis.
+    pub coherence_0p1_10_rad_s: BTreeMap<String, MeanSe>,
+    /// Mean coherence over 6-12 Hz (the thesis's band of high coherence).
+    pub coherence_6_12_hz: BTreeMap<String, MeanSe>,
+    /// `10 log10` of the ADE over the CETI response power in each band of
+    /// [`crate::fidelity::PSD_BANDS_HZ`] (by its key, e.g. `0p1_1_hz`), per axis, dB: 0 where
+    /// the PSDs agree, positive in `8_12_hz` for an ADE peak near 10 Hz.
+    pub psd_ratio_db: BTreeMap<String, BTreeMap<String, MeanSe>>,
 }
 
 /// Realized and predicted variance over analytic variance per method, channel and step.

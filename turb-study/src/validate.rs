@@ -182,6 +182,16 @@ fn sources(s: &Scenario, r: &Refs) -> Check {
                     h.length_ft,
                 )
                 .map_err(|e| format!("key 'sources.{k}': {e}"))?;
+                match (h.lateral_scale, &h.calibrate_to) {
+                    (Some(_), Some(_)) => {
+                        return Err(format!(
+                            "key 'sources.{k}': give at most one of lateral_scale and calibrate_to"
+                        ));
+                    }
+                    (Some(x), None) => finite_positive(&format!("sources.{k}.lateral_scale"), x)?,
+                    (None, Some(t)) => r.theoretical(format!("sources.{k}.calibrate_to"), t)?,
+                    (None, None) => {}
+                }
             }
         }
     }
@@ -277,7 +287,40 @@ fn studies(s: &Scenario, r: &Refs) -> Check {
                     return Err(format!("key 'studies.{k}.omega_rad_s': need 0 < min < max"));
                 }
             }
+            schema::Study::CetiAdeFidelity(f) => fidelity_study(k, f, s)?,
         }
+    }
+    Ok(())
+}
+
+fn fidelity_study(k: &str, f: &schema::FidelityStudy, s: &Scenario) -> Check {
+    match s.sources.get(&f.ceti) {
+        Some(schema::Source::Ceti(_)) => {}
+        _ => return Err(format!("key 'studies.{k}.ceti': '{}' is not a CETI source", f.ceti)),
+    }
+    if !crate::vehicles::PRESET_NAMES.split(", ").any(|p| p == f.preset) {
+        return Err(format!(
+            "key 'studies.{k}.preset': '{}' is not a preset ({})",
+            f.preset,
+            crate::vehicles::PRESET_NAMES
+        ));
+    }
+    let listed = |key: &str, n: usize| {
+        if n == 0 { Err(format!("key 'studies.{k}.{key}': empty")) } else { Ok(()) }
+    };
+    listed("levels", f.levels.len())?;
+    listed("bt", f.bt.len())?;
+    if let Some(l) = f.levels.iter().enumerate().find(|(i, l)| f.levels[..*i].contains(l)) {
+        return Err(format!("key 'studies.{k}.levels': '{}' appears twice", l.1));
+    }
+    if let Some(b) = f.bt.iter().enumerate().find(|(i, b)| f.bt[..*i].contains(b)) {
+        return Err(format!("key 'studies.{k}.bt': '{}' appears twice", b.1));
+    }
+    if f.realizations < 2 {
+        return Err(format!(
+            "key 'studies.{k}.realizations': {} is below 2 (a standard error needs two)",
+            f.realizations
+        ));
     }
     Ok(())
 }

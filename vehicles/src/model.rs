@@ -257,6 +257,40 @@ impl LinearVehicle {
         Self::new(&*self.name, self.system.clone(), bt, self.trim.clone(), &*self.provenance)
     }
 
+    /// The same vehicle with its velocity states and outputs in m/s instead of ft/s (every
+    /// other unit kept; the gust inputs stay in ft/s and rad/s, as the model format fixes
+    /// them). With `x_m = S x_ft`, `S` = 0.3048 on the ft/s states and 1 elsewhere, and `S_y`
+    /// the same on the outputs: `A_m = S A S^-1`, `B_m = S B`, `Bt_m = S Bt`,
+    /// `C_m = S_y C S^-1`, `D_m = S_y D`. The dynamics are the same; only the numbers that a
+    /// units-dependent method (such as the unweighted ADE fit) sees change.
+    pub fn with_velocities_in_m_s(&self) -> Result<Self> {
+        const M_PER_FT: f64 = 0.3048;
+        let ft = self.to_file();
+        let scale = |u: &String| if u == "ft/s" { M_PER_FT } else { 1.0 };
+        let s: Vec<f64> = ft.state_units.iter().map(scale).collect();
+        let sy: Vec<f64> = ft.output_units.iter().map(scale).collect();
+        let mut m = ft.clone();
+        for (i, si) in s.iter().enumerate() {
+            for (j, sj) in s.iter().enumerate() {
+                m.a[i][j] = si * ft.a[i][j] / sj;
+            }
+            m.b[i].iter_mut().for_each(|x| *x *= si);
+            m.bt[i].iter_mut().for_each(|x| *x *= si);
+        }
+        for (i, syi) in sy.iter().enumerate() {
+            for (j, sj) in s.iter().enumerate() {
+                m.c[i][j] = syi * ft.c[i][j] / sj;
+            }
+            m.d[i].iter_mut().for_each(|x| *x *= syi);
+        }
+        for u in m.state_units.iter_mut().chain(m.output_units.iter_mut()) {
+            if u == "ft/s" {
+                *u = "m/s".into();
+            }
+        }
+        m.try_into()
+    }
+
     /// The same vehicle with `A` and `C` replaced by the closed loop `A - B K`, `C - D K`
     /// of the state feedback `u = -K x`.
     pub fn with_feedback(&self, k: &Matrix) -> Result<Self> {

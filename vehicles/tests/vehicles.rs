@@ -453,3 +453,28 @@ fn derivatives_are_read_by_state_name() {
     let e = v.derivative("q", "delta_lag").unwrap_err().to_string();
     assert!(e.contains("no state 'delta_lag'") && e.contains("u, v, w"), "{e}");
 }
+
+#[test]
+fn the_vehicle_in_metres_flies_the_same_and_names_its_units() {
+    // the control response of the m/s model, its velocity outputs divided by 0.3048, is the
+    // ft/s model's (a change of state coordinates leaves the input-output map unchanged)
+    let ft = turb_vehicles::presets::preset("uh60").unwrap().unwrap();
+    let m = ft.with_velocities_in_m_s().unwrap();
+    let units = |v: &turb_vehicles::LinearVehicle| v.to_file().output_units;
+    assert_eq!(&units(&m)[..3], ["m/s", "m/s", "m/s"]);
+    assert_eq!(units(&m)[3..], units(&ft)[3..]);
+    assert_eq!(m.to_file().input_units, ft.to_file().input_units);
+    let n = 1500;
+    let channels: Vec<Vec<f64>> =
+        (0..4).map(|j| (0..n).map(|k| ((k * (j + 2)) as f64 * 0.013).sin()).collect()).collect();
+    let (names, inputs): (Vec<String>, Vec<String>) = ft.inputs().iter().cloned().unzip();
+    let u = turb_lti_sim::Signals::from_channels(0.01, names, inputs, channels).unwrap();
+    let (y_ft, y_m) = (ft.control_response(&u).unwrap(), m.control_response(&u).unwrap());
+    for (k, name) in ft.output_names().iter().enumerate() {
+        let to_ft = if k < 3 { 1.0 / 0.3048 } else { 1.0 };
+        let (a, b) = (y_ft.channel(name).unwrap(), y_m.channel(name).unwrap());
+        let scale = a.iter().fold(1e-30f64, |s, v| s.max(v.abs()));
+        let diff = a.iter().zip(b).fold(0.0f64, |s, (x, y)| s.max((x - y * to_ft).abs()));
+        assert!(diff <= 1e-9 * scale, "{name}: {diff:e} of {scale:e}");
+    }
+}

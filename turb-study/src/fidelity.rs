@@ -1,0 +1,449 @@
+//! The thesis's central experiment across model fidelity (`ceti-ade-fidelity`): a vehicle
+//! preset at each fidelity level (quasi-static, flapping, flapping-inflow, full), driven by a
+//! CETI model and by the CETI-ADE gusts through each gust matrix, over `R` independent
+//! realizations of the CETI noise.
+//!
+//! At every level the vehicle is closed by pole mirroring (as the thesis and every thesis
+//! scenario here) and
+//!
+//! - the CETI response is `x' = A_cl x + B delta`, `delta` the CETI record of seed `s + r`
+//!   (realization `r`; realization 0 is the CETI source's own record);
+//! - the ADE response is `x' = A_cl x + Bt x_t`, `x_t = Bt+ B_CETI delta` (`turb_ade`), with
+//!   `B_CETI = B`, or, where the controls act through actuator states (servos, motors, delays:
+//!   the `full` level), `B_CETI` the control matrix at the actuator outputs
+//!   ([`turb_ade::control_matrix_at_actuator_outputs`]): through `B` itself the fit is zero
+//!   with residual 1, because no gust reaches an actuator row.
+//!
+//! Per realization and axis `u v w p q r`: the RMS of both responses, their relative
+//! difference `(RMS_ADE - RMS_CETI) / RMS_CETI`, the Welch coherence (the scenario's
+//! `[analysis.welch]` options) averaged over 0.1-10 rad/s and over 6-12 Hz, and the RMS of the
+//! gust components. Each is then given as the mean over the realizations with the standard
+//! error `sd / sqrt(R)` (independent realizations, so no correlation time enters). Where the
+//! PSDs agree is told by the ADE / CETI power ratio, `10 log10(sum G_ADE / sum G_CETI)` over
+//! the Welch bins of each band of [`PSD_BANDS_HZ`] (per realization, then mean and standard
+//! error): 0 dB where they agree, and positive in 8-12 Hz for the thesis's ADE peak near
+//! 10 Hz.
+//!
+//! The numbers do not depend on the thread count: every (level, realization) job is seeded by
+//! its own index and the sums run in job order afterwards.
+
+use crate::convert::welch_params;
+use crate::error::{Context, Result, StudyError};
+use crate::schema::{CetiSource, FidelityStudy, Scenario, Source};
+use crate::series::{GUST_CHANNELS, Signals};
+use crate::studies::StudyResult;
+use crate::summary::{FidelityBtRecord, FidelityLevelRecord, FidelityRecord, MeanSe, StudyRecord};
+use rayon::prelude::*;
+use std::collections::BTreeMap;
+use std::f64::consts::PI;
+use turb_ade::{AdeMapping, BtVariant, Weighting, control_matrix_at_actuator_outputs, gust_matrix};
+use turb_analysis::{Spectrum, ValidWelch};
+use turb_output::Table;
+use turb_plot::{Line, LineFigure, LineStyle, Panel};
+use turb_vehicles::{Fidelity, LinearVehicle, Stabilization, presets};
+
+/// The thesis's band of interest, rad/s.
+const BAND_RAD_S: [f64; 2] = [0.1, 10.0];
+/// The band where the thesis saw high coherence, Hz.
+const COHERENCE_BAND_HZ: [f64; 2] = [6.0, 12.0];
+/// The bands of the PSD power ratio, Hz, with their keys in the summary: three decades and
+/// the band of the thesis's ADE peak near 10 Hz.
+pub const PSD_BANDS_HZ: [(&str, [f64; 2]); 4] = [
+    ("0p01_0p1_hz", [0.01, 0.1]),
+    ("0p1_1_hz", [0.1, 1.0]),
+    ("1_10_hz", [1.0, 10.0]),
+    ("8_12_hz", [8.0, 12.0]),
+];
+
+/// One gust matrix at one level: its fit and the closed loop it drives.
+struct VariantModel {
+    variant: BtVariant,
+    map: AdeMapping,
+    residual_through_inputs: f64,
+    flown: LinearVehicle,
+}
+
+/// One fidelity level: the closed loop and its gust matrices.
+struct LevelModel {
+    level: Fidelity,
+    closed: LinearVehicle,
+    states: usize,
+    through_actuators: bool,
+    max_pq: f64,
+    variants: Vec<VariantModel>,
+}
+
+/// What one realization at one level gives, per axis.
+struct Run {
+    ceti_rms: [f64; 6],
+    variants: Vec<VariantRun>,
+}
+
+/// One gust matrix's share of a [`Run`].
+struct VariantRun {
+    gust_rms: [f64; 6],
+    ade_rms: [f64; 6],
+    coherence_band: [f64; 6],
+    coherence_6_12: [f64; 6],
+    /// Per band of [`PSD_BANDS_HZ`], per axis, dB.
+    psd_ratio_db: [[f64; 6]; 4],
+}
+
+/// Memory held by the study, bytes: the records in flight (one job per thread: the CETI
+/// record, each variant's gusts, and the responses, at most 64 channels each, and the six
+/// CETI spectra of `nperseg / 2 + 1` bins) and each job's numbers.
+pub fn memory_bytes(f: &FidelityStudy, n: f64, nperseg: usize, threads: f64) -> f64 {
+    let v = f.bt.len() as f64;
+    let jobs = (f.levels.len() * f.realizations) as f64;
+    let spectra = 6.0 * (nperseg / 2 + 1) as f64;
+    let in_flight = threads.min(jobs) * 8.0 * (n * (4.0 + 6.0 * v + (1.0 + v) * 64.0) + spectra);
+    in_flight + jobs * (1.0 + v) * 64.0 * 8.0
+}
+
+/// Runs the study `k`.
+pub fn ceti_ade_fidelity(k: &str, f: &FidelityStudy, s: &Scenario) -> Result<StudyResult> {
+    let Source::Ceti(c) = &s.sources[&f.ceti] else { unreachable!("validated") };
+    let seed = c.seed.unwrap_or(s.scenario.seed);
+    let dt = s.scenario.dt_s;
+    let n = crate::checks::samples(s).map_err(StudyError::Invalid)?;
+    let wp = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?;
+    let models: Vec<LevelModel> = f
+        .levels
+        .iter()
+        .map(|l| level_model(&f.preset, *l, &f.bt).context(|| format!("{} at {l}", f.preset)))
+        .collect::<Result<_>>()?;
+    let jobs: Vec<(usize, usize)> =
+        (0..models.len()).flat_map(|i| (0..f.realizations).map(move |r| (i, r))).collect();
+    let runs: Vec<Run> = jobs
+        .par_iter()
+        .map(|&(i, r)| {
+            let seed_r = seed.wrapping_add(r as u64);
+            run_one(&models[i], c, dt, n, seed_r, &wp)
+                .context(|| format!("{} at {}, realization {r}", f.preset, models[i].level))
+        })
+        .collect::<Result<_>>()?;
+    let mut levels = BTreeMap::new();
+    for (m, level_runs) in models.iter().zip(runs.chunks(f.realizations)) {
+        levels.insert(m.level.name().to_string(), level_record(m, level_runs)?);
+    }
+    let record = FidelityRecord {
+        preset: f.preset.clone(),
+        realizations: f.realizations,
+        seed,
+        duration_s: (n - 1) as f64 * dt,
+        level_order: f.levels.iter().map(|l| l.name().to_string()).collect(),
+        levels,
+    };
+    let table = runs_table(&models, &runs, f.realizations);
+    let figure = figure(k, &record, f);
+    Ok(StudyResult { table, figure, summary: StudyRecord::CetiAdeFidelity(record) })
+}
+
+/// The closed loop of `preset` at `level` and the ADE fit of each gust matrix.
+fn level_model(preset: &str, level: Fidelity, variants: &[BtVariant]) -> Result<LevelModel> {
+    let open = presets::preset_at(preset, level)
+        .ok_or_else(|| StudyError::Invalid(format!("'{preset}' is not a preset")))??;
+    let (closed, _) = Stabilization::Mirror.apply(&open)?;
+    let b_ceti = control_matrix_at_actuator_outputs(&open)?;
+    let through_actuators = b_ceti != *open.b();
+    let mut models = Vec::new();
+    for v in variants {
+        let bt = gust_matrix(&open, *v);
+        let map = AdeMapping::weighted(&bt, &b_ceti, Weighting::None, None)?;
+        let direct = AdeMapping::weighted(&bt, open.b(), Weighting::None, None)?;
+        let flown = closed.with_gust_matrix(bt)?;
+        models.push(VariantModel {
+            variant: *v,
+            map,
+            residual_through_inputs: direct.residual,
+            flown,
+        });
+    }
+    Ok(LevelModel {
+        level,
+        states: open.n_states(),
+        through_actuators,
+        max_pq: max_pq_column_entry(&open),
+        closed,
+        variants: models,
+    })
+}
+
+/// The largest |A(i, p)| and |A(i, q)| over the rows other than phi' and theta'.
+fn max_pq_column_entry(v: &LinearVehicle) -> f64 {
+    let names = v.state_names();
+    let cols: Vec<usize> = ["p", "q"].iter().filter_map(|s| v.state_index(s).ok()).collect();
+    (0..v.n_states())
+        .filter(|&i| !matches!(names[i], "phi" | "theta"))
+        .flat_map(|i| cols.iter().map(move |&j| (i, j)))
+        .map(|(i, j)| v.a()[(i, j)].abs())
+        .fold(0.0, f64::max)
+}
+
+/// One realization at one level.
+fn run_one(
+    m: &LevelModel,
+    c: &CetiSource,
+    dt: f64,
+    n: usize,
+    seed: u64,
+    wp: &ValidWelch,
+) -> Result<Run> {
+    let (ceti, _) = crate::sources::ceti(c, dt, n, seed)?;
+    let ceti_resp = m.closed.control_response(&ceti)?;
+    let mut ceti_rms = [0.0; 6];
+    let mut ceti_psd = Vec::new();
+    for (a, axis) in GUST_CHANNELS.iter().enumerate() {
+        let x = ceti_resp.channel(axis)?;
+        ceti_rms[a] = turb_analysis::rms(x)?;
+        ceti_psd.push(wp.psd(x)?);
+    }
+    let variants = m
+        .variants
+        .iter()
+        .map(|v| variant_run(v, &ceti, (&ceti_resp, &ceti_psd), m.closed.gust_units(), wp))
+        .collect::<Result<_>>()?;
+    Ok(Run { ceti_rms, variants })
+}
+
+/// The ADE gusts of one gust matrix and the response they drive, against the CETI's
+/// response and its PSDs.
+fn variant_run(
+    v: &VariantModel,
+    ceti: &Signals,
+    (ceti_resp, ceti_psd): (&Signals, &[Spectrum]),
+    units: [&str; 6],
+    wp: &ValidWelch,
+) -> Result<VariantRun> {
+    let gusts = v.map.map_signals(ceti, units)?;
+    let resp = v.flown.gust_response(&gusts)?;
+    let mut out = VariantRun {
+        gust_rms: [0.0; 6],
+        ade_rms: [0.0; 6],
+        coherence_band: [0.0; 6],
+        coherence_6_12: [0.0; 6],
+        psd_ratio_db: [[0.0; 6]; 4],
+    };
+    let band_hz = BAND_RAD_S.map(|w| w / (2.0 * PI));
+    for (a, axis) in GUST_CHANNELS.iter().enumerate() {
+        out.gust_rms[a] = turb_analysis::rms(gusts.channel(axis)?)?;
+        let (x, y) = (ceti_resp.channel(axis)?, resp.channel(axis)?);
+        out.ade_rms[a] = turb_analysis::rms(y)?;
+        let coh = wp.coherence(x, y)?;
+        out.coherence_band[a] = band_mean(&coh, band_hz, axis)?;
+        out.coherence_6_12[a] = band_mean(&coh, COHERENCE_BAND_HZ, axis)?;
+        let psd = wp.psd(y)?;
+        for (b, (_, band)) in PSD_BANDS_HZ.iter().enumerate() {
+            out.psd_ratio_db[b][a] = power_ratio_db(&psd, &ceti_psd[a], *band, axis)?;
+        }
+    }
+    Ok(out)
+}
+
+/// The mean of a spectrum over `[lo, hi]` Hz; an error when no bin lies there or the mean is
+/// not finite (a channel without power has no coherence).
+fn band_mean(s: &Spectrum, [lo, hi]: [f64; 2], axis: &str) -> Result<f64> {
+    let v: Vec<f64> = s
+        .frequency_hz
+        .iter()
+        .zip(&s.values)
+        .filter(|(f, _)| **f >= lo && **f <= hi)
+        .map(|(_, v)| *v)
+        .collect();
+    let m = turb_analysis::mean(&v).map_err(|e| {
+        StudyError::Invalid(format!("{axis}: coherence over {lo:.3}-{hi:.3} Hz: {e}"))
+    })?;
+    if m.is_finite() {
+        Ok(m)
+    } else {
+        Err(StudyError::Invalid(format!(
+            "{axis}: the coherence over {lo:.3}-{hi:.3} Hz is not finite (a response without power)"
+        )))
+    }
+}
+
+/// Mean and standard error of independent values.
+fn mean_se(x: &[f64]) -> Result<MeanSe> {
+    let mean = turb_analysis::mean(x)?;
+    let sd = turb_analysis::std(x, 1)?;
+    Ok(MeanSe { mean, standard_error: sd / (x.len() as f64).sqrt(), standard_deviation: sd })
+}
+
+/// Per-axis [`mean_se`] of a per-realization quantity.
+fn per_axis(runs: usize, value: impl Fn(usize, usize) -> f64) -> Result<BTreeMap<String, MeanSe>> {
+    let mut m = BTreeMap::new();
+    for (a, axis) in GUST_CHANNELS.iter().enumerate() {
+        let x: Vec<f64> = (0..runs).map(|r| value(r, a)).collect();
+        m.insert(axis.to_string(), mean_se(&x)?);
+    }
+    Ok(m)
+}
+
+/// `10 log10(sum G_ade / sum G_ceti)` over the bins in `[lo, hi]` Hz, dB; an error when
+/// the band holds no bin or the CETI response has no power there.
+fn power_ratio_db(ade: &Spectrum, ceti: &Spectrum, [lo, hi]: [f64; 2], axis: &str) -> Result<f64> {
+    let sum = |p: &Spectrum| -> f64 {
+        p.frequency_hz
+            .iter()
+            .zip(&p.values)
+            .filter(|(f, _)| **f >= lo && **f <= hi)
+            .map(|(_, v)| v)
+            .sum()
+    };
+    let r = 10.0 * (sum(ade) / sum(ceti)).log10();
+    if r.is_finite() {
+        Ok(r)
+    } else {
+        Err(StudyError::Invalid(format!(
+            "{axis}: no PSD power ratio over {lo}-{hi} Hz (no bin there, or no power)"
+        )))
+    }
+}
+
+/// The summary of one level from its runs.
+fn level_record(m: &LevelModel, runs: &[Run]) -> Result<FidelityLevelRecord> {
+    let r = runs.len();
+    let mut bt = BTreeMap::new();
+    for (j, v) in m.variants.iter().enumerate() {
+        let vr = |run: usize| &runs[run].variants[j];
+        let mut psd_ratio_db = BTreeMap::new();
+        for (b, (key, _)) in PSD_BANDS_HZ.iter().enumerate() {
+            psd_ratio_db.insert(key.to_string(), per_axis(r, |k, a| vr(k).psd_ratio_db[b][a])?);
+        }
+        let record = FidelityBtRecord {
+            residual: v.map.residual,
+            residual_through_inputs: v.residual_through_inputs,
+            singular_values: v.map.pinv.singular_values.clone(),
+            condition_number: v.map.condition_number,
+            gust_rms: per_axis(r, |k, a| vr(k).gust_rms[a])?,
+            ade_rms: per_axis(r, |k, a| vr(k).ade_rms[a])?,
+            rel_diff: per_axis(r, |k, a| vr(k).ade_rms[a] / runs[k].ceti_rms[a] - 1.0)?,
+            coherence_0p1_10_rad_s: per_axis(r, |k, a| vr(k).coherence_band[a])?,
+            coherence_6_12_hz: per_axis(r, |k, a| vr(k).coherence_6_12[a])?,
+            psd_ratio_db,
+        };
+        bt.insert(v.variant.name().to_string(), record);
+    }
+    Ok(FidelityLevelRecord {
+        states: m.states,
+        b_ceti: if m.through_actuators { "actuator-outputs" } else { "inputs" }.into(),
+        max_abs_pq_column_entry: m.max_pq,
+        variant_mapping_rel_diff: variant_mapping_rel_diff(m),
+        ceti_rms: per_axis(r, |k, a| runs[k].ceti_rms[a])?,
+        bt,
+    })
+}
+
+/// `||M_columns - M_no_phi_theta||_F / ||M_no_phi_theta||_F` when both are studied.
+fn variant_mapping_rel_diff(m: &LevelModel) -> Option<f64> {
+    let find = |b: BtVariant| m.variants.iter().find(|v| v.variant == b).map(|v| &v.map.mapping);
+    let (a, b) = (find(BtVariant::Columns)?, find(BtVariant::ColumnsNoPhiTheta)?);
+    let frob = |x: &turb_lti_sim::Matrix| x.norm_l2();
+    Some(frob(&(a - b)) / frob(b))
+}
+
+/// Every run as a row: `level` and `bt` (indices into the study's `levels` and `bt` lists),
+/// `realization`, then per axis the CETI and ADE response RMS, the coherence means and the
+/// gust-component RMS.
+fn runs_table(models: &[LevelModel], runs: &[Run], realizations: usize) -> Table {
+    let mut names = vec!["level".to_string(), "bt".into(), "realization".into()];
+    let quantities =
+        ["ceti_rms", "ade_rms", "coherence_0p1_10_rad_s", "coherence_6_12_hz", "gust_rms"];
+    for q in quantities {
+        names.extend(GUST_CHANNELS.iter().map(|a| format!("{q}_{a}")));
+    }
+    let mut cols = vec![Vec::new(); names.len()];
+    for (i, m) in models.iter().enumerate() {
+        for j in 0..m.variants.len() {
+            for r in 0..realizations {
+                let run = &runs[i * realizations + r];
+                let v = &run.variants[j];
+                let mut row = vec![i as f64, j as f64, r as f64];
+                for values in
+                    [run.ceti_rms, v.ade_rms, v.coherence_band, v.coherence_6_12, v.gust_rms]
+                {
+                    row.extend(values);
+                }
+                cols.iter_mut().zip(row).for_each(|(c, x)| c.push(x));
+            }
+        }
+    }
+    Table::new(names, cols)
+}
+
+/// A line through the levels with +-2 standard-error bars (unlabelled segments).
+fn with_error_bars(label: &str, colour: usize, values: &[MeanSe]) -> Vec<Line> {
+    let x: Vec<f64> = (0..values.len()).map(|i| i as f64).collect();
+    let mut lines = vec![Line {
+        label: label.into(),
+        x: x.clone(),
+        y: values.iter().map(|v| v.mean).collect(),
+        style: LineStyle::Solid,
+        colour,
+    }];
+    for (i, v) in values.iter().enumerate() {
+        let e = 2.0 * v.standard_error;
+        lines.push(Line {
+            label: String::new(),
+            x: vec![x[i], x[i]],
+            y: vec![v.mean - e, v.mean + e],
+            style: LineStyle::Solid,
+            colour,
+        });
+    }
+    lines
+}
+
+/// Which per-axis numbers of a gust matrix's record a panel shows.
+type Pick = fn(&FidelityBtRecord) -> &BTreeMap<String, MeanSe>;
+
+/// One line per axis through the levels of gust matrix `bt`, values times `scale`.
+fn axis_lines(rec: &FidelityRecord, bt: &str, pick: Pick, scale: f64) -> Vec<Line> {
+    let scaled = |m: MeanSe| MeanSe {
+        mean: m.mean * scale,
+        standard_error: m.standard_error * scale,
+        standard_deviation: m.standard_deviation * scale,
+    };
+    let mut lines = Vec::new();
+    for (c, axis) in GUST_CHANNELS.iter().enumerate() {
+        let v: Vec<MeanSe> =
+            rec.level_order.iter().map(|l| scaled(pick(&rec.levels[l].bt[bt])[*axis])).collect();
+        lines.extend(with_error_bars(axis, c, &v));
+    }
+    lines
+}
+
+/// Per gust matrix: the relative RMS difference and the coherence over 0.1-10 rad/s of each
+/// axis against the level, with +-2 standard errors.
+fn figure(k: &str, rec: &FidelityRecord, f: &FidelityStudy) -> LineFigure {
+    let levels: Vec<String> =
+        rec.level_order.iter().enumerate().map(|(i, l)| format!("{i} {l}")).collect();
+    let x_label = format!("fidelity level ({})", levels.join(", "));
+    let mut panels = Vec::new();
+    for b in &f.bt {
+        let name = b.name();
+        panels.push(Panel {
+            title: format!("Bt = {name}: (RMS ADE - RMS CETI) / RMS CETI"),
+            x_label: x_label.clone(),
+            y_label: "relative RMS difference, %".into(),
+            lines: axis_lines(rec, name, |r| &r.rel_diff, 100.0),
+            ..Panel::default()
+        });
+        panels.push(Panel {
+            title: format!("Bt = {name}: mean coherence over 0.1-10 rad/s"),
+            x_label: x_label.clone(),
+            y_label: "coherence".into(),
+            lines: axis_lines(rec, name, |r| &r.coherence_0p1_10_rad_s, 1.0),
+            y_range: Some([0.0, 1.0]),
+            ..Panel::default()
+        });
+    }
+    LineFigure {
+        title: format!(
+            "{k}: {} CETI vs CETI-ADE across fidelity ({} realizations of {:.0} s; bars +-2 standard errors)",
+            rec.preset, rec.realizations, rec.duration_s
+        ),
+        panels,
+        columns: 2,
+    }
+}

@@ -1,0 +1,280 @@
+//! The `ceti-ade-fidelity` study: its realization 0 against the scenario's own CETI and ADE
+//! simulations (the same record, the same models), its means and standard errors against its
+//! per-realization table, the actuator level against the level without actuators, and its
+//! refusals.
+
+use std::path::Path;
+use turb_study::Plan;
+use turb_study::summary::{FidelityRecord, MeanSe, StudyRecord};
+
+const LEVELS: [&str; 3] = ["quasi-static", "flapping-inflow", "full"];
+const BT: [&str; 2] = ["columns", "physics"];
+const R: usize = 3;
+const AXES: [&str; 6] = ["u", "v", "w", "p", "q", "r"];
+
+fn scenario(study: &str) -> String {
+    format!(
+        "[scenario]\nname = \"s\"\ntitle = \"t\"\ndt_s = 0.01\nduration_s = 60.0\nseed = 7\n\n\
+         [sources.ceti]\nkind = \"ceti\"\nmodel = \"uh60\"\nsigma_ft_s = 3.0\nu0_ft_s = 15.0\n\n\
+         [sources.ade]\nkind = \"ade\"\nceti = \"ceti\"\nvehicle = \"uh60\"\nbt = \"columns\"\n\n\
+         [vehicles.uh60]\npreset = \"uh60\"\n\n\
+         [simulations.sim_ceti]\nvehicle = \"uh60\"\nsource = \"ceti\"\n\n\
+         [simulations.sim_ade]\nvehicle = \"uh60\"\nsource = \"ade\"\nbt = \"columns\"\n\n\
+         [[analysis.compare]]\nreference = \"sim_ceti\"\ntest = \"sim_ade\"\n\n\
+         [[analysis.coherence]]\nreference = \"sim_ceti\"\ntest = \"sim_ade\"\n\n\
+         [analysis.welch]\nnperseg = 1024\n\n\
+         [studies.fid]\nkind = \"ceti-ade-fidelity\"\n{study}\n"
+    )
+}
+
+fn study_keys(levels: &[&str], bt: &[&str], realizations: usize) -> String {
+    let list = |v: &[&str]| v.iter().map(|s| format!("\"{s}\"")).collect::<Vec<_>>().join(", ");
+    format!(
+        "ceti = \"ceti\"\npreset = \"uh60\"\nlevels = [{}]\nbt = [{}]\nrealizations = {realizations}",
+        list(levels),
+        list(bt)
+    )
+}
+
+fn resolve(text: &str) -> Result<Plan, String> {
+    let s = turb_study::parse(text, "s.toml").map_err(|e| e.to_string())?;
+    Plan::resolve(s, Path::new(".")).map_err(|e| e.to_string())
+}
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * a.abs().max(b.abs()).max(1e-300)
+}
+
+#[test]
+fn realization_zero_is_the_scenarios_own_simulation_and_the_errors_are_the_tables() {
+    let plan = resolve(&scenario(&study_keys(&LEVELS, &BT, R))).unwrap();
+    let results = plan.execute(&mut |_| {}).unwrap();
+    let StudyRecord::CetiAdeFidelity(rec) = &results.summary.studies["fid"] else { panic!() };
+    assert_eq!(rec.level_order, LEVELS);
+    assert_eq!((rec.realizations, rec.seed), (R, 7));
+    let table = &results.studies["fid"].table;
+    let row = |level: usize, bt: usize, r: usize| {
+        (0..table.rows())
+            .find(|&i| {
+                let c = |n: &str| table.column(n).unwrap()[i];
+                (c("level"), c("bt"), c("realization")) == (level as f64, bt as f64, r as f64)
+            })
+            .expect("a row per level, gust matrix and realization")
+    };
+    assert_eq!(table.rows(), LEVELS.len() * BT.len() * R);
+    // realization 0 at quasi-static through the A columns is the scenario's CETI source and
+    // its `columns` ADE flying the scenario's (mirror-stabilized, quasi-static) UH-60
+    let cmp = &results.summary.compare["sim_ade_vs_sim_ceti"];
+    let i = row(0, 0, 0);
+    for axis in AXES {
+        let c = &cmp[axis];
+        let got = |q: &str| table.column(&format!("{q}_{axis}")).unwrap()[i];
+        assert!(
+            close(got("ceti_rms"), c.reference_rms, 1e-12),
+            "{axis}: {} vs {}",
+            got("ceti_rms"),
+            c.reference_rms
+        );
+        assert!(close(got("ade_rms"), c.test_rms, 1e-12), "{axis}");
+        let coh = results.summary.coherence["sim_ade_vs_sim_ceti"][axis].mean_0p1_10_rad_s;
+        assert!(close(got("coherence_0p1_10_rad_s"), coh, 1e-12), "{axis}");
+    }
+    // the scenario's comparison carries batch-means standard errors of its one record
+    let (x, y) = (&results.series["sim_ceti"], &results.series["sim_ade"]);
+    let bm = turb_analysis::BatchMeans::new(0.01).check(x.len()).unwrap();
+    for axis in AXES {
+        let se = cmp[axis].standard_errors.expect("6001 samples make 20 batches");
+        let (a, b) = (x.channel(axis).unwrap(), y.channel(axis).unwrap());
+        assert_eq!(se.rel_diff, bm.rms_ratio(a, b).unwrap().standard_error, "{axis}");
+        assert_eq!(se.test_rms, bm.rms(b).unwrap().standard_error, "{axis}");
+        assert_eq!(se.batch_length_s, 3.0, "{axis}");
+        assert!(se.reference_rms > 0.0 && se.rel_diff_correlation_time_s > 0.0, "{axis}");
+    }
+    means_and_errors_are_those_of_the_table(rec, table);
+    // the full level: through B the fit is zero (residual 1); at the actuator outputs it is
+    // the fit of the model without servos, exactly
+    let (full, inflow) = (&rec.levels["full"], &rec.levels["flapping-inflow"]);
+    assert_eq!((full.b_ceti.as_str(), inflow.b_ceti.as_str()), ("actuator-outputs", "inputs"));
+    for bt in BT {
+        assert_eq!(full.bt[bt].residual_through_inputs, 1.0, "{bt}");
+        assert!(close(full.bt[bt].residual, inflow.bt[bt].residual, 1e-12), "{bt}");
+        assert_eq!(inflow.bt[bt].residual, inflow.bt[bt].residual_through_inputs, "{bt}");
+    }
+    assert!(full.states > inflow.states && inflow.states > rec.levels["quasi-static"].states);
+}
+
+/// Every mean and standard error of the summary recomputed from the per-realization rows.
+fn means_and_errors_are_those_of_the_table(rec: &FidelityRecord, table: &turb_output::Table) {
+    let col = |name: &str, level: usize, bt: usize| -> Vec<f64> {
+        (0..table.rows())
+            .filter(|&i| {
+                table.column("level").unwrap()[i] == level as f64
+                    && table.column("bt").unwrap()[i] == bt as f64
+            })
+            .map(|i| table.column(name).unwrap()[i])
+            .collect()
+    };
+    let check = |x: &[f64], got: &MeanSe, what: &str| {
+        let n = x.len() as f64;
+        let mean = x.iter().sum::<f64>() / n;
+        let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0);
+        assert!(close(got.mean, mean, 1e-12), "{what}: {} vs {mean}", got.mean);
+        assert!(close(got.standard_error, (var / n).sqrt(), 1e-9), "{what}");
+        assert!(close(got.standard_deviation, var.sqrt(), 1e-9), "{what}");
+    };
+    for (l, level) in LEVELS.iter().enumerate() {
+        let lr = &rec.levels[*level];
+        for (b, bt) in BT.iter().enumerate() {
+            let br = &lr.bt[*bt];
+            for axis in AXES {
+                let what = format!("{level} {bt} {axis}");
+                let ceti = col(&format!("ceti_rms_{axis}"), l, b);
+                let ade = col(&format!("ade_rms_{axis}"), l, b);
+                check(&ceti, &lr.ceti_rms[axis], &what);
+                // independent realizations differ (a relative difference can be zero in all)
+                assert!(lr.ceti_rms[axis].standard_error > 0.0, "{what}");
+                check(&ade, &br.ade_rms[axis], &what);
+                let rel: Vec<f64> = ade.iter().zip(&ceti).map(|(a, c)| a / c - 1.0).collect();
+                check(&rel, &br.rel_diff[axis], &what);
+                let coh = col(&format!("coherence_6_12_hz_{axis}"), l, b);
+                check(&coh, &br.coherence_6_12_hz[axis], &what);
+                check(&col(&format!("gust_rms_{axis}"), l, b), &br.gust_rms[axis], &what);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_study_does_not_depend_on_the_thread_count() {
+    let text = scenario(&study_keys(&["flapping"], &["columns-no-phi-theta"], 2));
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| resolve(&text).unwrap().execute(&mut |_| {}).unwrap())
+    };
+    let (one, two) = (run(1), run(2));
+    assert_eq!(one.summary.to_json(), two.summary.to_json());
+    assert_eq!(one.studies["fid"].table, two.studies["fid"].table);
+}
+
+#[test]
+fn bad_studies_are_refused_naming_the_key() {
+    let keys = |levels: &str, bt: &str, r: &str, ceti: &str, preset: &str| {
+        format!(
+            "ceti = \"{ceti}\"\npreset = \"{preset}\"\nlevels = [{levels}]\nbt = [{bt}]\nrealizations = {r}"
+        )
+    };
+    let q = "\"quasi-static\"";
+    for (study, needle) in [
+        (keys(q, "\"physics\"", "1", "ceti", "uh60"), "realizations': 1 is below 2"),
+        (keys(q, "\"physics\"", "5000000", "ceti", "uh60"), "realizations': 5000000 is above"),
+        (keys("", "\"physics\"", "2", "ceti", "uh60"), "studies.fid.levels': empty"),
+        (keys(q, "", "2", "ceti", "uh60"), "studies.fid.bt': empty"),
+        (keys(&format!("{q}, {q}"), "\"physics\"", "2", "ceti", "uh60"), "appears twice"),
+        (keys(q, "\"physics\"", "2", "ade", "uh60"), "'ade' is not a CETI source"),
+        (keys(q, "\"physics\"", "2", "ceti", "uh61"), "'uh61' is not a preset"),
+        (keys("\"hi-fi\"", "\"physics\"", "2", "ceti", "uh60"), "hi-fi"),
+    ] {
+        let e = resolve(&scenario(&study)).err().unwrap_or_else(|| panic!("accepted: {study}"));
+        assert!(e.contains(needle), "{study}: {e}");
+    }
+}
+
+/// The oracle of the mean-square response: the CETI filters (started stationary, as the
+/// record is) in series with the closed loop (started at rest), driven by unit-intensity
+/// white noise. With `P` the stationary covariance (`A P + P A' + B B' = 0`) and `X` the
+/// integrated transient (`A X + X A' + (P0 - P) = 0`, `P0` the start covariance), a record
+/// of length T has `E[mean square] = C P C' + C X C' / T` (terms in `exp(A T)` dropped).
+fn expected_mean_square(text: &str, duration_s: f64) -> Vec<(String, f64)> {
+    use turb_lti_sim::{Matrix, StateSpace, solve_continuous_lyapunov};
+    let s = turb_study::parse(text, "s.toml").unwrap();
+    let turb_study::schema::Source::Ceti(c) = &s.sources["ceti"] else { panic!() };
+    let tfs = turb_study::convert::uh60_ceti(c).unwrap().transfer_functions().unwrap();
+    let parts: Vec<StateSpace> = tfs.iter().map(|tf| tf.to_state_space().unwrap()).collect();
+    let nc: usize = parts.iter().map(|p| p.n_states()).sum();
+    let (mut a, mut b, mut cm) =
+        (Matrix::zeros(nc, nc), Matrix::zeros(nc, 4), Matrix::zeros(4, nc));
+    let mut k = 0;
+    for (j, p) in parts.iter().enumerate() {
+        for i in 0..p.n_states() {
+            for l in 0..p.n_states() {
+                a[(k + i, k + l)] = p.a()[(i, l)];
+            }
+            b[(k + i, j)] = p.b()[(i, 0)];
+            cm[(j, k + i)] = p.c()[(0, i)];
+        }
+        k += p.n_states();
+    }
+    let ceti = StateSpace::new(a, b, cm, Matrix::zeros(4, 4)).unwrap();
+    let open = turb_vehicles::presets::preset_at("uh60", turb_vehicles::Fidelity::QuasiStatic)
+        .unwrap()
+        .unwrap();
+    let (closed, _) = turb_vehicles::Stabilization::Mirror.apply(&open).unwrap();
+    let sys = without_unobserved_integrators(&ceti.series(closed.system()).unwrap());
+    let n = sys.n_states();
+    let q = -(sys.b() * sys.b().transpose());
+    let p = solve_continuous_lyapunov(sys.a(), &q).unwrap();
+    let mut p0 = Matrix::zeros(n, n);
+    for i in 0..nc {
+        for j in 0..nc {
+            p0[(i, j)] = p[(i, j)];
+        }
+    }
+    let x = solve_continuous_lyapunov(sys.a(), &(&p - &p0)).unwrap();
+    let names = closed.output_names();
+    AXES.iter()
+        .map(|axis| {
+            let o = names.iter().position(|m| m == axis).unwrap();
+            let quad = |m: &Matrix| {
+                let row = sys.c().row(o);
+                let mut acc = 0.0;
+                for i in 0..n {
+                    for j in 0..n {
+                        acc += row[i] * m[(i, j)] * row[j];
+                    }
+                }
+                acc
+            };
+            (axis.to_string(), quad(&p) + quad(&x) / duration_s)
+        })
+        .collect()
+}
+
+/// The system without the states nothing reads (a zero column of A and of C: the heading
+/// psi of a hover model is a pure integrator the outputs u..r do not see, and its infinite
+/// variance would make the Lyapunov equation singular).
+fn without_unobserved_integrators(sys: &turb_lti_sim::StateSpace) -> turb_lti_sim::StateSpace {
+    use turb_lti_sim::{Matrix, StateSpace};
+    let n = sys.n_states();
+    let read = |j: usize| {
+        (0..n).any(|i| i != j && sys.a()[(i, j)] != 0.0)
+            || (0..sys.n_outputs()).any(|i| sys.c()[(i, j)] != 0.0)
+    };
+    let keep: Vec<usize> = (0..n).filter(|&j| read(j)).collect();
+    let m = keep.len();
+    let a = Matrix::from_fn(m, m, |i, j| sys.a()[(keep[i], keep[j])]);
+    let b = Matrix::from_fn(m, sys.n_inputs(), |i, j| sys.b()[(keep[i], j)]);
+    let c = Matrix::from_fn(sys.n_outputs(), m, |i, j| sys.c()[(i, keep[j])]);
+    StateSpace::new(a, b, c, sys.d().clone()).unwrap()
+}
+
+#[test]
+fn the_mean_square_response_agrees_with_the_lyapunov_oracle_within_its_standard_error() {
+    // 8 realizations of 600 s at the quasi-static level: the realizations' mean square of
+    // each axis against the oracle, judged by its standard error: Student's t with 7 degrees
+    // of freedom exceeds 4.5 in magnitude with probability 0.3 % per axis.
+    const RZ: usize = 8;
+    let text = scenario(&study_keys(&["quasi-static"], &["physics"], RZ))
+        .replace("duration_s = 60.0", "duration_s = 600.0")
+        .replace("nperseg = 1024", "nperseg = 4096");
+    let results = resolve(&text).unwrap().execute(&mut |_| {}).unwrap();
+    let table = &results.studies["fid"].table;
+    for (axis, expected) in expected_mean_square(&text, 600.0) {
+        let ms: Vec<f64> =
+            table.column(&format!("ceti_rms_{axis}")).unwrap().iter().map(|r| r * r).collect();
+        let mean = ms.iter().sum::<f64>() / RZ as f64;
+        let sd = (ms.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (RZ - 1) as f64).sqrt();
+        let t = (mean - expected) / (sd / (RZ as f64).sqrt());
+        assert!(t.abs() < 4.5, "{axis}: mean square {mean:.5e}, oracle {expected:.5e}, t = {t:.2}");
+        eprintln!("{axis}: mean square {mean:.5e} oracle {expected:.5e} t = {t:.2}");
+    }
+}
