@@ -263,9 +263,10 @@ fn malformed_scenarios_fail_with_one_line_naming_file_and_key() {
         ),
         (
             "bad_weighting.toml",
-            good.replace(
+            good.replacen(
                 "vehicle = \"uh60\"\nbt = \"columns\"",
                 "vehicle = \"uh60\"\nbt = \"columns\"\nweighting = \"heavy\"",
+                1,
             ),
             "unknown variant `heavy`",
         ),
