@@ -130,7 +130,8 @@ impl ValidBatchMeans {
     /// correlation kept: with `A = mean(x^2)`, `C = mean(y^2)` over the used samples and
     /// `R = sqrt(C / A)`, the batch means of `z_i = (R / 2) (y_i^2 / C - x_i^2 / A)` give
     /// `se(R)` (and the correlation time, of `z`). Records driven by one noise have a ratio
-    /// far better determined than either RMS. An identically zero `x` is an error.
+    /// far better determined than either RMS. An identically zero `x` is an error; an
+    /// identically zero `y` gives 0 with standard error 0.
     pub fn rms_ratio(&self, x: &[f64], y: &[f64]) -> Result<Estimate> {
         if x.len() != y.len() {
             return Err(AnalysisError::LengthMismatch {
@@ -149,6 +150,14 @@ impl ValidBatchMeans {
             });
         }
         let r = (c / a).sqrt();
+        if c == 0.0 {
+            // an identically zero test record: the ratio is 0 with no sampling error
+            return Ok(Estimate {
+                value: 0.0,
+                standard_error: 0.0,
+                ..self.mean(&vec![0.0; used])?
+            });
+        }
         let z: Vec<f64> = x[..used]
             .iter()
             .zip(&y[..used])

@@ -142,5 +142,7 @@ fn the_rms_ratio_of_correlated_records_has_the_delta_method_variance_and_covers_
     let e = bm.rms_ratio(&x, &y).unwrap();
     assert!((e.value - 2.5).abs() < 1e-14 && e.standard_error < 1e-14);
     assert!(bm.rms_ratio(&vec![0.0; N], &x).is_err());
+    let zero = bm.rms_ratio(&x, &vec![0.0; N]).unwrap();
+    assert_eq!((zero.value, zero.standard_error), (0.0, 0.0));
     assert!(bm.rms_ratio(&x[..N - 1], &x).is_err());
 }

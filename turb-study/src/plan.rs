@@ -143,6 +143,7 @@ impl Plan {
             vehicles: vehicles.iter().map(|(k, v)| (k.clone(), v.summary.clone())).collect(),
             sources: source_info,
             rms: spectra.rms,
+            mean: spectra.mean,
             compare: spectra.compare,
             coherence: spectra.coherences.iter().map(|p| (p.key(), p.band.clone())).collect(),
             studies: studies.iter().map(|(k, r)| (k.clone(), r.summary.clone())).collect(),
@@ -264,6 +265,8 @@ impl Plan {
             let psds = spectra::psds(ser, &self.welch).context(|| format!("key '{table}.{k}'"))?;
             out.psds.insert(k.clone(), psds);
             out.rms.insert(k.clone(), spectra::rms(ser).context(|| format!("key '{table}.{k}'"))?);
+            out.mean
+                .insert(k.clone(), spectra::means(ser).context(|| format!("key '{table}.{k}'"))?);
             let record = crate::convert::PsdRecord::new(&s.analysis.welch, fs, format!("{k}.csv"));
             out.records.insert(k.clone(), record);
         }
@@ -303,6 +306,7 @@ struct SpectraOutputs {
     psds: BTreeMap<String, Vec<turb_analysis::Spectrum>>,
     records: BTreeMap<String, crate::convert::PsdRecord>,
     rms: BTreeMap<String, BTreeMap<String, f64>>,
+    mean: BTreeMap<String, BTreeMap<String, f64>>,
     compare: BTreeMap<String, BTreeMap<String, crate::summary::RmsComparison>>,
     coherences: Vec<PairCoherence>,
 }

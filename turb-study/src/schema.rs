@@ -426,6 +426,11 @@ pub struct CetiSource {
     /// The alternative published UH-60 coefficient set.
     #[serde(default)]
     pub alternative: bool,
+    /// The white noise: `unit-intensity` (default; statistics independent of the step) or
+    /// `unit-variance-samples` (MATLAB `randn` held over each step: intensity dt, so every
+    /// RMS scales with sqrt(dt)).
+    #[serde(default)]
+    pub noise: turb_ceti::NoiseConvention,
     /// Seed (default: the scenario's).
     pub seed: Option<u64>,
 }

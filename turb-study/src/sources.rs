@@ -11,9 +11,7 @@ use crate::summary::{
     MappingDiagnostics, NormalizedEnsemble, SourceRecord, TheoreticalRecord, WindRecord,
 };
 use std::path::Path;
-use turb_ceti::{
-    CetiKind, FirstOrderCeti, NoiseConvention, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients,
-};
+use turb_ceti::{CetiKind, FirstOrderCeti, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients};
 use turb_ensemble::EnsembleConfig;
 use turb_filters::ValidGustConfig;
 use turb_lti_sim::{Interpolation, TransferFunction, lsim};
@@ -86,8 +84,9 @@ fn ensemble(cfg: &ValidGustConfig, n: usize, realizations: usize) -> Result<Ense
 }
 
 /// A CETI source: the control histories of the UH-60 (four channels, in) or the Iris+
-/// (`lon`, rad/s) CETI model driven by unit-intensity white noise.
+/// (`lon`, rad/s) CETI model driven by white noise of the source's convention.
 pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, SourceRecord)> {
+    let noise = c.noise.name().to_string();
     let (tfs, channels, info) = if c.model == CetiKind::Uh60 {
         let m = uh60_ceti(c)?;
         let tfs = m.transfer_functions().context(|| "uh60 CETI".into())?.to_vec();
@@ -97,6 +96,9 @@ pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, 
             u0_ft_s: c.u0_ft_s,
             length_ft: c.length_ft,
             cyclic_rms_closed_form_in: m.cyclic_rms_closed_form(),
+            cyclic_rms_predicted_in: turb_ceti::predicted_variance(&tfs[..1], dt_s, c.noise)?[0]
+                .sqrt(),
+            noise,
         };
         let channels = UH60_CHANNELS.map(|c| (c, "in")).to_vec();
         (tfs, channels, info)
@@ -108,11 +110,14 @@ pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, 
             gain: m.gain,
             break_rad_s: m.break_rad_s,
             rms_closed_form: m.gain / (2.0 * m.break_rad_s).sqrt(),
+            rms_predicted: turb_ceti::predicted_variance(std::slice::from_ref(&tf), dt_s, c.noise)?
+                [0]
+            .sqrt(),
+            noise,
         };
         (vec![tf], vec![("lon", "rad/s")], info)
     };
-    let h = turb_ceti::record(&tfs, &channels, dt_s, n, seed, NoiseConvention::UnitIntensity)
-        .context(|| "CETI".into())?;
+    let h = turb_ceti::record(&tfs, &channels, dt_s, n, seed, c.noise).context(|| "CETI".into())?;
     Ok((h, SourceRecord::Ceti(info)))
 }
 

@@ -32,6 +32,15 @@ pub fn rms(ser: &Signals) -> Result<BTreeMap<String, f64>> {
     Ok(r)
 }
 
+/// The mean of every channel of `ser`.
+pub fn means(ser: &Signals) -> Result<BTreeMap<String, f64>> {
+    let mut r = BTreeMap::new();
+    for (name, _, c) in ser.iter() {
+        r.insert(name.to_string(), turb_analysis::mean(c)?);
+    }
+    Ok(r)
+}
+
 /// The RMS of each channel two series share, with batch-means standard errors
 /// ([`RmsStandardErrors`]).
 pub fn compare(reference: &Signals, test: &Signals) -> Result<BTreeMap<String, RmsComparison>> {

@@ -23,8 +23,11 @@ pub struct Summary {
     pub vehicles: BTreeMap<String, VehicleSummary>,
     /// Each source's parameters and closed forms (one record per kind).
     pub sources: BTreeMap<String, SourceRecord>,
-    /// RMS of each channel of each series (its unit).
+    /// RMS of each channel of each series (its unit; the mean is not removed).
     pub rms: BTreeMap<String, BTreeMap<String, f64>>,
+    /// Mean of each channel of each series over the record (its unit): with the RMS it
+    /// gives the standard deviation, `sqrt(rms^2 - mean^2)`.
+    pub mean: BTreeMap<String, BTreeMap<String, f64>>,
     /// `<test>_vs_<reference>`: the RMS of each shared channel of a compared pair.
     pub compare: BTreeMap<String, BTreeMap<String, RmsComparison>>,
     /// `<test>_vs_<reference>`: the mean coherence of each shared channel over 0.1-10 rad/s.
@@ -281,8 +284,13 @@ pub enum CetiRecord {
         u0_ft_s: Option<f64>,
         /// Scale length, ft.
         length_ft: f64,
-        /// Closed-form RMS of the cyclic channels, in.
+        /// Closed-form RMS of the cyclic channels under unit-intensity noise, in.
         cyclic_rms_closed_form_in: f64,
+        /// RMS of the cyclic channels predicted for the record's noise convention and step
+        /// (the discrete stationary variance), in.
+        cyclic_rms_predicted_in: f64,
+        /// The noise convention (`unit-intensity`, `unit-variance-samples`).
+        noise: String,
     },
     /// The Iris+ first-order CETI `K / (s + a)`.
     IrisPlus {
@@ -292,8 +300,12 @@ pub enum CetiRecord {
         gain: f64,
         /// `a`, rad/s.
         break_rad_s: f64,
-        /// `K / sqrt(2 a)`, rad/s.
+        /// `K / sqrt(2 a)`, rad/s (unit-intensity noise).
         rms_closed_form: f64,
+        /// RMS predicted for the record's noise convention and step, rad/s.
+        rms_predicted: f64,
+        /// The noise convention (`unit-intensity`, `unit-variance-samples`).
+        noise: String,
     },
 }
 

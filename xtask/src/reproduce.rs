@@ -231,7 +231,7 @@ mod tests {
             .as_f64()
             .unwrap();
         let row = report.lines().find(|l| l.starts_with("| v, ft/s |")).unwrap();
-        assert!(row.contains(&format!("| {:.0} % |", 100.0 * v)), "{row} vs {v}");
+        assert!(row.contains(&format!("| {:.1} % ± ", 100.0 * v)), "{row} vs {v}");
         // Every image the report shows was written.
         for l in report.lines().filter(|l| l.starts_with("![")) {
             let path = &l[l.find("](").unwrap() + 2..l.len() - 1];
