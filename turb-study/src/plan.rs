@@ -144,6 +144,7 @@ impl Plan {
             sources: source_info,
             rms: spectra.rms,
             mean: spectra.mean,
+            rms_standard_error: spectra.rms_standard_error,
             compare: spectra.compare,
             coherence: spectra.coherences.iter().map(|p| (p.key(), p.band.clone())).collect(),
             studies: studies.iter().map(|(k, r)| (k.clone(), r.summary.clone())).collect(),
@@ -265,8 +266,10 @@ impl Plan {
             let psds = spectra::psds(ser, &self.welch).context(|| format!("key '{table}.{k}'"))?;
             out.psds.insert(k.clone(), psds);
             out.rms.insert(k.clone(), spectra::rms(ser).context(|| format!("key '{table}.{k}'"))?);
-            out.mean
-                .insert(k.clone(), spectra::means(ser).context(|| format!("key '{table}.{k}'"))?);
+            let at = || format!("key '{table}.{k}'");
+            out.mean.insert(k.clone(), spectra::means(ser).context(at)?);
+            out.rms_standard_error
+                .insert(k.clone(), spectra::rms_standard_errors(ser).context(at)?);
             let record = crate::convert::PsdRecord::new(&s.analysis.welch, fs, format!("{k}.csv"));
             out.records.insert(k.clone(), record);
         }
@@ -307,6 +310,7 @@ struct SpectraOutputs {
     records: BTreeMap<String, crate::convert::PsdRecord>,
     rms: BTreeMap<String, BTreeMap<String, f64>>,
     mean: BTreeMap<String, BTreeMap<String, f64>>,
+    rms_standard_error: BTreeMap<String, BTreeMap<String, f64>>,
     compare: BTreeMap<String, BTreeMap<String, crate::summary::RmsComparison>>,
     coherences: Vec<PairCoherence>,
 }

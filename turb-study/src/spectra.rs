@@ -32,6 +32,19 @@ pub fn rms(ser: &Signals) -> Result<BTreeMap<String, f64>> {
     Ok(r)
 }
 
+/// The batch-means standard error of the RMS of every channel of `ser` (20 batches,
+/// [`turb_analysis::ValidBatchMeans::rms`]); empty for a record of fewer than 40 samples.
+pub fn rms_standard_errors(ser: &Signals) -> Result<BTreeMap<String, f64>> {
+    let mut r = BTreeMap::new();
+    let Ok(bm) = turb_analysis::BatchMeans::new(ser.dt_s()).check(ser.len()) else {
+        return Ok(r);
+    };
+    for (name, _, c) in ser.iter() {
+        r.insert(name.to_string(), bm.rms(c)?.standard_error);
+    }
+    Ok(r)
+}
+
 /// The mean of every channel of `ser`.
 pub fn means(ser: &Signals) -> Result<BTreeMap<String, f64>> {
     let mut r = BTreeMap::new();

@@ -25,6 +25,9 @@ pub struct Summary {
     pub sources: BTreeMap<String, SourceRecord>,
     /// RMS of each channel of each series (its unit; the mean is not removed).
     pub rms: BTreeMap<String, BTreeMap<String, f64>>,
+    /// Batch-means standard error of each RMS (20 batches; its unit), as the compared pairs'
+    /// `standard_errors`; optimistic where a batch is not much longer than the slowest mode.
+    pub rms_standard_error: BTreeMap<String, BTreeMap<String, f64>>,
     /// Mean of each channel of each series over the record (its unit): with the RMS it
     /// gives the standard deviation, `sqrt(rms^2 - mean^2)`.
     pub mean: BTreeMap<String, BTreeMap<String, f64>>,

@@ -88,6 +88,8 @@ fn realization_zero_is_the_scenarios_own_simulation_and_the_errors_are_the_table
         assert_eq!(se.rel_diff, bm.rms_ratio(a, b).unwrap().standard_error, "{axis}");
         assert_eq!(se.test_rms, bm.rms(b).unwrap().standard_error, "{axis}");
         assert_eq!(se.batch_length_s, 3.0, "{axis}");
+        let rms_se = results.summary.rms_standard_error["sim_ade"][axis];
+        assert_eq!(rms_se, se.test_rms, "{axis}: the series' own RMS error");
         assert!(se.reference_rms > 0.0 && se.rel_diff_correlation_time_s > 0.0, "{axis}");
     }
     means_and_errors_are_those_of_the_table(rec, table);
