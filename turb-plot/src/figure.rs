@@ -54,6 +54,9 @@ pub struct Panel {
     pub x_range: Option<[f64; 2]>,
     /// An x interval shaded behind the lines (an analysis band), with its legend text.
     pub shade_x: Option<([f64; 2], String)>,
+    /// Names of the integer abscissae 0, 1, 2, ... (categories such as fidelity levels): the
+    /// x ticks at those integers carry the names, the others no label.
+    pub x_categories: Option<Vec<String>>,
 }
 
 /// A grid of line panels under one title.

@@ -178,6 +178,15 @@ fn sci(v: &f64) -> String {
     }
 }
 
+/// The name of category `v` when `v` is (to 1e-9) one of the integers 0, 1, ..., else none.
+fn category_label(names: &[String], v: f64) -> String {
+    let k = v.round();
+    if (v - k).abs() > 1e-9 || k < 0.0 {
+        return String::new();
+    }
+    names.get(k as usize).cloned().unwrap_or_default()
+}
+
 /// `v` to `digits` significant digits: fixed notation from 1e-3 to 1e5, else scientific.
 fn significant(v: f64, digits: usize) -> String {
     if v == 0.0 || !v.is_finite() {
@@ -283,7 +292,11 @@ where
         .y_desc(&p.y_label)
         .label_style(("sans-serif", 14))
         .axis_desc_style(("sans-serif", 16))
-        .x_label_formatter(&|v| if p.log_x { sci_log(v) } else { sci_linear(*v, spans.0) })
+        .x_label_formatter(&|v| match &p.x_categories {
+            Some(names) => category_label(names, *v),
+            None if p.log_x => sci_log(v),
+            None => sci_linear(*v, spans.0),
+        })
         .y_label_formatter(&|v| if p.log_y { sci_log(v) } else { sci_linear(*v, spans.1) })
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
@@ -642,6 +655,11 @@ mod tests {
         assert_eq!(sci_log(&0.02), "0.02");
         assert_eq!(sci_log(&0.03), "");
         assert_eq!(sci_log(&1e-6), "1e-6");
+        let names = ["quasi-static".to_string(), "full".to_string()];
+        assert_eq!(category_label(&names, 1.0), "full");
+        assert_eq!(category_label(&names, 0.5), "");
+        assert_eq!(category_label(&names, 2.0), "");
+        assert_eq!(category_label(&names, -1.0), "");
         assert_eq!(significant(0.012345, 3), "0.0123");
         assert_eq!(significant(4.6712, 3), "4.67");
         assert_eq!(significant(1234.5, 3), "1234");

@@ -67,6 +67,8 @@ struct VariantModel {
 struct LevelModel {
     level: Fidelity,
     closed: LinearVehicle,
+    /// For each vehicle input, the CETI channel that drives it (the others are held at 0).
+    drive: Vec<Option<usize>>,
     states: usize,
     through_actuators: bool,
     max_pq: f64,
@@ -76,8 +78,16 @@ struct LevelModel {
 /// What one realization at one level gives, per axis.
 struct Run {
     ceti_rms: [f64; 6],
+    /// Whether the CETI reaches the axis ([`EXCITED_FRACTION`]); the coherence and band
+    /// ratios of the others are not computed (NaN here, absent from the summary).
+    excited: [bool; 6],
     variants: Vec<VariantRun>,
 }
+
+/// An axis whose CETI response RMS is below this fraction of the largest one (in any unit)
+/// is not excited (a longitudinal CETI leaves the lateral axes at round-off): its relative
+/// difference, coherence and band ratios would be ratios of round-off.
+pub const EXCITED_FRACTION: f64 = 1e-6;
 
 /// One gust matrix's share of a [`Run`].
 struct VariantRun {
@@ -107,10 +117,14 @@ pub fn ceti_ade_fidelity(k: &str, f: &FidelityStudy, s: &Scenario) -> Result<Stu
     let dt = s.scenario.dt_s;
     let n = crate::checks::samples(s).map_err(StudyError::Invalid)?;
     let wp = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?;
+    let channels: Vec<String> =
+        crate::sources::ceti_channels(c).iter().map(|(name, _)| name.to_string()).collect();
     let models: Vec<LevelModel> = f
         .levels
         .iter()
-        .map(|l| level_model(&f.preset, *l, &f.bt).context(|| format!("{} at {l}", f.preset)))
+        .map(|l| {
+            level_model(&f.preset, *l, &f.bt, &channels).context(|| format!("{} at {l}", f.preset))
+        })
         .collect::<Result<_>>()?;
     let jobs: Vec<(usize, usize)> =
         (0..models.len()).flat_map(|i| (0..f.realizations).map(move |r| (i, r))).collect();
@@ -140,17 +154,41 @@ pub fn ceti_ade_fidelity(k: &str, f: &FidelityStudy, s: &Scenario) -> Result<Stu
 }
 
 /// The closed loop of `preset` at `level` and the ADE fit of each gust matrix.
-fn level_model(preset: &str, level: Fidelity, variants: &[BtVariant]) -> Result<LevelModel> {
+/// The CETI channels `channels` must be inputs of the vehicle; `B_CETI` is made of their
+/// columns (an Iris CETI drives `lon` alone).
+fn level_model(
+    preset: &str,
+    level: Fidelity,
+    variants: &[BtVariant],
+    channels: &[String],
+) -> Result<LevelModel> {
     let open = presets::preset_at(preset, level)
         .ok_or_else(|| StudyError::Invalid(format!("'{preset}' is not a preset")))??;
     let (closed, _) = Stabilization::Mirror.apply(&open)?;
-    let b_ceti = control_matrix_at_actuator_outputs(&open)?;
-    let through_actuators = b_ceti != *open.b();
+    let inputs = open.input_names();
+    let cols: Vec<usize> = channels
+        .iter()
+        .map(|c| {
+            inputs.iter().position(|i| i == c).ok_or_else(|| {
+                StudyError::Invalid(format!(
+                    "the CETI channel '{c}' is not an input of {preset} ({})",
+                    inputs.join(", ")
+                ))
+            })
+        })
+        .collect::<Result<_>>()?;
+    let drive = (0..inputs.len()).map(|i| cols.iter().position(|&c| c == i)).collect();
+    let take = |m: &turb_lti_sim::Matrix| {
+        turb_lti_sim::Matrix::from_fn(m.nrows(), cols.len(), |i, j| m[(i, cols[j])])
+    };
+    let (b_eff, b) = (control_matrix_at_actuator_outputs(&open)?, open.b());
+    let through_actuators = b_eff != *b;
+    let (b_ceti, b_direct) = (take(&b_eff), take(b));
     let mut models = Vec::new();
     for v in variants {
         let bt = gust_matrix(&open, *v);
         let map = AdeMapping::weighted(&bt, &b_ceti, Weighting::None, None)?;
-        let direct = AdeMapping::weighted(&bt, open.b(), Weighting::None, None)?;
+        let direct = AdeMapping::weighted(&bt, &b_direct, Weighting::None, None)?;
         let flown = closed.with_gust_matrix(bt)?;
         models.push(VariantModel {
             variant: *v,
@@ -161,6 +199,7 @@ fn level_model(preset: &str, level: Fidelity, variants: &[BtVariant]) -> Result<
     }
     Ok(LevelModel {
         level,
+        drive,
         states: open.n_states(),
         through_actuators,
         max_pq: max_pq_column_entry(&open),
@@ -190,7 +229,7 @@ fn run_one(
     wp: &ValidWelch,
 ) -> Result<Run> {
     let (ceti, _) = crate::sources::ceti(c, dt, n, seed)?;
-    let ceti_resp = m.closed.control_response(&ceti)?;
+    let ceti_resp = m.closed.control_response(&all_inputs(m, &ceti)?)?;
     let mut ceti_rms = [0.0; 6];
     let mut ceti_psd = Vec::new();
     for (a, axis) in GUST_CHANNELS.iter().enumerate() {
@@ -198,20 +237,50 @@ fn run_one(
         ceti_rms[a] = turb_analysis::rms(x)?;
         ceti_psd.push(wp.psd(x)?);
     }
+    let largest = ceti_rms.iter().copied().fold(0.0, f64::max);
+    let excited = ceti_rms.map(|r| r > EXCITED_FRACTION * largest);
+    let reference = Reference { response: &ceti_resp, psd: &ceti_psd, excited };
     let variants = m
         .variants
         .iter()
-        .map(|v| variant_run(v, &ceti, (&ceti_resp, &ceti_psd), m.closed.gust_units(), wp))
+        .map(|v| variant_run(v, &ceti, &reference, m.closed.gust_units(), wp))
         .collect::<Result<_>>()?;
-    Ok(Run { ceti_rms, variants })
+    Ok(Run { ceti_rms, excited, variants })
+}
+
+/// The vehicle's inputs from the CETI channels, zero where no channel drives one.
+fn all_inputs(m: &LevelModel, ceti: &Signals) -> Result<Signals> {
+    let (names, units): (Vec<String>, Vec<String>) = m.closed.inputs().iter().cloned().unzip();
+    let channels: Vec<Vec<f64>> = m
+        .drive
+        .iter()
+        .zip(&units)
+        .map(|(d, unit)| match d {
+            Some(j) if ceti.units()[*j] != *unit => Err(StudyError::Invalid(format!(
+                "the CETI channel '{}' is in {}, the vehicle's input in {unit}",
+                ceti.names()[*j],
+                ceti.units()[*j]
+            ))),
+            Some(j) => Ok(ceti.channel_at(*j).to_vec()),
+            None => Ok(vec![0.0; ceti.len()]),
+        })
+        .collect::<Result<_>>()?;
+    Ok(Signals::from_channels(ceti.dt_s(), names, units, channels)?)
+}
+
+/// The CETI response of one run, its PSDs and the axes it excites.
+struct Reference<'a> {
+    response: &'a Signals,
+    psd: &'a [Spectrum],
+    excited: [bool; 6],
 }
 
 /// The ADE gusts of one gust matrix and the response they drive, against the CETI's
-/// response and its PSDs.
+/// response and its PSDs on the axes it excites.
 fn variant_run(
     v: &VariantModel,
     ceti: &Signals,
-    (ceti_resp, ceti_psd): (&Signals, &[Spectrum]),
+    reference: &Reference,
     units: [&str; 6],
     wp: &ValidWelch,
 ) -> Result<VariantRun> {
@@ -220,21 +289,24 @@ fn variant_run(
     let mut out = VariantRun {
         gust_rms: [0.0; 6],
         ade_rms: [0.0; 6],
-        coherence_band: [0.0; 6],
-        coherence_6_12: [0.0; 6],
-        psd_ratio_db: [[0.0; 6]; 4],
+        coherence_band: [f64::NAN; 6],
+        coherence_6_12: [f64::NAN; 6],
+        psd_ratio_db: [[f64::NAN; 6]; 4],
     };
     let band_hz = BAND_RAD_S.map(|w| w / (2.0 * PI));
     for (a, axis) in GUST_CHANNELS.iter().enumerate() {
         out.gust_rms[a] = turb_analysis::rms(gusts.channel(axis)?)?;
-        let (x, y) = (ceti_resp.channel(axis)?, resp.channel(axis)?);
+        let (x, y) = (reference.response.channel(axis)?, resp.channel(axis)?);
         out.ade_rms[a] = turb_analysis::rms(y)?;
+        if !reference.excited[a] {
+            continue;
+        }
         let coh = wp.coherence(x, y)?;
         out.coherence_band[a] = band_mean(&coh, band_hz, axis)?;
         out.coherence_6_12[a] = band_mean(&coh, COHERENCE_BAND_HZ, axis)?;
         let psd = wp.psd(y)?;
         for (b, (_, band)) in PSD_BANDS_HZ.iter().enumerate() {
-            out.psd_ratio_db[b][a] = power_ratio_db(&psd, &ceti_psd[a], *band, axis)?;
+            out.psd_ratio_db[b][a] = power_ratio_db(&psd, &reference.psd[a], *band, axis)?;
         }
     }
     Ok(out)
@@ -271,12 +343,26 @@ fn mean_se(x: &[f64]) -> Result<MeanSe> {
 
 /// Per-axis [`mean_se`] of a per-realization quantity.
 fn per_axis(runs: usize, value: impl Fn(usize, usize) -> f64) -> Result<BTreeMap<String, MeanSe>> {
+    per_axis_on([true; 6], runs, value)
+}
+
+/// [`per_axis`] on the axes marked in `on` only.
+fn per_axis_on(
+    on: [bool; 6],
+    runs: usize,
+    value: impl Fn(usize, usize) -> f64,
+) -> Result<BTreeMap<String, MeanSe>> {
     let mut m = BTreeMap::new();
-    for (a, axis) in GUST_CHANNELS.iter().enumerate() {
+    for (a, axis) in GUST_CHANNELS.iter().enumerate().filter(|(a, _)| on[*a]) {
         let x: Vec<f64> = (0..runs).map(|r| value(r, a)).collect();
         m.insert(axis.to_string(), mean_se(&x)?);
     }
     Ok(m)
+}
+
+/// The axes every run excites.
+fn excited_in_all<'a>(runs: impl IntoIterator<Item = &'a Run>) -> [bool; 6] {
+    runs.into_iter().fold([true; 6], |acc, r| std::array::from_fn(|a| acc[a] && r.excited[a]))
 }
 
 /// `10 log10(sum G_ade / sum G_ceti)` over the bins in `[lo, hi]` Hz, dB; an error when
@@ -303,12 +389,14 @@ fn power_ratio_db(ade: &Spectrum, ceti: &Spectrum, [lo, hi]: [f64; 2], axis: &st
 /// The summary of one level from its runs.
 fn level_record(m: &LevelModel, runs: &[Run]) -> Result<FidelityLevelRecord> {
     let r = runs.len();
+    let on = excited_in_all(runs);
     let mut bt = BTreeMap::new();
     for (j, v) in m.variants.iter().enumerate() {
         let vr = |run: usize| &runs[run].variants[j];
         let mut psd_ratio_db = BTreeMap::new();
         for (b, (key, _)) in PSD_BANDS_HZ.iter().enumerate() {
-            psd_ratio_db.insert(key.to_string(), per_axis(r, |k, a| vr(k).psd_ratio_db[b][a])?);
+            let ratio = per_axis_on(on, r, |k, a| vr(k).psd_ratio_db[b][a])?;
+            psd_ratio_db.insert(key.to_string(), ratio);
         }
         let record = FidelityBtRecord {
             residual: v.map.residual,
@@ -317,9 +405,9 @@ fn level_record(m: &LevelModel, runs: &[Run]) -> Result<FidelityLevelRecord> {
             condition_number: v.map.condition_number,
             gust_rms: per_axis(r, |k, a| vr(k).gust_rms[a])?,
             ade_rms: per_axis(r, |k, a| vr(k).ade_rms[a])?,
-            rel_diff: per_axis(r, |k, a| vr(k).ade_rms[a] / runs[k].ceti_rms[a] - 1.0)?,
-            coherence_0p1_10_rad_s: per_axis(r, |k, a| vr(k).coherence_band[a])?,
-            coherence_6_12_hz: per_axis(r, |k, a| vr(k).coherence_6_12[a])?,
+            rel_diff: per_axis_on(on, r, |k, a| vr(k).ade_rms[a] / runs[k].ceti_rms[a] - 1.0)?,
+            coherence_0p1_10_rad_s: per_axis_on(on, r, |k, a| vr(k).coherence_band[a])?,
+            coherence_6_12_hz: per_axis_on(on, r, |k, a| vr(k).coherence_6_12[a])?,
             psd_ratio_db,
         };
         bt.insert(v.variant.name().to_string(), record);
@@ -329,6 +417,12 @@ fn level_record(m: &LevelModel, runs: &[Run]) -> Result<FidelityLevelRecord> {
         b_ceti: if m.through_actuators { "actuator-outputs" } else { "inputs" }.into(),
         max_abs_pq_column_entry: m.max_pq,
         variant_mapping_rel_diff: variant_mapping_rel_diff(m),
+        excited_axes: GUST_CHANNELS
+            .iter()
+            .zip(on)
+            .filter(|(_, e)| *e)
+            .map(|(a, _)| a.to_string())
+            .collect(),
         ceti_rms: per_axis(r, |k, a| runs[k].ceti_rms[a])?,
         bt,
     })
@@ -343,14 +437,24 @@ fn variant_mapping_rel_diff(m: &LevelModel) -> Option<f64> {
 }
 
 /// Every run as a row: `level` and `bt` (indices into the study's `levels` and `bt` lists),
-/// `realization`, then per axis the CETI and ADE response RMS, the coherence means and the
-/// gust-component RMS.
+/// `realization`, then per axis the CETI and ADE response RMS and the gust-component RMS,
+/// and the coherence means of the axes excited in every run.
 fn runs_table(models: &[LevelModel], runs: &[Run], realizations: usize) -> Table {
+    let on = excited_in_all(runs);
+    let axes = |q: &str, all: bool| -> Vec<String> {
+        GUST_CHANNELS
+            .iter()
+            .zip(on)
+            .filter(|(_, e)| all || *e)
+            .map(|(a, _)| format!("{q}_{a}"))
+            .collect()
+    };
     let mut names = vec!["level".to_string(), "bt".into(), "realization".into()];
-    let quantities =
-        ["ceti_rms", "ade_rms", "coherence_0p1_10_rad_s", "coherence_6_12_hz", "gust_rms"];
-    for q in quantities {
-        names.extend(GUST_CHANNELS.iter().map(|a| format!("{q}_{a}")));
+    for q in ["ceti_rms", "ade_rms", "gust_rms"] {
+        names.extend(axes(q, true));
+    }
+    for q in ["coherence_0p1_10_rad_s", "coherence_6_12_hz"] {
+        names.extend(axes(q, false));
     }
     let mut cols = vec![Vec::new(); names.len()];
     for (i, m) in models.iter().enumerate() {
@@ -359,10 +463,11 @@ fn runs_table(models: &[LevelModel], runs: &[Run], realizations: usize) -> Table
                 let run = &runs[i * realizations + r];
                 let v = &run.variants[j];
                 let mut row = vec![i as f64, j as f64, r as f64];
-                for values in
-                    [run.ceti_rms, v.ade_rms, v.coherence_band, v.coherence_6_12, v.gust_rms]
-                {
+                for values in [run.ceti_rms, v.ade_rms, v.gust_rms] {
                     row.extend(values);
+                }
+                for values in [v.coherence_band, v.coherence_6_12] {
+                    row.extend(values.iter().zip(on).filter(|(_, e)| *e).map(|(x, _)| *x));
                 }
                 cols.iter_mut().zip(row).for_each(|(c, x)| c.push(x));
             }
@@ -374,13 +479,11 @@ fn runs_table(models: &[LevelModel], runs: &[Run], realizations: usize) -> Table
 /// A line through the levels with +-2 standard-error bars (unlabelled segments).
 fn with_error_bars(label: &str, colour: usize, values: &[MeanSe]) -> Vec<Line> {
     let x: Vec<f64> = (0..values.len()).map(|i| i as f64).collect();
-    let mut lines = vec![Line {
-        label: label.into(),
-        x: x.clone(),
-        y: values.iter().map(|v| v.mean).collect(),
-        style: LineStyle::Solid,
-        colour,
-    }];
+    let y: Vec<f64> = values.iter().map(|v| v.mean).collect();
+    let mut lines = vec![
+        Line { label: label.into(), x: x.clone(), y: y.clone(), style: LineStyle::Solid, colour },
+        Line { label: String::new(), x: x.clone(), y, style: LineStyle::Points, colour },
+    ];
     for (i, v) in values.iter().enumerate() {
         let e = 2.0 * v.standard_error;
         lines.push(Line {
@@ -406,9 +509,15 @@ fn axis_lines(rec: &FidelityRecord, bt: &str, pick: Pick, scale: f64) -> Vec<Lin
     };
     let mut lines = Vec::new();
     for (c, axis) in GUST_CHANNELS.iter().enumerate() {
-        let v: Vec<MeanSe> =
-            rec.level_order.iter().map(|l| scaled(pick(&rec.levels[l].bt[bt])[*axis])).collect();
-        lines.extend(with_error_bars(axis, c, &v));
+        // an axis not excited at some level has no value there: not drawn
+        let v: Option<Vec<MeanSe>> = rec
+            .level_order
+            .iter()
+            .map(|l| pick(&rec.levels[l].bt[bt]).get(*axis).copied().map(scaled))
+            .collect();
+        if let Some(v) = v {
+            lines.extend(with_error_bars(axis, c, &v));
+        }
     }
     lines
 }
@@ -416,9 +525,8 @@ fn axis_lines(rec: &FidelityRecord, bt: &str, pick: Pick, scale: f64) -> Vec<Lin
 /// Per gust matrix: the relative RMS difference and the coherence over 0.1-10 rad/s of each
 /// axis against the level, with +-2 standard errors.
 fn figure(k: &str, rec: &FidelityRecord, f: &FidelityStudy) -> LineFigure {
-    let levels: Vec<String> =
-        rec.level_order.iter().enumerate().map(|(i, l)| format!("{i} {l}")).collect();
-    let x_label = format!("fidelity level ({})", levels.join(", "));
+    let x_label = "fidelity level".to_string();
+    let categories = Some(rec.level_order.clone());
     let mut panels = Vec::new();
     for b in &f.bt {
         let name = b.name();
@@ -427,6 +535,7 @@ fn figure(k: &str, rec: &FidelityRecord, f: &FidelityStudy) -> LineFigure {
             x_label: x_label.clone(),
             y_label: "relative RMS difference, %".into(),
             lines: axis_lines(rec, name, |r| &r.rel_diff, 100.0),
+            x_categories: categories.clone(),
             ..Panel::default()
         });
         panels.push(Panel {
@@ -434,7 +543,8 @@ fn figure(k: &str, rec: &FidelityRecord, f: &FidelityStudy) -> LineFigure {
             x_label: x_label.clone(),
             y_label: "coherence".into(),
             lines: axis_lines(rec, name, |r| &r.coherence_0p1_10_rad_s, 1.0),
-            y_range: Some([0.0, 1.0]),
+            y_range: Some([0.0, 1.02]),
+            x_categories: categories.clone(),
             ..Panel::default()
         });
     }

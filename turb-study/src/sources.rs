@@ -83,6 +83,15 @@ fn ensemble(cfg: &ValidGustConfig, n: usize, realizations: usize) -> Result<Ense
     Ok(EnsembleRecord { realizations, samples: n, components })
 }
 
+/// The channels of a CETI source with their units: `lat lon ped col` in inches (UH-60), or
+/// `lon` in rad/s (Iris+).
+pub fn ceti_channels(c: &CetiSource) -> Vec<(&'static str, &'static str)> {
+    match c.model {
+        CetiKind::Uh60 => UH60_CHANNELS.map(|c| (c, "in")).to_vec(),
+        CetiKind::IrisPlus => vec![("lon", "rad/s")],
+    }
+}
+
 /// A CETI source: the control histories of the UH-60 (four channels, in) or the Iris+
 /// (`lon`, rad/s) CETI model driven by white noise of the source's convention.
 pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, SourceRecord)> {
@@ -100,8 +109,7 @@ pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, 
                 .sqrt(),
             noise,
         };
-        let channels = UH60_CHANNELS.map(|c| (c, "in")).to_vec();
-        (tfs, channels, info)
+        (tfs, ceti_channels(c), info)
     } else {
         let m = FirstOrderCeti::iris_plus_derived();
         let tf = m.transfer_function().context(|| "iris-plus CETI".into())?;
@@ -115,7 +123,7 @@ pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, 
             .sqrt(),
             noise,
         };
-        (vec![tf], vec![("lon", "rad/s")], info)
+        (vec![tf], ceti_channels(c), info)
     };
     let h = turb_ceti::record(&tfs, &channels, dt_s, n, seed, c.noise).context(|| "CETI".into())?;
     Ok((h, SourceRecord::Ceti(info)))

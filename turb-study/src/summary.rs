@@ -449,6 +449,10 @@ pub struct FidelityLevelRecord {
     /// Relative Frobenius difference of the mappings of `columns` and
     /// `columns-no-phi-theta`, when both are studied: zero means identical gust components.
     pub variant_mapping_rel_diff: Option<f64>,
+    /// The axes the CETI excites in every realization (response RMS above
+    /// [`crate::fidelity::EXCITED_FRACTION`] of the largest); relative differences,
+    /// coherences and band ratios are given for these only.
+    pub excited_axes: Vec<String>,
     /// CETI response RMS per axis (ft/s, rad/s).
     pub ceti_rms: BTreeMap<String, MeanSe>,
     /// Each gust matrix's results, by variant name.

@@ -280,3 +280,35 @@ fn the_mean_square_response_agrees_with_the_lyapunov_oracle_within_its_standard_
         eprintln!("{axis}: mean square {mean:.5e} oracle {expected:.5e} t = {t:.2}");
     }
 }
+
+#[test]
+fn a_one_channel_ceti_drives_its_input_alone_and_only_the_axes_it_reaches_are_judged() {
+    // The Iris CETI drives lon; the 9-state Iris+ has M_q != 0, so the physics q_t column is
+    // parallel to B's lon column: the ADE is exact (residual 0) and the responses agree. The
+    // lateral axes stay at round-off and are left out of the judged quantities.
+    let text = "[scenario]\nname = \"s\"\ntitle = \"t\"\ndt_s = 0.01\nduration_s = 60.0\nseed = 9\n\n\
+        [sources.ceti]\nkind = \"ceti\"\nmodel = \"iris-plus\"\n\n[analysis.welch]\nnperseg = 1024\n\n\
+        [studies.fid]\nkind = \"ceti-ade-fidelity\"\nceti = \"ceti\"\npreset = \"iris-plus\"\n\
+        levels = [\"quasi-static\", \"full\"]\nbt = [\"physics\"]\nrealizations = 2\n";
+    let results = resolve(text).unwrap().execute(&mut |_| {}).unwrap();
+    let StudyRecord::CetiAdeFidelity(rec) = &results.summary.studies["fid"] else { panic!() };
+    let qs = &rec.levels["quasi-static"];
+    assert_eq!(qs.excited_axes, ["u", "q"]);
+    let physics = &qs.bt["physics"];
+    assert!(physics.residual < 1e-12, "{}", physics.residual);
+    for axis in ["u", "q"] {
+        assert!(physics.rel_diff[axis].mean.abs() < 1e-9, "{axis}: {:?}", physics.rel_diff[axis]);
+    }
+    assert!(!physics.rel_diff.contains_key("v") && !physics.coherence_6_12_hz.contains_key("p"));
+    // the lateral responses are round-off against the longitudinal ones
+    assert!(qs.ceti_rms["v"].mean < 1e-9 * qs.ceti_rms["u"].mean);
+    // the full model's rotors take RPM commands through delays: through B the fit is zero
+    let full = &rec.levels["full"];
+    assert_eq!(full.b_ceti, "actuator-outputs");
+    assert_eq!(full.bt["physics"].residual_through_inputs, 1.0);
+    // the table has coherence columns for the axes excited everywhere only
+    let table = &results.studies["fid"].table;
+    assert!(table.column("coherence_6_12_hz_q").is_some());
+    assert!(table.column("coherence_6_12_hz_r").is_none());
+    assert!(table.column("ceti_rms_r").is_some());
+}
