@@ -7,7 +7,9 @@
 //! scenario here) and
 //!
 //! - the CETI response is `x' = A_cl x + B delta`, `delta` the CETI record of seed `s + r`
-//!   (realization `r`; realization 0 is the CETI source's own record);
+//!   (realization `r`; realization 0 is the CETI source's own record) on the inputs it names
+//!   (an Iris CETI drives `lon` alone; the other inputs are held at zero), and `B_CETI` below
+//!   is made of those inputs' columns;
 //! - the ADE response is `x' = A_cl x + Bt x_t`, `x_t = Bt+ B_CETI delta` (`turb_ade`), with
 //!   `B_CETI = B`, or, where the controls act through actuator states (servos, motors, delays:
 //!   the `full` level), `B_CETI` the control matrix at the actuator outputs

@@ -677,8 +677,8 @@ pub struct FidelityStudy {
     /// The CETI source (its model, parameters and seed; realization `r` uses seed + r, so
     /// realization 0 is the source's own record).
     pub ceti: String,
-    /// The vehicle preset (its inputs must be the CETI channels), stabilized by pole
-    /// mirroring at every level.
+    /// The vehicle preset (the CETI channels must be among its inputs; the others are held
+    /// at zero), stabilized by pole mirroring at every level.
     pub preset: String,
     /// Fidelity levels compared, in order.
     pub levels: Vec<turb_vehicles::Fidelity>,
