@@ -155,7 +155,9 @@ impl ValidBatchMeans {
             return Ok(Estimate {
                 value: 0.0,
                 standard_error: 0.0,
-                ..self.mean(&vec![0.0; used])?
+                correlation_time_s: 0.0,
+                batches: self.batches,
+                batch_length: self.length,
             });
         }
         let z: Vec<f64> = x[..used]

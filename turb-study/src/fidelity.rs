@@ -317,14 +317,7 @@ fn variant_run(
 /// The mean of a spectrum over `[lo, hi]` Hz; an error when no bin lies there or the mean is
 /// not finite (a channel without power has no coherence).
 fn band_mean(s: &Spectrum, [lo, hi]: [f64; 2], axis: &str) -> Result<f64> {
-    let v: Vec<f64> = s
-        .frequency_hz
-        .iter()
-        .zip(&s.values)
-        .filter(|(f, _)| **f >= lo && **f <= hi)
-        .map(|(_, v)| *v)
-        .collect();
-    let m = turb_analysis::mean(&v).map_err(|e| {
+    let m = turb_analysis::mean(&crate::spectra::in_band(s, [lo, hi])).map_err(|e| {
         StudyError::Invalid(format!("{axis}: coherence over {lo:.3}-{hi:.3} Hz: {e}"))
     })?;
     if m.is_finite() {
@@ -370,14 +363,7 @@ fn excited_in_all<'a>(runs: impl IntoIterator<Item = &'a Run>) -> [bool; 6] {
 /// `10 log10(sum G_ade / sum G_ceti)` over the bins in `[lo, hi]` Hz, dB; an error when
 /// the band holds no bin or the CETI response has no power there.
 fn power_ratio_db(ade: &Spectrum, ceti: &Spectrum, [lo, hi]: [f64; 2], axis: &str) -> Result<f64> {
-    let sum = |p: &Spectrum| -> f64 {
-        p.frequency_hz
-            .iter()
-            .zip(&p.values)
-            .filter(|(f, _)| **f >= lo && **f <= hi)
-            .map(|(_, v)| v)
-            .sum()
-    };
+    let sum = |p: &Spectrum| -> f64 { crate::spectra::in_band(p, [lo, hi]).iter().sum() };
     let r = 10.0 * (sum(ade) / sum(ceti)).log10();
     if r.is_finite() {
         Ok(r)

@@ -130,6 +130,16 @@ impl PairCoherence {
     }
 }
 
+/// The values of a spectrum at its bins in `[lo, hi]` Hz.
+pub fn in_band(s: &Spectrum, [lo, hi]: [f64; 2]) -> Vec<f64> {
+    s.frequency_hz
+        .iter()
+        .zip(&s.values)
+        .filter(|(f, _)| **f >= lo && **f <= hi)
+        .map(|(_, v)| *v)
+        .collect()
+}
+
 /// The coherence of every channel `a` (reference) and `b` (test) share, with its mean over
 /// the thesis's band of interest, 0.1-10 rad/s.
 pub fn coherence(
@@ -148,13 +158,7 @@ pub fn coherence(
     let mut band = BTreeMap::new();
     for name in &names {
         let coh = wp.coherence(a.channel(name)?, b.channel(name)?)?;
-        let in_band: Vec<f64> = coh
-            .frequency_hz
-            .iter()
-            .zip(&coh.values)
-            .filter(|(f, _)| **f >= lo && **f <= hi)
-            .map(|(_, v)| *v)
-            .collect();
+        let in_band = in_band(&coh, [lo, hi]);
         if in_band.is_empty() {
             return Err(StudyError::Invalid(format!(
                 "no frequency bin of the Welch PSD lies in 0.1-10 rad/s (bin width {:.3} Hz): the record or nperseg is too short",

@@ -58,3 +58,36 @@ fn the_row_norm_fit_does_not_depend_on_the_units_and_the_unweighted_one_does() {
     assert!((residual("weighted_ft") - residual("weighted_m")).abs() < 1e-12);
     assert!((residual("plain_ft") - residual("plain_m")).abs() > 1e-3);
 }
+
+/// The new keys of this change refuse bad values naming the key: the Hybrid scale (NaN,
+/// zero, negative, both keys, a target that is not a theoretical source), a CETI noise or
+/// ADE fit unit that does not exist.
+#[test]
+fn bad_hybrid_noise_and_fit_unit_keys_are_refused_naming_the_key() {
+    let base = "[scenario]\nname = \"s\"\ntitle = \"t\"\ndt_s = 0.01\nduration_s = 10.0\nseed = 1\n\n\
+        [sources.ceti]\nkind = \"ceti\"\nmodel = \"uh60\"\nsigma_ft_s = 3.0\nu0_ft_s = 15.0\n\n\
+        [sources.h]\nkind = \"hybrid\"\nsigma_ft_s = 3.0\nu0_ft_s = 15.0\n";
+    let ade = "\n[vehicles.uh60]\npreset = \"uh60\"\n\n[sources.a]\nkind = \"ade\"\nceti = \"ceti\"\n\
+        vehicle = \"uh60\"\nbt = \"columns\"\n";
+    for (extra, needle) in [
+        ("lateral_scale = nan\n", "sources.h.lateral_scale"),
+        ("lateral_scale = 0.0\n", "sources.h.lateral_scale"),
+        ("lateral_scale = -0.2\n", "sources.h.lateral_scale"),
+        ("lateral_scale = 0.2\ncalibrate_to = \"ceti\"\n", "at most one of lateral_scale"),
+        ("calibrate_to = \"ceti\"\n", "'ceti' is not a theoretical source"),
+        ("calibrate_to = \"nothing\"\n", "'nothing' is not a theoretical source"),
+    ] {
+        let text = format!("{base}{extra}");
+        let e = turb_study::parse(&text, "s.toml").unwrap_err().to_string();
+        assert!(e.contains(needle), "{extra}: {e}");
+    }
+    let noise = base.replace(
+        "u0_ft_s = 15.0\n\n[sources.h]",
+        "u0_ft_s = 15.0\nnoise = \"pink\"\n\n[sources.h]",
+    );
+    let e = turb_study::parse(&noise, "s.toml").unwrap_err().to_string();
+    assert!(e.contains("sources.ceti") && e.contains("pink"), "{e}");
+    let units = format!("{base}{ade}fit_units = \"furlong\"\n");
+    let e = turb_study::parse(&units, "s.toml").unwrap_err().to_string();
+    assert!(e.contains("sources.a") && e.contains("furlong"), "{e}");
+}
