@@ -39,6 +39,6 @@ pub use turb_signals::{SignalError, Signals};
 pub use uncertainty::{BatchMeans, Estimate, ValidBatchMeans};
 pub use welch::{
     Average, ComplexSpectrum, Detrend, MAX_NFFT, Scaling, Spectrum, ValidWelch, WelchAccumulator,
-    WelchParams, coherence, csd, transfer_h1, welch,
+    WelchParams, WelchSizes, coherence, csd, transfer_h1, welch,
 };
 pub use window::Window;

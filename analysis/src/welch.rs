@@ -24,6 +24,7 @@
 //! window and copy, and no allocation after the plan. Mean averages run on all cores with a
 //! fixed chunking of the segments, so results do not depend on the thread count.
 
+mod complex;
 mod stream;
 
 pub use stream::WelchAccumulator;
@@ -165,8 +166,10 @@ impl WelchParams {
         self
     }
 
-    /// Validates against a record of `n_samples` and resolves the defaults.
-    pub fn check(&self, n_samples: usize) -> Result<ValidWelch> {
+    /// The sizes these parameters resolve to for a record of `n_samples`: every check of
+    /// [`WelchParams::check`] but the FFT plan, with nothing allocated, so that the memory
+    /// an estimate will hold ([`WelchSizes::memory_bytes`]) can be judged first.
+    pub fn sizes(&self, n_samples: usize) -> Result<WelchSizes> {
         check_positive("fs_hz", self.fs_hz)?;
         if n_samples == 0 {
             return Err(AnalysisError::TooShort { name: "x", needed: 1, got: 0 });
@@ -202,19 +205,27 @@ impl WelchParams {
                 value: nfft.to_string(),
             });
         }
+        let step = nperseg - noverlap;
+        let n_segments = (n_samples - noverlap) / step;
+        Ok(WelchSizes { nperseg, noverlap, nfft, n_segments, average: self.average })
+    }
+
+    /// Validates against a record of `n_samples` and resolves the defaults (the window and
+    /// the FFT plan are made here: judge [`WelchParams::sizes`]' memory estimate first where
+    /// `nfft` comes from a user).
+    pub fn check(&self, n_samples: usize) -> Result<ValidWelch> {
+        let WelchSizes { nperseg, noverlap, nfft, n_segments, .. } = self.sizes(n_samples)?;
         let win = self.window.samples(nperseg);
         let scale = match self.scaling {
             Scaling::Density => 1.0 / (self.fs_hz * win.iter().map(|w| w * w).sum::<f64>()),
             Scaling::Spectrum => 1.0 / win.iter().sum::<f64>().powi(2),
         };
-        let step = nperseg - noverlap;
-        let n_segments = (n_samples - noverlap) / step;
         Ok(ValidWelch {
             params: self.clone(),
             nperseg,
             noverlap,
             nfft,
-            step,
+            step: nperseg - noverlap,
             n_segments,
             win,
             scale,
@@ -222,6 +233,63 @@ impl WelchParams {
             threads: std::thread::available_parallelism().map_or(1, |n| n.get()),
         })
     }
+}
+
+/// The sizes of a Welch estimate, resolved by [`WelchParams::sizes`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct WelchSizes {
+    /// Segment length, samples.
+    pub nperseg: usize,
+    /// Overlap, samples.
+    pub noverlap: usize,
+    /// FFT length, samples.
+    pub nfft: usize,
+    /// Segments averaged.
+    pub n_segments: usize,
+    /// How they are averaged.
+    pub average: Average,
+}
+
+impl WelchSizes {
+    /// An upper estimate of the bytes a PSD, CSD or coherence holds at its peak with
+    /// `threads` threads, the input record not counted: the window (`8 nperseg`); the FFT
+    /// plan and, per thread, two segment pipelines (input, output and scratch), where the
+    /// transform works at length `m = nfft` when `nfft`'s prime factors are all at most 31
+    /// and at `m = 4 nfft` otherwise (rustfft's Bluestein and Rader plans run an inner
+    /// transform of about twice the next power of two); the per-chunk partial sums and, for
+    /// a median, every segment's periodogram; the output spectra (three of a coherence).
+    /// Measured against the peak resident size of `turb coherence` (2 threads, nfft 2^20
+    /// and the prime 1048583): 1.8 and 1.4 times it.
+    pub fn memory_bytes(&self, threads: usize) -> f64 {
+        let nfft = self.nfft as f64;
+        let bins = (self.nfft / 2 + 1) as f64;
+        let m = if largest_prime_factor(self.nfft) <= 31 { nfft } else { 4.0 * nfft };
+        let pipeline = 8.0 * nfft + 16.0 * bins + 32.0 * m;
+        let threads = threads.max(1) as f64;
+        let held = match self.average {
+            Average::Mean => self.n_segments.div_ceil(CHUNK),
+            Average::Median => self.n_segments,
+        } as f64;
+        8.0 * self.nperseg as f64
+            + 32.0 * m
+            + threads * 2.0 * pipeline
+            + 16.0 * bins * held
+            + 4.0 * 16.0 * nfft
+    }
+}
+
+/// The largest prime factor of `n` (1 for 0 and 1), by trial division.
+fn largest_prime_factor(mut n: usize) -> usize {
+    let mut largest = 1;
+    let mut p = 2;
+    while p * p <= n {
+        while n.is_multiple_of(p) {
+            largest = p;
+            n /= p;
+        }
+        p += 1;
+    }
+    largest.max(if n > 1 { n } else { 1 })
 }
 
 /// The largest FFT length [`WelchParams::check`] accepts: 2^30 points, 8 GiB per real
@@ -327,12 +395,18 @@ impl ValidWelch {
     }
 
     fn check_len(&self, name: &'static str, x: &[f64]) -> Result<()> {
-        let expected = self.n_segments * self.step + self.noverlap;
-        // any length giving the same number of segments is accepted
-        if x.len() < expected || (x.len() - self.noverlap) / self.step != self.n_segments {
-            return Err(AnalysisError::LengthMismatch { name, left: x.len(), right: expected });
-        }
+        self.check_count(name, x.len())?;
         check_finite(name, x)
+    }
+
+    /// A record of `len` samples gives the checked number of segments (any length that
+    /// does is accepted).
+    fn check_count(&self, name: &'static str, len: usize) -> Result<()> {
+        let expected = self.n_segments * self.step + self.noverlap;
+        if len < expected || (len - self.noverlap) / self.step != self.n_segments {
+            return Err(AnalysisError::LengthMismatch { name, left: len, right: expected });
+        }
+        Ok(())
     }
 
     /// Per-bin one-sided factor (2 except DC and an even-nfft Nyquist bin), or 1.

@@ -63,12 +63,26 @@ pub fn check_shape(name: &'static str, m: &Matrix, rows: usize, cols: usize) -> 
     Ok(())
 }
 
-/// Checks that a time step (or any strictly positive scalar) is finite and > 0.
+/// Checks that a time step (or any strictly positive scalar) is finite and > 0, and a
+/// normal number (at least `f64::MIN_POSITIVE`, 2.2e-308): a subnormal step has lost its
+/// precision, and `dt / 2` of a Tustin map would round it again.
 pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
-    if !(value.is_finite() && value > 0.0) {
-        return Err(LtiError::InvalidParameter { name, requirement: "finite and > 0", value });
+    if !(value.is_finite() && value >= f64::MIN_POSITIVE) {
+        return Err(LtiError::InvalidParameter {
+            name,
+            requirement: "finite and > 0 (a normal number, >= 2.2e-308)",
+            value,
+        });
     }
     Ok(())
+}
+
+/// An upper estimate of the bytes the dense algorithms of this crate hold for matrices of
+/// order `n` (expm by scaling and squaring with its Pade terms, the real Schur form, the
+/// Bartels-Stewart Lyapunov solve, c2d's augmented block and pole mirroring): sixteen
+/// `n x n` f64 matrices. Judge it against a memory cap before building a large model.
+pub fn dense_work_bytes(n: usize) -> f64 {
+    16.0 * 8.0 * (n as f64) * (n as f64)
 }
 
 /// Checks that a scalar is finite and >= 0.

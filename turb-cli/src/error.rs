@@ -28,6 +28,9 @@ pub enum CliError {
     /// A result holds a non-finite value: where, and why.
     #[error("{0}")]
     NonFinite(String),
+    /// A signal asked the command to stop ([`crate::interrupt`]): nothing was written.
+    #[error("interrupted by a signal; nothing was written")]
+    Interrupted,
     /// Standard output was closed by its reader (`turb gust | head`): ends quietly.
     #[error("standard output closed")]
     BrokenPipe,
@@ -63,6 +66,18 @@ pub enum CliError {
     /// A study (scenario) error.
     #[error(transparent)]
     Study(#[from] turb_study::StudyError),
+}
+
+impl CliError {
+    /// Whether the command ended because a signal asked it to stop (through any context).
+    pub fn is_interrupted(&self) -> bool {
+        match self {
+            CliError::Interrupted => true,
+            CliError::Study(e) => e.is_interrupted(),
+            CliError::Context { source, .. } => source.is_interrupted(),
+            _ => false,
+        }
+    }
 }
 
 /// Result alias for commands.

@@ -8,5 +8,6 @@
 
 pub mod commands;
 pub mod error;
+pub mod interrupt;
 pub mod model_io;
 pub mod output;

@@ -105,8 +105,16 @@ fn main() {
         Err(e) => {
             use clap::error::ErrorKind;
             if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
-                let _ = e.print();
-                std::process::exit(0);
+                // Through the checked writer: `turb help > /dev/full` is an error (exit 2),
+                // a closed pipe quiet (141).
+                match turb_cli::output::stdout_bytes(e.to_string().as_bytes()) {
+                    Ok(()) => std::process::exit(0),
+                    Err(CliError::BrokenPipe) => std::process::exit(141),
+                    Err(err) => {
+                        eprintln!("turb: {err}");
+                        std::process::exit(2);
+                    }
+                }
             }
             if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
                 let _ = e.print();
@@ -116,19 +124,20 @@ fn main() {
             std::process::exit(2);
         }
     };
+    turb_cli::interrupt::install();
     let result =
         Limits::new(cli.max_memory.as_deref()).map_err(CliError::from).and_then(|limits| {
             let l = &limits;
             match &cli.command {
                 Command::Psd(a) => commands::psd::run(a, l),
                 Command::Coherence(a) => commands::coherence::run(a, l),
-                Command::C2d(a) => commands::c2d::run(a),
+                Command::C2d(a) => commands::c2d::run(a, l),
                 Command::Lsim(a) => commands::lsim::run(a, l),
                 Command::Gust(a) => commands::gust::run(a, l),
                 Command::Wind(a) => commands::wind::run(a, l),
                 Command::Ceti(a) => commands::ceti::run_ceti(a, l),
                 Command::Ade(a) => commands::ceti::run_ade(a, l),
-                Command::Vehicle(a) => commands::vehicle::run(a),
+                Command::Vehicle(a) => commands::vehicle::run(a, l),
                 Command::Simulate(a) => commands::simulate::run(a, l),
                 Command::Spectrum(a) => commands::spectrum::run(a, l),
                 Command::Run(a) => commands::run::run(a, l),
@@ -139,6 +148,10 @@ fn main() {
         // A closed pipe ends quietly with the status of a process killed by SIGPIPE
         // (128 + 13), as `yes | head` does.
         Err(CliError::BrokenPipe) => std::process::exit(141),
+        Err(e) if e.is_interrupted() => {
+            eprintln!("turb: {}", CliError::Interrupted);
+            std::process::exit(turb_cli::interrupt::EXIT_INTERRUPTED);
+        }
         Err(e) => {
             eprintln!("turb: {}", model_io::one_line(&e.to_string()));
             std::process::exit(2);

@@ -4,19 +4,33 @@ use crate::error::{CliError, Result};
 use crate::output::extension;
 use crate::output::{Output, stdout_bytes};
 use turb_lti_sim::ModelFile;
-use turb_output::limits::{MAX_SMALL_FILE_BYTES, read_text};
+use turb_lti_sim::matrix::dense_work_bytes;
+use turb_output::limits::{Limits, MAX_SMALL_FILE_BYTES, read_text};
 
 /// Reads a model file; unknown fields, wrong shapes and non-finite entries are errors that
-/// name the file and the field.
-pub fn read_model(path: &str) -> Result<ModelFile> {
-    let text = read_text(path, MAX_SMALL_FILE_BYTES, "the bound of a model file")?;
+/// name the file and the field. The text is read through the least of
+/// [`MAX_SMALL_FILE_BYTES`] and a tenth of the memory cap (a parsed number takes about as
+/// much memory as its text), and the model's order is checked against the cap
+/// ([`check_model_memory`]) before any work on it.
+pub fn read_model(path: &str, limits: &Limits) -> Result<ModelFile> {
+    let bound = MAX_SMALL_FILE_BYTES.min(limits.max_memory_bytes / 10);
+    let text = read_text(path, bound, "the bound of a model file, or a tenth of the memory cap")?;
     let fmt = |message: String| CliError::Format { path: path.into(), message };
     let file: ModelFile = match extension(path).as_deref() {
         Some("toml") => toml::from_str(&text).map_err(|e| fmt(one_line(&e.to_string())))?,
         _ => serde_json::from_str(&text).map_err(|e| fmt(e.to_string()))?,
     };
-    file.to_state_space().map_err(|e| fmt(e.to_string()))?;
+    let sys = file.to_state_space().map_err(|e| fmt(e.to_string()))?;
+    check_model_memory(limits, path, sys.n_states() + sys.n_inputs() + sys.n_outputs())?;
     Ok(file)
+}
+
+/// Refuses work on a model of order `order` (states + inputs + outputs, which bounds the
+/// augmented matrices of c2d and the closed loops) whose dense algorithms would hold more
+/// than the cap ([`dense_work_bytes`]).
+pub fn check_model_memory(limits: &Limits, what: &str, order: usize) -> Result<()> {
+    let detail = format!("sixteen {order} x {order} matrices of the dense algorithms");
+    Ok(limits.check(&format!("{what} (order {order})"), dense_work_bytes(order), &detail)?)
 }
 
 /// The extensions of model files.

@@ -9,7 +9,7 @@
 use crate::error::{CliError, Result};
 use std::io::Write;
 use std::path::Path;
-use turb_output::limits::{TYPICAL_TEXT_BYTES_PER_VALUE, human};
+use turb_output::limits::{Limits, TYPICAL_TEXT_BYTES_PER_VALUE, human};
 use turb_output::number::push_number;
 use turb_output::{FileTarget, Staged, TempFile};
 use turb_output::{Format, Table};
@@ -134,6 +134,19 @@ pub fn npy_header(rows: usize, columns: usize) -> Vec<u8> {
     h.resize(total - 1, b' ');
     h.push(b'\n');
     h
+}
+
+/// Bytes a streamed record holds besides its blocks: the writer's buffer and the
+/// temporary file's (1 MiB each).
+pub const STREAM_BUFFER_BYTES: f64 = 2.0 * (1 << 20) as f64;
+
+/// Refuses a streamed record whose buffers (`block_bytes` of blocks and
+/// [`STREAM_BUFFER_BYTES`]) are above the cap: a streamed command holds no memory per sample,
+/// but its buffers count like any other allocation.
+pub fn check_streamed(limits: &Limits, what: &str, block_bytes: f64) -> Result<()> {
+    let bytes = block_bytes + STREAM_BUFFER_BYTES;
+    let detail = format!("{} of blocks and 2 MiB of write buffers", human(block_bytes));
+    Ok(limits.check(what, bytes, &detail)?)
 }
 
 /// Where streamed rows go.

@@ -32,7 +32,8 @@ fn read_model_bytes(bytes: &[u8], ext: &str) {
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join(format!("m.{ext}"));
     std::fs::write(&p, bytes).unwrap();
-    if let Ok(m) = turb_cli::model_io::read_model(&p.to_string_lossy()) {
+    let limits = turb_output::limits::Limits::default();
+    if let Ok(m) = turb_cli::model_io::read_model(&p.to_string_lossy(), &limits) {
         assert!(m.to_state_space().is_ok());
     }
 }

@@ -96,8 +96,11 @@ fn fixture() -> tempfile::TempDir {
     std::fs::create_dir(d.join("afolder")).unwrap();
     std::fs::create_dir(d.join("data")).unwrap();
     w("data/keep.csv", b"1\n");
-    let fifo = Command::new("mkfifo").arg(d.join("fifo.csv")).status().unwrap();
-    assert!(fifo.success());
+    w("big.csv", &b"0,1\n".repeat(750_000));
+    w("big.json", &b" ".repeat(3_000_000));
+    for fifo in ["fifo.csv", "fifo.toml", "fifo.json"] {
+        assert!(Command::new("mkfifo").arg(d.join(fifo)).status().unwrap().success());
+    }
     dir
 }
 
@@ -186,12 +189,24 @@ fn file_readers_refuse_malformed_and_mismatched_files() {
         (psd("uneven.csv"), "uneven.csv"),
         (psd("backwards.csv"), "backwards.csv"),
         (psd("afolder"), "afolder"),
-        (
-            vec!["psd", "--input", "/dev/zero", "--max-memory", "10MB"],
-            "/dev/zero: more than 2.00 MB",
-        ),
+        (vec!["psd", "--input", "/dev/zero"], "/dev/zero: is not a regular file"),
+        (vec!["psd", "--input", "big.csv", "--max-memory", "10MB"], "big.csv: more than 2.00 MB"),
         (vec!["psd", "--input", "fifo.csv", "--max-memory", "10MB", "-o", "fifo.csv"], "fifo.csv"),
-        (vec!["c2d", "--model", "/dev/zero", "--dt", "0.1"], "/dev/zero: more than 67.1 MB"),
+        (vec!["psd", "--input", "fifo.csv"], "fifo.csv: is not a regular file"),
+        (
+            vec!["lsim", "--model", "fifo.json", "--input", "sig.csv"],
+            "fifo.json: is not a regular file",
+        ),
+        (
+            vec!["simulate", "--vehicle", "fifo.json", "--gusts", "gusts.csv"],
+            "fifo.json: is not a regular file",
+        ),
+        (vec!["run", "fifo.toml", "-o", "out"], "fifo.toml: is not a regular file"),
+        (vec!["c2d", "--model", "/dev/zero", "--dt", "0.1"], "/dev/zero: is not a regular file"),
+        (
+            vec!["c2d", "--model", "big.json", "--dt", "0.1", "--max-memory", "10MB"],
+            "big.json: more than 1.00 MB",
+        ),
         (vec!["run", "/dev/zero", "-o", "out"], "/dev/zero"),
         (vec!["psd", "--input", "sig.csv", "--nperseg", "0"], "nperseg"),
         (vec!["psd", "--input", "sig.csv", "--nperseg", "-3"], "--nperseg"),

@@ -26,7 +26,7 @@ fn thesis_files() -> Vec<PathBuf> {
 /// Resolves, executes and writes `s` into `dir`; its summary as JSON.
 fn run(s: &turb_study::Scenario, dir: &Path) -> turb_study::Result<serde_json::Value> {
     let results = turb_study::Plan::resolve(s.clone(), &thesis_dir())?.execute(&mut |_| {})?;
-    results.write(dir)?;
+    results.write(&turb_output::Destination::plain(dir))?;
     Ok(serde_json::to_value(&results.summary).unwrap())
 }
 

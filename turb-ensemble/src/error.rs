@@ -24,6 +24,9 @@ pub enum EnsembleError {
         /// Step index.
         step: usize,
     },
+    /// The caller asked the run to stop (`run_until`).
+    #[error("interrupted")]
+    Interrupted,
     /// From the gust generators.
     #[error(transparent)]
     Filters(#[from] turb_filters::FilterError),

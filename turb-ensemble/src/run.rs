@@ -97,10 +97,17 @@ impl ValidEnsemble {
     /// the reduction goes in realization order, so the result is identical for any lane
     /// and thread count.
     pub fn run(&self) -> Result<EnsembleStatistics> {
+        self.run_until(&|| false)
+    }
+
+    /// [`ValidEnsemble::run`], asking `stop` between gust blocks (a few hundred steps of a
+    /// batch, well under a millisecond each): when it says `true` the run ends with
+    /// [`EnsembleError::Interrupted`] (Ctrl-C from Python, a signal on the command line).
+    pub fn run_until(&self, stop: &(dyn Fn() -> bool + Sync)) -> Result<EnsembleStatistics> {
         let (r, first) = (self.cfg.realizations, self.cfg.first_realization);
         let batches: Vec<(u64, usize)> =
             (0..r).step_by(self.lanes).map(|s| (first + s as u64, self.lanes.min(r - s))).collect();
-        let work = || batches.par_iter().map(|&(f, l)| self.run_batch(f, l)).collect();
+        let work = || batches.par_iter().map(|&(f, l)| self.run_batch(f, l, stop)).collect();
         let results: Result<Vec<BatchResult>> = match self.cfg.threads {
             Some(n) => rayon::ThreadPoolBuilder::new()
                 .num_threads(n)
@@ -113,7 +120,12 @@ impl ValidEnsemble {
     }
 
     /// One batch of `lanes` realizations from `first`.
-    fn run_batch(&self, first: u64, lanes: usize) -> Result<BatchResult> {
+    fn run_batch(
+        &self,
+        first: u64,
+        lanes: usize,
+        stop: &(dyn Fn() -> bool + Sync),
+    ) -> Result<BatchResult> {
         let mut gusts = self.cfg.gusts.batch(first, lanes)?;
         let mut stepper =
             self.cfg.system.as_ref().map(|s| BatchStepper::new(s, lanes)).transpose()?;
@@ -130,6 +142,9 @@ impl ValidEnsemble {
         let (mut sum, mut sum_sq) = (vec![0.0; p * lanes], vec![0.0; p * lanes]);
         let (n_steps, discard) = (self.cfg.n_steps, self.cfg.discard_steps);
         for start in (0..n_steps).step_by(block_steps) {
+            if stop() {
+                return Err(EnsembleError::Interrupted);
+            }
             let steps = block_steps.min(n_steps - start);
             gusts.fill_batch(&mut block[..steps * 6 * lanes])?;
             for (s, u) in block[..steps * 6 * lanes].chunks_exact(6 * lanes).enumerate() {

@@ -1,14 +1,78 @@
 //! Output files: checked before any work, written to a temporary file beside the target and
 //! renamed into place; several files staged together land together or not at all.
+//!
+//! Nothing here follows a symbolic link it did not name itself or opens a name another
+//! process could have planted:
+//! - the target is inspected with `lstat` (a symbolic link, folder, device, FIFO or socket
+//!   there is refused), at the check and again just before the rename;
+//! - the temporary file is created by the `tempfile` crate: exclusively (`O_CREAT |
+//!   O_EXCL`, which never follows a link and fails on any existing name) under a random name
+//!   `.<target>.<random>.tmp`, so nothing can be made ready for it;
+//! - the check of the folder is `access(W_OK | X_OK)`, not a probe file;
+//! - the rename onto an absent target is `renameat2(RENAME_NOREPLACE)` (it fails if a name
+//!   appeared meanwhile); onto an existing regular file it replaces that file.
+//!
+//! A replaced file keeps its permission bits (the temporary file gets them before the
+//! rename); it is a new file, so hard links to the old one keep the old content, as with any
+//! atomic writer (`sed -i`, an editor's safe save). A new file gets `0o666` less the umask.
 
 use crate::error::{OutputError, Result};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
+/// What is at an output path now, read without following a symbolic link.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum AtTarget {
+    Absent,
+    /// A regular file, with its permission bits.
+    File {
+        mode: u32,
+    },
+    Folder,
+    Link,
+    Special,
+}
+
+fn at_target(path: &Path) -> Result<AtTarget> {
+    match std::fs::symlink_metadata(path) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(AtTarget::Absent),
+        Err(e) => Err(OutputError::io(path)(e)),
+        Ok(m) if m.file_type().is_symlink() => Ok(AtTarget::Link),
+        Ok(m) if m.is_file() => Ok(AtTarget::File { mode: permission_bits(&m) }),
+        Ok(m) if m.is_dir() => Ok(AtTarget::Folder),
+        Ok(_) => Ok(AtTarget::Special),
+    }
+}
+
+#[cfg(unix)]
+fn permission_bits(m: &std::fs::Metadata) -> u32 {
+    use std::os::unix::fs::PermissionsExt;
+    m.permissions().mode() & 0o777
+}
+
+#[cfg(not(unix))]
+fn permission_bits(_m: &std::fs::Metadata) -> u32 {
+    0o666
+}
+
+/// The refusal of what `at` found at an output path (`None`: absent or a regular file).
+fn refusal(at: AtTarget) -> Option<&'static str> {
+    match at {
+        AtTarget::Absent | AtTarget::File { .. } => None,
+        AtTarget::Folder => Some("is a folder; name a file"),
+        AtTarget::Link => {
+            Some("is a symbolic link; turb never writes through one: name the file it points to")
+        }
+        AtTarget::Special => {
+            Some("is not a regular file (a device, FIFO or socket): turb writes regular files only")
+        }
+    }
+}
+
 /// An output file path that has been checked: its extension is one of those allowed, its
-/// folder exists, and it is absent or a regular file (never a folder, device, FIFO, socket or
-/// symbolic link), and a file can be created beside it.
+/// folder exists and may be written, and it is absent or a regular file (never a folder,
+/// device, FIFO, socket or symbolic link).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct FileTarget {
     path: PathBuf,
@@ -17,7 +81,7 @@ pub struct FileTarget {
 
 impl FileTarget {
     /// Checks `path` as an output file whose lower-case extension is one of `allowed`
-    /// (without the dot; any extension when `allowed` is empty).
+    /// (without the dot; any extension when `allowed` is empty). Creates nothing.
     pub fn check(path: &Path, allowed: &[&str]) -> Result<Self> {
         let refuse = |reason: String| Err(OutputError::refused(path, reason));
         let text = path.to_string_lossy();
@@ -30,9 +94,9 @@ impl FileTarget {
             let list: Vec<String> = allowed.iter().map(|a| format!(".{a}")).collect();
             return refuse(format!("the extension must be {}", list.join(", ")));
         }
-        let Some(name) = path.file_name() else {
+        if path.file_name().is_none() {
             return refuse("names a folder, not a file".into());
-        };
+        }
         let folder = parent_of(path);
         match std::fs::metadata(&folder) {
             Ok(m) if m.is_dir() => {}
@@ -44,25 +108,10 @@ impl FileTarget {
                 ));
             }
         }
-        match std::fs::symlink_metadata(path) {
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
-            Err(e) => return Err(OutputError::io(path)(e)),
-            Ok(m) if m.is_file() => {}
-            Ok(m) if m.is_dir() => return refuse("is a folder; name a file".into()),
-            Ok(m) if m.file_type().is_symlink() => {
-                return refuse("is a symbolic link; name the file it points to".into());
-            }
-            Ok(_) => {
-                return refuse(
-                    "is not a regular file (a device, FIFO or socket): turb writes regular files only"
-                        .into(),
-                );
-            }
+        if let Some(reason) = refusal(at_target(path)?) {
+            return refuse(reason.into());
         }
-        // A probe: a file can be created (and is removed) where the temporary file will go.
-        let probe = temp_path(&folder, name);
-        File::create(&probe).map_err(OutputError::io(path))?;
-        let _ = std::fs::remove_file(&probe);
+        check_writable(&folder).map_err(OutputError::io(path))?;
         Ok(Self { path: path.to_path_buf(), extension })
     }
 
@@ -77,15 +126,27 @@ impl FileTarget {
     }
 }
 
+/// Whether files can be created in `folder` (`access(W_OK | X_OK)`: no file is made).
+#[cfg(unix)]
+fn check_writable(folder: &Path) -> std::io::Result<()> {
+    use rustix::fs::{Access, access};
+    access(folder, Access::WRITE_OK | Access::EXEC_OK).map_err(std::io::Error::from)
+}
+
+#[cfg(not(unix))]
+fn check_writable(folder: &Path) -> std::io::Result<()> {
+    let m = std::fs::metadata(folder)?;
+    if m.permissions().readonly() {
+        return Err(std::io::Error::from(std::io::ErrorKind::PermissionDenied));
+    }
+    Ok(())
+}
+
 fn parent_of(path: &Path) -> PathBuf {
     match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
     }
-}
-
-fn temp_path(folder: &Path, name: &std::ffi::OsStr) -> PathBuf {
-    folder.join(format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id()))
 }
 
 /// Free space for an unprivileged writer in the file system holding `path`, in bytes
@@ -103,31 +164,44 @@ pub fn free_space_bytes(path: &Path) -> Option<u64> {
     }
 }
 
-/// A file being written beside its target; [`TempFile::persist`] renames it into place, and
-/// dropping it unpersisted removes it.
+/// A file being written beside its target, created exclusively under a random name;
+/// [`TempFile::persist`] renames it into place, and dropping it unpersisted removes it.
 #[derive(Debug)]
 pub struct TempFile {
-    tmp: PathBuf,
     target: PathBuf,
-    writer: Option<BufWriter<File>>,
+    file: Option<tempfile::NamedTempFile<BufWriter<File>>>,
 }
 
 impl TempFile {
-    /// Creates the temporary file for `target`.
+    /// Creates the temporary file for `target`, with the permission bits of the file it will
+    /// replace (or `0o666` less the umask for a new file).
     pub fn create(target: &FileTarget) -> Result<Self> {
-        let name = target.path.file_name().expect("checked: a file name");
-        let tmp = temp_path(&parent_of(&target.path), name);
-        let file = File::create(&tmp).map_err(OutputError::io(&target.path))?;
-        Ok(Self {
-            tmp,
-            target: target.path.clone(),
-            writer: Some(BufWriter::with_capacity(1 << 20, file)),
-        })
+        let io = OutputError::io(&target.path);
+        let name = target.path.file_name().expect("checked: a file name").to_string_lossy();
+        let prefix = format!(".{name}.");
+        let mut builder = tempfile::Builder::new();
+        builder.prefix(&prefix).suffix(".tmp").rand_bytes(12);
+        let existing = at_target(&target.path)?;
+        if let Some(reason) = refusal(existing) {
+            return Err(OutputError::refused(&target.path, reason));
+        }
+        // `create_new`: O_CREAT | O_EXCL, mode 0o666 less the umask; `make_in` draws a new
+        // random name if one exists.
+        let tmp = builder
+            .make_in(parent_of(&target.path), |p| {
+                let f = std::fs::OpenOptions::new().write(true).create_new(true).open(p)?;
+                Ok(BufWriter::with_capacity(1 << 20, f))
+            })
+            .map_err(io)?;
+        if let AtTarget::File { mode } = existing {
+            set_mode(tmp.as_file().get_ref(), mode).map_err(OutputError::io(&target.path))?;
+        }
+        Ok(Self { target: target.path.clone(), file: Some(tmp) })
     }
 
     /// The buffered writer of the temporary file.
     pub fn writer(&mut self) -> &mut BufWriter<File> {
-        self.writer.as_mut().expect("a TempFile is written before it is persisted")
+        self.file.as_mut().expect("a TempFile is written before it is persisted").as_file_mut()
     }
 
     /// An I/O error of this file, named by its target.
@@ -136,29 +210,43 @@ impl TempFile {
     }
 
     fn finish(&mut self) -> Result<()> {
-        if let Some(w) = self.writer.take() {
-            let file = w.into_inner().map_err(|e| self.error(e.into_error()))?;
-            file.sync_all().map_err(|e| self.error(e))?;
-        }
-        Ok(())
+        let f = self.file.as_mut().expect("finished once");
+        f.as_file_mut()
+            .flush()
+            .map_err(|e| OutputError::Io { path: self.target.clone(), source: e })?;
+        f.as_file().get_ref().sync_all().map_err(|e| self.error(e))
     }
 
-    /// Flushes, syncs and renames the file into place.
+    /// Flushes, syncs and renames the file into place: onto an absent target without
+    /// replacing anything that appeared meanwhile, onto a regular file by replacing it; a
+    /// target that has become a link, folder or special file since the check is refused.
     pub fn persist(mut self) -> Result<()> {
         self.finish()?;
-        std::fs::rename(&self.tmp, &self.target).map_err(|e| self.error(e))?;
-        self.tmp = PathBuf::new();
-        Ok(())
+        let file = self.file.take().expect("persisted once");
+        let at = at_target(&self.target)?;
+        if let Some(reason) = refusal(at) {
+            return Err(OutputError::refused(
+                &self.target,
+                format!("{reason} (since it was checked)"),
+            ));
+        }
+        let landed = match at {
+            AtTarget::Absent => file.persist_noclobber(&self.target),
+            _ => file.persist(&self.target),
+        };
+        landed.map(drop).map_err(|e| self.error(e.error))
     }
 }
 
-impl Drop for TempFile {
-    fn drop(&mut self) {
-        if !self.tmp.as_os_str().is_empty() {
-            self.writer = None;
-            let _ = std::fs::remove_file(&self.tmp);
-        }
-    }
+#[cfg(unix)]
+fn set_mode(file: &File, mode: u32) -> std::io::Result<()> {
+    use std::os::unix::fs::PermissionsExt;
+    file.set_permissions(std::fs::Permissions::from_mode(mode))
+}
+
+#[cfg(not(unix))]
+fn set_mode(_file: &File, _mode: u32) -> std::io::Result<()> {
+    Ok(())
 }
 
 /// Writes `bytes` to the checked `target` whole or not at all.

@@ -4,7 +4,7 @@
 
 use crate::error::{OutputError, Result};
 use crate::file::{FileTarget, write_atomic};
-use crate::limits::{Limits, TEXT_BYTES_PER_VALUE, read_text};
+use crate::limits::{Limits, TEXT_BYTES_PER_VALUE, quoted, read_text};
 use crate::number::push_number;
 use std::path::Path;
 
@@ -66,7 +66,7 @@ impl Table {
                 return Err(fmt(format!("header: column {} has no name", i + 1)));
             }
             if names[..i].contains(n) {
-                return Err(fmt(format!("header: column name '{n}' appears twice")));
+                return Err(fmt(format!("header: column name '{}' appears twice", quoted(n))));
             }
         }
         let mut columns = vec![Vec::new(); names.len()];
@@ -75,12 +75,17 @@ impl Table {
             let line = r + 2;
             for (c, cell) in rec.iter().enumerate() {
                 let v: f64 = cell.parse().map_err(|_| {
-                    fmt(format!("line {line}, column '{}': '{cell}' is not a number", names[c]))
+                    fmt(format!(
+                        "line {line}, column '{}': '{}' is not a number",
+                        quoted(&names[c]),
+                        quoted(cell)
+                    ))
                 })?;
                 if !v.is_finite() {
                     return Err(fmt(format!(
-                        "line {line}, column '{}': {cell} is not finite",
-                        names[c]
+                        "line {line}, column '{}': {} is not finite",
+                        quoted(&names[c]),
+                        quoted(cell)
                     )));
                 }
                 columns[c].push(v);

@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
-use turb_output::{MARKER, Marker, OutputDir, OutputError};
+use turb_output::{Destination, MARKER, Marker, OutputDir, OutputError};
 
 /// Every file below `dir` with its content, sorted (the tool's markers included).
 fn snapshot(dir: &Path) -> Vec<(String, Vec<u8>)> {
@@ -25,12 +25,11 @@ fn snapshot(dir: &Path) -> Vec<(String, Vec<u8>)> {
     out
 }
 
-fn write_generation(dir: &Path, generation: usize, files: usize, pause: Duration) {
-    std::fs::create_dir_all(dir.join("sub")).unwrap();
+fn write_generation(dir: &Destination, generation: usize, files: usize, pause: Duration) {
     for i in 0..files {
         let sub = if i % 3 == 0 { "sub/" } else { "" };
-        std::fs::write(dir.join(format!("{sub}f{i}.txt")), format!("generation {generation}\n"))
-            .unwrap();
+        let path = dir.path(&format!("{sub}f{i}.txt")).unwrap();
+        std::fs::write(path, format!("generation {generation}\n")).unwrap();
         std::thread::sleep(pause);
     }
 }
@@ -66,7 +65,7 @@ fn siblings(dir: &Path) -> Vec<String> {
 
 fn publish(out: &Path, generation: usize) -> PathBuf {
     let d = OutputDir::prepare(out, &[]).unwrap();
-    write_generation(d.staging(), generation, 5 + generation, Duration::ZERO);
+    write_generation(&d.destination(), generation, 5 + generation, Duration::ZERO);
     d.commit(&generation.to_string()).unwrap()
 }
 
@@ -137,7 +136,7 @@ fn replaces_its_own_output_and_refuses_one_with_a_users_file() {
     // ... also when it appears while the run is under way: the commit refuses.
     std::fs::remove_file(out.join("sub/mine.txt")).unwrap();
     let d = OutputDir::prepare(&out, &[]).unwrap();
-    write_generation(d.staging(), 3, 8, Duration::ZERO);
+    write_generation(&d.destination(), 3, 8, Duration::ZERO);
     std::fs::write(out.join("late.txt"), "mine").unwrap();
     let before = snapshot(&out);
     assert!(d.commit("3").unwrap_err().to_string().contains("late.txt"));
@@ -176,7 +175,7 @@ fn child_publish() {
             std::process::exit(2);
         }
     };
-    write_generation(d.staging(), generation, 5 + generation, Duration::from_micros(300));
+    write_generation(&d.destination(), generation, 5 + generation, Duration::from_micros(300));
     d.commit(&generation.to_string()).unwrap();
     println!("COMMITTED");
 }
@@ -244,7 +243,7 @@ fn two_writers_of_one_folder_one_wins_whole_the_other_names_the_lock() {
     assert_eq!(c.status.code(), Some(2));
     let said = String::from_utf8_lossy(&c.stdout);
     assert!(said.contains("results.lock") && said.contains("another turb run"), "{said}");
-    write_generation(held.staging(), 2, 7, Duration::ZERO);
+    write_generation(&held.destination(), 2, 7, Duration::ZERO);
     held.commit("2").unwrap();
     assert_eq!(assert_whole(&out), 2);
     // Two at once: every run either commits whole or exits 2 naming the lock.

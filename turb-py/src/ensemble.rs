@@ -130,7 +130,7 @@ pub fn ensemble<'py>(
     }
     let valid = e.check().py()?;
     check_bytes(&format!("ensemble of {realizations} realizations"), valid.memory_bytes() as f64)?;
-    let stats = py.detach(|| valid.run()).py()?;
+    let stats = crate::interrupt::interruptible(py, |stop| valid.run_until(stop))?.py()?;
     statistics_dict(py, &stats)
 }
 

@@ -15,6 +15,7 @@ pub mod arrays;
 pub mod ensemble;
 pub mod errors;
 pub mod gusts;
+pub mod interrupt;
 pub mod limits;
 pub mod lti;
 pub mod signal;
@@ -38,6 +39,7 @@ fn _turb(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(signal::welch, m)?)?;
     m.add_function(wrap_pyfunction!(signal::csd, m)?)?;
     m.add_function(wrap_pyfunction!(signal::coherence, m)?)?;
+    m.add_function(wrap_pyfunction!(signal::welch_complex, m)?)?;
     m.add_function(wrap_pyfunction!(lti::c2d, m)?)?;
     m.add_function(wrap_pyfunction!(lti::lsim, m)?)?;
     m.add_function(wrap_pyfunction!(vehicles::vehicle, m)?)?;

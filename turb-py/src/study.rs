@@ -26,12 +26,12 @@ pub fn run_scenario<'py>(
         return Err(value_error(format!("quick must be finite and > 0, got {q}")));
     }
     let file = path.to_string_lossy().into_owned();
-    let results = py
-        .detach(|| -> Result<_, turb::Error> {
-            let plan = turb::study::plan_file(&file, quick, &crate::limits::limits())?;
-            Ok(turb::study::run_to_folder(&plan, &path, &out, &mut |_| {})?)
-        })
-        .py()?;
+    let results = crate::interrupt::interruptible(py, |stop| -> Result<_, turb::Error> {
+        let plan = turb::study::plan_file(&file, quick, &crate::limits::limits())?;
+        let stop = turb::study::Stop(stop);
+        Ok(turb::study::run_to_folder_until(&plan, &path, &out, &mut |_| {}, stop)?)
+    })?
+    .py()?;
     let text = results.summary.to_json();
     Ok(py.import("json")?.call_method1("loads", (text,))?.cast_into::<PyDict>()?)
 }

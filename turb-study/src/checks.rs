@@ -166,22 +166,55 @@ pub fn check_file_names(s: &Scenario) -> std::result::Result<(), String> {
     Ok(())
 }
 
-/// The files a run reads besides the scenario: vehicle files and trajectories, relative to
-/// `base`; every vehicle must be a known preset or an existing `.json` / `.toml` file, every
-/// trajectory an existing `.csv` file.
+/// A file a scenario names (`key`), resolved inside the scenario's folder `base`: the name
+/// must be relative, without `..`, and what it resolves to (symbolic links followed) must be
+/// a regular file inside `base`. A scenario is data that may come from anyone: it reads no
+/// file outside its own folder.
+pub fn scenario_file(base: &Path, name: &str, key: &str) -> std::result::Result<PathBuf, String> {
+    let rel = Path::new(name);
+    let escapes = rel.is_absolute()
+        || rel
+            .components()
+            .any(|c| !matches!(c, std::path::Component::Normal(_) | std::path::Component::CurDir));
+    if name.is_empty() || escapes {
+        return Err(format!(
+            "key '{key}': '{}' must be a relative path inside the scenario's folder (no leading / and no ..)",
+            turb_output::limits::quoted(name)
+        ));
+    }
+    let path = base.join(rel);
+    let shown = path.display().to_string();
+    let (Ok(real), Ok(root)) = (std::fs::canonicalize(&path), std::fs::canonicalize(base)) else {
+        return Err(format!("key '{key}': {shown} does not exist"));
+    };
+    if !real.starts_with(&root) {
+        return Err(format!(
+            "key '{key}': {shown} leads outside the scenario's folder (a symbolic link to {}); a scenario reads only files in its own folder",
+            real.display()
+        ));
+    }
+    if !real.is_file() {
+        return Err(format!("key '{key}': {shown} is not a regular file"));
+    }
+    Ok(path)
+}
+
+/// The files a run reads besides the scenario: vehicle files and trajectories, inside the
+/// scenario's folder `base` ([`scenario_file`]); every vehicle must be a known preset or a
+/// `.json` / `.toml` file, every trajectory a `.csv` file.
 pub fn input_files(s: &Scenario, base: &Path) -> std::result::Result<Vec<PathBuf>, String> {
     let mut files = Vec::new();
+    let has_extension = |f: &str, exts: &[&str]| {
+        let ext = Path::new(f).extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+        ext.is_some_and(|e| exts.contains(&e.as_str()))
+    };
     for (k, src) in &s.sources {
         if let Source::Wind(w) = src {
-            let path = base.join(&w.trajectory);
-            let csv = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv"));
-            if !(csv && path.is_file()) {
-                return Err(format!(
-                    "key 'sources.{k}.trajectory': {} is not an existing .csv file",
-                    path.display()
-                ));
+            let key = format!("sources.{k}.trajectory");
+            if !has_extension(&w.trajectory, &["csv"]) {
+                return Err(format!("key '{key}': '{}' is not a .csv file", w.trajectory));
             }
-            files.push(path);
+            files.push(scenario_file(base, &w.trajectory, &key)?);
         }
     }
     for (k, v) in &s.vehicles {
@@ -189,19 +222,16 @@ pub fn input_files(s: &Scenario, base: &Path) -> std::result::Result<Vec<PathBuf
             && turb_vehicles::presets::preset(p).is_none()
         {
             return Err(format!(
-                "key 'vehicles.{k}.preset': unknown preset '{p}' (uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal)"
+                "key 'vehicles.{k}.preset': unknown preset '{}' (uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal)",
+                turb_output::limits::quoted(p)
             ));
         }
         if let Some(f) = &v.file {
-            let path = base.join(f);
-            let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
-            if !matches!(ext.as_deref(), Some("json" | "toml")) {
-                return Err(format!("key 'vehicles.{k}.file': '{f}' is not a .json or .toml file"));
+            let key = format!("vehicles.{k}.file");
+            if !has_extension(f, &["json", "toml"]) {
+                return Err(format!("key '{key}': '{f}' is not a .json or .toml file"));
             }
-            if !path.is_file() {
-                return Err(format!("key 'vehicles.{k}.file': {} does not exist", path.display()));
-            }
-            files.push(path);
+            files.push(scenario_file(base, f, &key)?);
         }
     }
     Ok(files)

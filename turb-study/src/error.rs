@@ -17,6 +17,9 @@ pub enum StudyError {
     /// A run would need more memory than the cap allows.
     #[error("{0}")]
     Limit(String),
+    /// The caller asked the run to stop ([`Stop`]): nothing was written.
+    #[error("interrupted")]
+    Interrupted,
     /// An error with the place it arose: a file, a key of a scenario, a model.
     #[error("{context}: {source}")]
     Context {
@@ -61,6 +64,40 @@ pub enum StudyError {
     /// A CETI-model error.
     #[error(transparent)]
     Ceti(#[from] turb_ceti::CetiError),
+}
+
+impl StudyError {
+    /// Whether the run ended because it was asked to stop (through any context).
+    pub fn is_interrupted(&self) -> bool {
+        match self {
+            StudyError::Interrupted => true,
+            StudyError::Ensemble(turb_ensemble::EnsembleError::Interrupted) => true,
+            StudyError::Context { source, .. } => source.is_interrupted(),
+            _ => false,
+        }
+    }
+}
+
+/// Asks long work whether to stop: called between stages, items, realizations and blocks
+/// (each well under a second), it ends the run with [`StudyError::Interrupted`] when the
+/// function says `true` (a signal handler's flag on the command line, Ctrl-C in Python).
+#[derive(Clone, Copy)]
+pub struct Stop<'a>(pub &'a (dyn Fn() -> bool + Sync));
+
+impl Stop<'_> {
+    /// Never stops.
+    pub const NEVER: Stop<'static> = Stop(&|| false);
+
+    /// `Err(Interrupted)` if asked to stop.
+    pub fn check(&self) -> Result<()> {
+        if (self.0)() { Err(StudyError::Interrupted) } else { Ok(()) }
+    }
+}
+
+impl std::fmt::Debug for Stop<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Stop")
+    }
 }
 
 /// Result alias of this crate.

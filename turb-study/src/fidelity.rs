@@ -30,7 +30,7 @@
 //! its own index and the sums run in job order afterwards.
 
 use crate::convert::welch_params;
-use crate::error::{Context, Result, StudyError};
+use crate::error::{Context, Result, Stop, StudyError};
 use crate::schema::{CetiSource, FidelityStudy, Scenario, Source};
 use crate::series::{GUST_CHANNELS, Signals};
 use crate::studies::StudyResult;
@@ -113,7 +113,12 @@ pub fn memory_bytes(f: &FidelityStudy, n: f64, nperseg: usize, threads: f64) -> 
 }
 
 /// Runs the study `k`.
-pub fn ceti_ade_fidelity(k: &str, f: &FidelityStudy, s: &Scenario) -> Result<StudyResult> {
+pub fn ceti_ade_fidelity(
+    k: &str,
+    f: &FidelityStudy,
+    s: &Scenario,
+    stop: Stop,
+) -> Result<StudyResult> {
     let Source::Ceti(c) = &s.sources[&f.ceti] else { unreachable!("validated") };
     let seed = c.seed.unwrap_or(s.scenario.seed);
     let dt = s.scenario.dt_s;
@@ -133,6 +138,7 @@ pub fn ceti_ade_fidelity(k: &str, f: &FidelityStudy, s: &Scenario) -> Result<Stu
     let runs: Vec<Run> = jobs
         .par_iter()
         .map(|&(i, r)| {
+            stop.check()?;
             let seed_r = seed.wrapping_add(r as u64);
             run_one(&models[i], c, dt, n, seed_r, &wp)
                 .context(|| format!("{} at {}, realization {r}", f.preset, models[i].level))

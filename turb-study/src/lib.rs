@@ -45,7 +45,7 @@ pub mod summary;
 mod validate;
 pub mod vehicles;
 
-pub use error::{Context, Result, StudyError};
+pub use error::{Context, Result, Stop, StudyError};
 pub use plan::Plan;
 pub use results::Results;
 pub use schema::Scenario;
@@ -140,13 +140,26 @@ pub fn run_to_folder(
     out: &Path,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Results> {
+    run_to_folder_until(plan, scenario_file, out, progress, Stop::NEVER)
+}
+
+/// [`run_to_folder`], asking `stop` as [`Plan::execute_until`] does and once more before the
+/// swap: a run asked to stop removes its staging folder and leaves `out` as it was.
+pub fn run_to_folder_until(
+    plan: &Plan,
+    scenario_file: &Path,
+    out: &Path,
+    progress: &mut dyn FnMut(&str),
+    stop: Stop,
+) -> Result<Results> {
     let mut inputs = vec![scenario_file.to_path_buf()];
     inputs.extend(plan.inputs().iter().cloned());
     let refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
     let dir = turb_output::OutputDir::prepare(out, &refs)?;
     let context = || scenario_file.display().to_string();
-    let results = plan.execute(progress).context(context)?;
-    results.write(dir.staging()).context(context)?;
+    let results = plan.execute_until(progress, stop).context(context)?;
+    results.write(&dir.destination()).context(context)?;
+    stop.check()?;
     dir.commit(&plan.scenario().scenario.name)?;
     Ok(results)
 }

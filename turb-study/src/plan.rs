@@ -4,7 +4,7 @@
 
 use crate::checks::{input_files, memory_estimate};
 use crate::convert::welch_params;
-use crate::error::{Context, Result, StudyError};
+use crate::error::{Context, Result, Stop, StudyError};
 use crate::figures::{self, FigureData};
 use crate::results::Results;
 use crate::schema::{Scenario, Source};
@@ -17,7 +17,7 @@ use crate::{simulate, sources, studies, vehicles};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use turb_analysis::ValidWelch;
+use turb_analysis::{WelchParams, WelchSizes};
 use turb_output::limits::Limits;
 
 /// A checked scenario, ready to run: its record length, Welch options and input files.
@@ -26,7 +26,8 @@ pub struct Plan {
     scenario: Scenario,
     base: PathBuf,
     samples: usize,
-    welch: ValidWelch,
+    welch: WelchParams,
+    welch_sizes: WelchSizes,
     inputs: Vec<PathBuf>,
 }
 
@@ -54,9 +55,9 @@ impl Plan {
         crate::validate::validate(&scenario).map_err(invalid)?;
         let inputs = input_files(&scenario, base).map_err(invalid)?;
         let samples = crate::checks::samples(&scenario).map_err(invalid)?;
-        let welch =
-            welch_params(&scenario.analysis.welch, 1.0 / scenario.scenario.dt_s).check(samples)?;
-        Ok(Plan { scenario, base: base.to_path_buf(), samples, welch, inputs })
+        let welch = welch_params(&scenario.analysis.welch, 1.0 / scenario.scenario.dt_s);
+        let welch_sizes = welch.sizes(samples)?;
+        Ok(Plan { scenario, base: base.to_path_buf(), samples, welch, welch_sizes, inputs })
     }
 
     /// The scenario.
@@ -81,6 +82,8 @@ impl Plan {
             loaded.map_or(0, |v| v.n_states())
         };
         let (bytes, detail) = memory_estimate(&self.scenario, &states);
+        let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
+        let bytes = bytes + self.welch_sizes.memory_bytes(threads);
         let what = format!("scenario '{}'", self.scenario.scenario.name);
         limits.check(&what, bytes, &detail).map_err(|e| match e {
             turb_output::OutputError::Limit(m) => {
@@ -92,24 +95,31 @@ impl Plan {
 
     /// Runs the plan in memory; `progress` is told each stage as it starts.
     pub fn execute(&self, progress: &mut dyn FnMut(&str)) -> Result<Results> {
+        self.execute_until(progress, Stop::NEVER)
+    }
+
+    /// [`Plan::execute`], asking `stop` between stages, items and realizations: a run asked
+    /// to stop ends with [`crate::StudyError::Interrupted`], in under a second.
+    pub fn execute_until(&self, progress: &mut dyn FnMut(&str), stop: Stop) -> Result<Results> {
         let s = &self.scenario;
         let mut stages = Stages { timings: Vec::new() };
         progress("vehicles");
-        let vehicles = stages.time("vehicles", || self.vehicles())?;
+        let vehicles = stages.time("vehicles", || self.vehicles(stop))?;
         progress("sources");
         let SourceOutputs { mut series, conditions, info: source_info, ade } =
-            stages.time("sources", || self.sources(&vehicles))?;
+            stages.time("sources", || self.sources(&vehicles, stop))?;
         progress("simulations");
-        stages.time("simulations", || self.simulations(&vehicles, &mut series))?;
+        stages.time("simulations", || self.simulations(&vehicles, &mut series, stop))?;
         progress("spectra");
-        let spectra = stages.time("spectra", || self.spectra(&series))?;
+        let spectra = stages.time("spectra", || self.spectra(&series, stop))?;
         progress("studies");
         let open: BTreeMap<String, turb_vehicles::LinearVehicle> =
             vehicles.iter().map(|(k, v)| (k.clone(), v.open.clone())).collect();
         let studies = stages.time("studies", || {
             let mut out = BTreeMap::new();
             for (k, study) in &s.studies {
-                let r = studies::run_study(k, study, s, &open)
+                stop.check()?;
+                let r = studies::run_study(k, study, s, &open, stop)
                     .context(|| format!("key 'studies.{k}'"))?;
                 out.insert(k.clone(), r);
             }
@@ -176,9 +186,10 @@ impl Plan {
         })
     }
 
-    fn vehicles(&self) -> Result<BTreeMap<String, StudyVehicle>> {
+    fn vehicles(&self, stop: Stop) -> Result<BTreeMap<String, StudyVehicle>> {
         let mut out = BTreeMap::new();
         for (k, spec) in &self.scenario.vehicles {
+            stop.check()?;
             let v =
                 vehicles::prepare(spec, &self.base).context(|| format!("key 'vehicles.{k}'"))?;
             out.insert(k.clone(), v);
@@ -187,7 +198,11 @@ impl Plan {
     }
 
     /// Independent sources first, then the mappings of CETI sources.
-    fn sources(&self, vehicles: &BTreeMap<String, StudyVehicle>) -> Result<SourceOutputs> {
+    fn sources(
+        &self,
+        vehicles: &BTreeMap<String, StudyVehicle>,
+        stop: Stop,
+    ) -> Result<SourceOutputs> {
         let s = &self.scenario;
         let (dt, n) = (s.scenario.dt_s, self.samples);
         let seed_of = |o: Option<u64>| o.unwrap_or(s.scenario.seed);
@@ -195,14 +210,14 @@ impl Plan {
         let mut conditions = BTreeMap::new();
         let mut info = BTreeMap::new();
         for (k, src) in &s.sources {
+            stop.check()?;
             let made = match src {
-                Source::Theoretical(t) => sources::theoretical(t, dt, n, seed_of(t.seed)),
-                Source::Wind(w) => {
-                    sources::wind(w, &self.base, dt, n, seed_of(w.seed)).map(|(ser, record)| {
+                Source::Theoretical(t) => sources::theoretical(t, dt, n, seed_of(t.seed), stop),
+                Source::Wind(w) => sources::wind(w, &self.base, (dt, n, seed_of(w.seed)), stop)
+                    .map(|(ser, record)| {
                         conditions.insert(format!("{k}_conditions"), ser.conditions);
                         (ser.wind, record)
-                    })
-                }
+                    }),
                 Source::Ceti(c) => sources::ceti(c, dt, n, seed_of(c.seed)),
                 Source::Hybrid(h) => {
                     let target = h.calibrate_to.as_deref().map(|t| match &s.sources[t] {
@@ -219,6 +234,7 @@ impl Plan {
         }
         let mut ade = AdeOutputs::default();
         for (k, src) in &s.sources {
+            stop.check()?;
             let (ser, i) = match src {
                 Source::Ade(a) => {
                     let v = &vehicles[&a.vehicle].open;
@@ -245,9 +261,11 @@ impl Plan {
         &self,
         vehicles: &BTreeMap<String, StudyVehicle>,
         series: &mut BTreeMap<String, Signals>,
+        stop: Stop,
     ) -> Result<()> {
         let s = &self.scenario;
         for (k, sim) in &s.simulations {
+            stop.check()?;
             let is_ceti = matches!(s.sources[&sim.source], Source::Ceti(_));
             let out =
                 simulate::simulate(k, sim, &series[&sim.source], is_ceti, &vehicles[&sim.vehicle])
@@ -257,13 +275,15 @@ impl Plan {
         Ok(())
     }
 
-    fn spectra(&self, series: &BTreeMap<String, Signals>) -> Result<SpectraOutputs> {
+    fn spectra(&self, series: &BTreeMap<String, Signals>, stop: Stop) -> Result<SpectraOutputs> {
         let s = &self.scenario;
         let fs = 1.0 / s.scenario.dt_s;
+        let welch = self.welch.check(self.samples)?;
         let mut out = SpectraOutputs::default();
         for (k, ser) in series {
+            stop.check()?;
             let table = if s.sources.contains_key(k) { "sources" } else { "simulations" };
-            let psds = spectra::psds(ser, &self.welch).context(|| format!("key '{table}.{k}'"))?;
+            let psds = spectra::psds(ser, &welch).context(|| format!("key '{table}.{k}'"))?;
             out.psds.insert(k.clone(), psds);
             out.rms.insert(k.clone(), spectra::rms(ser).context(|| format!("key '{table}.{k}'"))?);
             let at = || format!("key '{table}.{k}'");
@@ -279,7 +299,7 @@ impl Plan {
         }
         for (i, p) in s.analysis.coherence.iter().enumerate() {
             let (a, b) = (&series[&p.reference], &series[&p.test]);
-            let c = spectra::coherence(&p.reference, &p.test, a, b, &self.welch)
+            let c = spectra::coherence(&p.reference, &p.test, a, b, &welch)
                 .context(|| format!("key 'analysis.coherence[{i}]'"))?;
             out.coherences.push(c);
         }

@@ -16,9 +16,8 @@ use crate::studies::StudyResult;
 use crate::summary::{AdeRecord, SourceRecord, Summary};
 use crate::vehicles::StudyVehicle;
 use std::collections::BTreeMap;
-use std::path::Path;
 use turb_analysis::Spectrum;
-use turb_output::write_file;
+use turb_output::{Destination, write_file};
 use turb_plot::Figure;
 
 /// A run of a scenario, in memory.
@@ -54,70 +53,81 @@ fn json_text(v: &impl serde::Serialize) -> String {
 }
 
 impl Results {
-    /// Writes every file of the run into the folder `out` (created if missing; a study's
-    /// staging folder, see [`crate::run_to_folder`]). A non-finite value is an error naming
-    /// the file and the item.
-    pub fn write(&self, out: &Path) -> Result<()> {
-        std::fs::create_dir_all(out)
-            .map_err(|source| turb_output::OutputError::Io { path: out.to_path_buf(), source })?;
+    /// Writes every file of the run into `out` (the staging folder of an output folder, see
+    /// [`crate::run_to_folder`], or a plain folder, [`Destination::plain`]). A non-finite
+    /// value is an error naming the file and the item.
+    pub fn write(&self, out: &Destination) -> Result<()> {
+        let json = |name: String, text: String| -> Result<()> {
+            Ok(write_file(&out.path(&name)?, text.as_bytes())?)
+        };
         for (k, v) in &self.vehicles {
-            write_file(&out.join(format!("{k}_open.json")), (v.open.to_json() + "\n").as_bytes())?;
-            write_file(
-                &out.join(format!("{k}_closed.json")),
-                (v.closed.to_json() + "\n").as_bytes(),
-            )?;
+            json(format!("{k}_open.json"), v.open.to_json() + "\n")?;
+            json(format!("{k}_closed.json"), v.closed.to_json() + "\n")?;
         }
         for (k, ser) in &self.series {
             let item = if self.summary.sources.contains_key(k) { "sources" } else { "simulations" };
             self.write_series(k, ser, out).context(|| format!("key '{item}.{k}'"))?;
         }
         for (k, ser) in &self.conditions {
-            crate::series::table(ser).write_csv_file(&out.join(format!("{k}.csv"))).context(
-                || format!("key 'sources.{}'", k.strip_suffix("_conditions").unwrap_or(k)),
-            )?;
+            let source = k.strip_suffix("_conditions").unwrap_or(k);
+            out.path(&format!("{k}.csv"))
+                .map_err(crate::StudyError::from)
+                .and_then(|p| Ok(crate::series::table(ser).write_csv_file(&p)?))
+                .context(|| format!("key 'sources.{source}'"))?;
         }
         for (k, d) in &self.ade_diagnostics {
-            let record = SourceRecord::Ade(d.clone());
-            write_file(&out.join(format!("{k}_diagnostics.json")), json_text(&record).as_bytes())?;
+            json(format!("{k}_diagnostics.json"), json_text(&SourceRecord::Ade(d.clone())))?;
         }
         for (i, p) in self.coherences.iter().enumerate() {
-            p.table()
-                .write_csv_file(&out.join(format!("{}_coherence.csv", p.key())))
+            out.path(&format!("{}_coherence.csv", p.key()))
+                .map_err(crate::StudyError::from)
+                .and_then(|path| Ok(p.table().write_csv_file(&path)?))
                 .context(|| format!("key 'analysis.coherence[{i}]'"))?;
         }
         for (k, st) in &self.studies {
-            st.table
-                .write_csv_file(&out.join(format!("{k}.csv")))
-                .context(|| format!("key 'studies.{k}'"))?;
-            #[cfg(feature = "plot")]
-            st.figure
-                .write(&out.join(k).to_string_lossy())
-                .context(|| format!("key 'studies.{k}'"))?;
+            write_study(st, out, k).context(|| format!("key 'studies.{k}'"))?;
         }
         for (k, f) in &self.figures {
             write_figure(f, out, k).context(|| format!("key 'figures.{k}'"))?;
         }
-        write_file(&out.join("summary.json"), self.summary.to_json().as_bytes())?;
-        Ok(())
+        json("summary.json".into(), self.summary.to_json())
     }
 
     /// `<k>.csv`, `<k>_psd.csv` and `<k>_psd.json`.
-    fn write_series(&self, k: &str, ser: &Signals, out: &Path) -> Result<()> {
-        crate::series::table(ser).write_csv_file(&out.join(format!("{k}.csv")))?;
-        psd_table(ser.names(), &self.psds[k]).write_csv_file(&out.join(format!("{k}_psd.csv")))?;
-        write_file(&out.join(format!("{k}_psd.json")), json_text(&self.psd_records[k]).as_bytes())?;
+    fn write_series(&self, k: &str, ser: &Signals, out: &Destination) -> Result<()> {
+        crate::series::table(ser).write_csv_file(&out.path(&format!("{k}.csv"))?)?;
+        psd_table(ser.names(), &self.psds[k])
+            .write_csv_file(&out.path(&format!("{k}_psd.csv"))?)?;
+        let record = json_text(&self.psd_records[k]);
+        write_file(&out.path(&format!("{k}_psd.json"))?, record.as_bytes())?;
         Ok(())
     }
 }
 
+/// A study's `<k>.csv`, and its figure `<k>.png` and `<k>.svg` (with the feature `plot`).
+fn write_study(st: &StudyResult, out: &Destination, k: &str) -> Result<()> {
+    st.table.write_csv_file(&out.path(&format!("{k}.csv"))?)?;
+    #[cfg(feature = "plot")]
+    st.figure.write(&figure_base(out, k)?)?;
+    Ok(())
+}
+
+/// The base path `<folder>/<k>` of a figure's `<k>.png` and `<k>.svg`, both names recorded.
+#[cfg(feature = "plot")]
+fn figure_base(out: &Destination, k: &str) -> Result<String> {
+    out.path(&format!("{k}.png"))?;
+    let svg = out.path(&format!("{k}.svg"))?;
+    Ok(svg.with_extension("").to_string_lossy().into_owned())
+}
+
 /// `<k>.png` and `<k>.svg` (with the feature `plot`), and the values of a bar figure as
 /// `<k>.csv`.
-fn write_figure(f: &Figure, out: &Path, k: &str) -> Result<()> {
+fn write_figure(f: &Figure, out: &Destination, k: &str) -> Result<()> {
     if let Figure::Bar(b) = f {
-        let path = out.join(format!("{k}.csv"));
+        let path = out.path(&format!("{k}.csv"))?;
         write_file(&path, &b.to_csv(&path.to_string_lossy())?)?;
     }
     #[cfg(feature = "plot")]
-    f.write(&out.join(k).to_string_lossy())?;
+    f.write(&figure_base(out, k)?)?;
     Ok(())
 }

@@ -3,7 +3,7 @@
 //! a vehicle. Each returns its series and its record in `summary.json`.
 
 use crate::convert::{gust_config, spectra, uh60_ceti};
-use crate::error::{Context, Result, StudyError};
+use crate::error::{Context, Result, Stop, StudyError};
 use crate::schema::{AdeSource, CetiSource, FitUnits, HybridSource, TheoreticalSource, WindSource};
 use crate::series::{Signals, gusts};
 use crate::summary::{
@@ -31,6 +31,7 @@ pub fn theoretical(
     dt_s: f64,
     n: usize,
     seed: u64,
+    stop: Stop,
 ) -> Result<(Signals, SourceRecord)> {
     let cfg = gust_config(t, t.method, dt_s, seed)?;
     let g = cfg.record(n, 0)?;
@@ -44,7 +45,7 @@ pub fn theoretical(
     let airspeed_ft_s = crate::convert::airspeed_ft_s(t)?;
     let tau: Vec<f64> = p.length().iter().map(|l| l / airspeed_ft_s).collect();
     let sampling: Vec<f64> = tau.iter().map(|x| (x / (2.0 * record_s)).sqrt()).collect();
-    let ensemble = t.realizations.map(|r| ensemble(&cfg, n, r)).transpose()?;
+    let ensemble = t.realizations.map(|r| ensemble(&cfg, n, r, stop)).transpose()?;
     let info = SourceRecord::Theoretical(TheoreticalRecord {
         model: t.model.name().into(),
         spec: t.spec.name().into(),
@@ -63,8 +64,13 @@ pub fn theoretical(
 
 /// `realizations` records of `n` samples of `cfg` (realizations `0..realizations`), reduced
 /// to each component's mean and RMS with standard errors across them.
-fn ensemble(cfg: &ValidGustConfig, n: usize, realizations: usize) -> Result<EnsembleRecord> {
-    let stats = EnsembleConfig::new(cfg.clone(), n, realizations).check()?.run()?;
+fn ensemble(
+    cfg: &ValidGustConfig,
+    n: usize,
+    realizations: usize,
+    stop: Stop,
+) -> Result<EnsembleRecord> {
+    let stats = EnsembleConfig::new(cfg.clone(), n, realizations).check()?.run_until(stop.0)?;
     let predicted = cfg.predicted_variance(n)?;
     let components = stats
         .channels
@@ -314,9 +320,8 @@ pub const WIND_CONDITIONS: [(&str, &str); 16] = [
 pub fn wind(
     w: &WindSource,
     base: &Path,
-    dt_s: f64,
-    n: usize,
-    seed: u64,
+    (dt_s, n, seed): (f64, usize, u64),
+    stop: Stop,
 ) -> Result<(WindSeries, SourceRecord)> {
     let path = trajectory(w, base)?;
     let states = path.resample(dt_s, n)?;
@@ -346,13 +351,14 @@ pub fn wind(
         .map_err(turb_lti_sim::LtiError::from)?;
     let mut record = wind_record(w, &cfg, path.states().len(), &samples, &states);
     record.normalized_ensemble =
-        w.realizations.map(|r| normalized_ensemble(&cfg, &states, r)).transpose()?;
+        w.realizations.map(|r| normalized_ensemble(&cfg, &states, r, stop)).transpose()?;
     Ok((WindSeries { wind: gusts(dt_s, &rows)?, conditions }, SourceRecord::Wind(record)))
 }
 
 /// The trajectory file of a wind source, read and checked.
 fn trajectory(w: &WindSource, base: &Path) -> Result<Trajectory> {
-    let file = base.join(&w.trajectory);
+    let file = crate::checks::scenario_file(base, &w.trajectory, "trajectory")
+        .map_err(StudyError::Invalid)?;
     let shown = file.to_string_lossy().to_string();
     let table = Table::read_csv(&shown, &Limits::default())?;
     let mut cols = Vec::with_capacity(TRAJECTORY_COLUMNS.len());
@@ -480,11 +486,13 @@ fn normalized_ensemble(
     cfg: &ValidWindConfig,
     states: &[FlightState],
     r: usize,
+    stop: Stop,
 ) -> Result<NormalizedEnsemble> {
     use rayon::prelude::*;
     let each: Vec<[f64; 3]> = (0..r as u64)
         .into_par_iter()
         .map(|k| {
+            stop.check()?;
             let mut env = cfg.environment(k, &states[0])?;
             let mut sum = NormalizedSum::default();
             for s in states {

@@ -3,7 +3,7 @@
 //! (`<name>.csv`), a figure (`<name>.png/svg`) and its summary.
 
 use crate::convert::{analytic_psd_hz, gust_config, spectra, theoretical_series, welch_params};
-use crate::error::{Result, StudyError};
+use crate::error::{Result, Stop, StudyError};
 use crate::schema::{
     CetiFitStudy, IrisFrequencyStudy, MethodPsdStudy, Scenario, Source, Study, TheoreticalSource,
     VarianceStudy,
@@ -52,19 +52,20 @@ pub fn run_study(
     study: &Study,
     s: &Scenario,
     vehicles: &BTreeMap<String, LinearVehicle>,
+    stop: Stop,
 ) -> Result<StudyResult> {
     match study {
-        Study::VarianceVsDt(v) => variance_vs_dt(k, v, s),
+        Study::VarianceVsDt(v) => variance_vs_dt(k, v, s, stop),
         Study::MethodPsd(m) => method_psd(m, s),
         Study::CetiFit(c) => ceti_fit(c, s, vehicles),
         Study::IrisFrequencyResponse(f) => iris_frequency(f, vehicles),
-        Study::CetiAdeFidelity(f) => crate::fidelity::ceti_ade_fidelity(k, f, s),
+        Study::CetiAdeFidelity(f) => crate::fidelity::ceti_ade_fidelity(k, f, s, stop),
     }
 }
 
 /// Realized variance / analytic variance for each method and step (mean over realizations),
 /// beside the method's own predicted variance for that record length.
-fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario) -> Result<StudyResult> {
+fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario, stop: Stop) -> Result<StudyResult> {
     let t = source(s, &v.source);
     let analytic = spectra(t)?;
     let var_a: Vec<f64> = Component::ALL.iter().map(|c| analytic.variance(*c)).collect();
@@ -86,6 +87,7 @@ fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario) -> Result<StudyResul
     let variances: Vec<[f64; 6]> = jobs
         .par_iter()
         .map(|&(j, r)| -> Result<[f64; 6]> {
+            stop.check()?;
             let (cfg, n) = &cfgs[j];
             let g = cfg.generate(*n, r)?;
             let mut out = [0.0; 6];

@@ -85,7 +85,7 @@ fn header(s: &Scenario) -> Check {
     checks::check_figure_options(s)?;
     checks::check_file_names(s)?;
     welch_params(&s.analysis.welch, 1.0 / s.scenario.dt_s)
-        .check(n)
+        .sizes(n)
         .map_err(|e| format!("key 'analysis.welch': {e}"))?;
     if s.scenario.duration_s < 2.0 * s.scenario.dt_s {
         return Err(format!(
@@ -265,6 +265,8 @@ fn studies(s: &Scenario, r: &Refs) -> Check {
         match st {
             schema::Study::VarianceVsDt(v) => {
                 r.theoretical(format!("studies.{k}.source"), &v.source)?;
+                listed_once(&format!("studies.{k}.methods"), &v.methods)?;
+                listed_once(&format!("studies.{k}.dt_s"), &v.dt_s)?;
                 for dt in &v.dt_s {
                     finite_positive(&format!("studies.{k}.dt_s"), *dt)?;
                 }
@@ -275,6 +277,7 @@ fn studies(s: &Scenario, r: &Refs) -> Check {
             }
             schema::Study::MethodPsd(m) => {
                 r.theoretical(format!("studies.{k}.source"), &m.source)?;
+                listed_once(&format!("studies.{k}.methods"), &m.methods)?;
                 finite_positive(&format!("studies.{k}.duration_s"), m.duration_s)?;
             }
             schema::Study::CetiFit(c) => {
@@ -291,6 +294,17 @@ fn studies(s: &Scenario, r: &Refs) -> Check {
         }
     }
     Ok(())
+}
+
+/// A list that must name at least one item, each once (its items become table columns).
+fn listed_once<T: PartialEq + std::fmt::Display>(key: &str, items: &[T]) -> Check {
+    if items.is_empty() {
+        return Err(format!("key '{key}': empty (list at least one)"));
+    }
+    match items.iter().enumerate().find(|(i, x)| items[..*i].contains(x)) {
+        Some((i, x)) => Err(format!("key '{key}': '{x}' appears twice (item {i})")),
+        None => Ok(()),
+    }
 }
 
 fn fidelity_study(k: &str, f: &schema::FidelityStudy, s: &Scenario) -> Check {

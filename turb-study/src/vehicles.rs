@@ -54,7 +54,11 @@ pub struct StudyVehicle {
 pub fn prepare(spec: &VehicleSpec, base: &Path) -> Result<StudyVehicle> {
     let open = match (&spec.preset, &spec.file) {
         (Some(p), _) => load(p, spec.fidelity)?,
-        (None, Some(f)) => load(&base.join(f).to_string_lossy(), None)?,
+        (None, Some(f)) => {
+            let path =
+                crate::checks::scenario_file(base, f, "file").map_err(StudyError::Invalid)?;
+            load(&path.to_string_lossy(), None)?
+        }
         (None, None) => {
             return Err(StudyError::Invalid("give exactly one of preset and file".into()));
         }

@@ -74,7 +74,7 @@ fn the_series_is_the_environment_record_along_the_trajectory() {
     assert_eq!(rec.height_range_ft, [10.0, 1200.0]);
     // written: the series with its PSD, and the conditions alone
     let out = dir.path().join("out");
-    results.write(&out).unwrap();
+    results.write(&turb_output::Destination::plain(&out)).unwrap();
     for f in ["wind.csv", "wind_psd.csv", "wind_conditions.csv"] {
         assert!(out.join(f).is_file(), "{f}");
     }

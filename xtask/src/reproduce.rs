@@ -5,6 +5,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::{Map, Value, json};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+use turb_output::Destination;
 use turb_output::limits::Limits;
 use turb_study::Plan;
 
@@ -22,8 +23,11 @@ pub struct Options {
     pub quick: Option<f64>,
 }
 
-fn write(path: &Path, text: &str) -> Result<(), String> {
-    turb_output::write_file(path, text.as_bytes()).map_err(|e| e.to_string())
+/// Writes `name` of the output folder `out` (recorded there first).
+fn write(out: &Destination, name: &str, text: &str) -> Result<PathBuf, String> {
+    let path = out.path(name).map_err(|e| e.to_string())?;
+    turb_output::write_file(&path, text.as_bytes()).map_err(|e| e.to_string())?;
+    Ok(path)
 }
 
 /// The scenario files of `folder`, sorted, parsed, (with `quick`) shortened and resolved,
@@ -63,7 +67,7 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
     }
     let refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
     let dir = turb_output::OutputDir::prepare(&o.out, &refs).map_err(|e| e.to_string())?;
-    let staging = dir.staging().to_path_buf();
+    let out = dir.destination();
     let bar = ProgressBar::with_draw_target(
         Some(STAGES * scenarios.len() as u64),
         ProgressDrawTarget::stderr(),
@@ -87,7 +91,10 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
                 first = false;
                 bar.set_message(format!("{name}: {stage}"));
             })
-            .and_then(|r| r.write(&staging.join(&name)).map(|()| r))
+            .and_then(|r| {
+                let folder = out.folder(&name)?;
+                r.write(&folder).map(|()| r)
+            })
             .map_err(|e| format!("{}: {e}", file.display()))?;
         bar.inc(1);
         let mut t = Map::new();
@@ -100,9 +107,9 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
         summary.insert(name, value);
     }
     bar.set_message("report");
-    let summary_path = staging.join("summary.json");
-    write(
-        &summary_path,
+    let summary_path = write(
+        &out,
+        "summary.json",
         &(serde_json::to_string_pretty(&Value::Object(summary)).expect("json") + "\n"),
     )?;
     // The report reads the numbers back from the file it quotes.
@@ -114,14 +121,11 @@ pub fn reproduce(o: &Options) -> Result<Value, String> {
         .map_err(|e| format!("{}: {e}", template_path.display()))?;
     let report = crate::report::render(&template, &parsed)
         .map_err(|e| format!("{}: {e}", template_path.display()))?;
-    write(&staging.join("REPORT.md"), &report)?;
+    write(&out, "REPORT.md", &report)?;
     bar.finish_and_clear();
     timings.insert("total".into(), json!(start.elapsed().as_secs_f64()));
     let timings = Value::Object(timings);
-    write(
-        &staging.join("timings.json"),
-        &(serde_json::to_string_pretty(&timings).expect("json") + "\n"),
-    )?;
+    write(&out, "timings.json", &(serde_json::to_string_pretty(&timings).expect("json") + "\n"))?;
     dir.commit("reproduce").map_err(|e| e.to_string())?;
     Ok(timings)
 }

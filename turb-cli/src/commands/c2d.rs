@@ -5,6 +5,7 @@ use crate::model_io::{MODEL_EXTENSIONS, read_model, write_model};
 use crate::output::Output;
 use clap::Args;
 use turb_lti_sim::{Discretization, ModelFile, c2d};
+use turb_output::limits::Limits;
 use turb_output::number::number;
 
 /// Options of `turb c2d`.
@@ -29,9 +30,9 @@ pub struct C2dArgs {
 }
 
 /// Runs `turb c2d`.
-pub fn run(args: &C2dArgs) -> Result<()> {
+pub fn run(args: &C2dArgs, limits: &Limits) -> Result<()> {
     let output = Output::check(args.output.as_deref(), &MODEL_EXTENSIONS, "-o")?;
-    let file = read_model(&args.model)?;
+    let file = read_model(&args.model, limits)?;
     let sys = file.to_state_space()?;
     let method = match args.method {
         Discretization::Tustin { .. } => Discretization::Tustin { prewarp_rad_s: args.prewarp },

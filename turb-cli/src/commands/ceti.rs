@@ -2,7 +2,7 @@
 
 use super::vehicle::load;
 use crate::error::{CliError, Result};
-use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS, stdout_bytes};
+use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS, check_streamed, stdout_bytes};
 use clap::Args;
 use turb_ade::hybrid::{HybridModel, iris_mapping};
 use turb_ade::{AdeModel, BtVariant, Weighting, vehicle_mapping_weighted};
@@ -80,9 +80,11 @@ pub struct AdeCmd {
     /// model's units) or row-norm (unit-invariant: rows divided by the controls' authority)
     #[arg(long, value_enum, default_value = "none")]
     pub weighting: Weighting,
-    /// Vehicle whose B is B_CETI and whose A / Bt give the gust matrix (preset or file)
-    #[arg(long, default_value = "uh60")]
-    pub vehicle: String,
+    /// Vehicle whose B is B_CETI and whose A / Bt give the gust matrix (preset or file) of
+    /// the uh60 CETI [default: uh60]; iris-plus and hybrid map through their own fixed
+    /// vehicles and refuse it
+    #[arg(long)]
+    pub vehicle: Option<String>,
     /// Write singular values, rank, tolerance, condition number, residual and the mapping
     #[arg(long)]
     pub diagnostics: Option<String>,
@@ -136,6 +138,9 @@ fn control_stream(model: AdeModel, a: &CetiArgs) -> Result<(usize, CetiStream)> 
     Ok((n, stream))
 }
 
+/// Rows between two looks at the interrupt flag.
+const CHECK_ROWS: usize = 4096;
+
 /// Writes `n` rows `[time, values...]` (`time = k dt`; `next` fills the values of each row in
 /// turn) to `output`: streamed to CSV or NPY (or stdout) with no memory per sample, built
 /// whole for JSON within the memory cap; the file lands together with `staged`.
@@ -154,6 +159,9 @@ fn write_rows(
         limits.check("the JSON table", Table::text_bytes(n, names.len()), &what)?;
         let mut columns: Vec<Vec<f64>> = vec![Vec::with_capacity(n); names.len()];
         for k in 0..n {
+            if k % CHECK_ROWS == 0 {
+                crate::interrupt::check()?;
+            }
             row[0] = k as f64 * dt;
             next(&mut row[1..])?;
             columns.iter_mut().zip(&row).for_each(|(c, v)| c.push(*v));
@@ -165,8 +173,12 @@ fn write_rows(
         }
         return Ok(staged.commit()?);
     }
+    check_streamed(limits, "the streamed record", (8 * names.len()) as f64)?;
     let mut w = RecordWriter::new(output, names, n)?;
     for k in 0..n {
+        if k % CHECK_ROWS == 0 {
+            crate::interrupt::check()?;
+        }
         row[0] = k as f64 * dt;
         next(&mut row[1..])?;
         w.row(&row)?;
@@ -279,13 +291,22 @@ fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Resul
 pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
     let outputs = AdeOutputs::check(args)?;
     if args.ceti != AdeModel::Uh60 {
+        if let Some(v) = &args.vehicle {
+            return Err(CliError::Usage(format!(
+                "--vehicle {}: the {} ADE maps through its own vehicles (the Iris+ longitudinal model{}); --vehicle applies to --ceti uh60",
+                turb_output::limits::quoted(v),
+                args.ceti,
+                if args.ceti == AdeModel::Hybrid { " and the UH-60" } else { "" }
+            )));
+        }
         return run_small_quad(args, &outputs, limits);
     }
-    let vehicle = load(&args.vehicle)?;
+    let spec = args.vehicle.as_deref().unwrap_or("uh60");
+    let vehicle = load(spec)?;
     if vehicle.input_names() != UH60_CHANNELS {
         return Err(CliError::Usage(format!(
             "{}: the vehicle's inputs ({}) are not the CETI channels lat, lon, ped, col",
-            args.vehicle,
+            spec,
             vehicle.input_names().join(", ")
         )));
     }

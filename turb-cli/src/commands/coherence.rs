@@ -1,6 +1,6 @@
 //! `turb coherence`: magnitude-squared coherence between two columns of a CSV file.
 
-use super::welch_args::{WelchArgs, column};
+use super::welch_args::{WelchArgs, check_welch_memory, column};
 use crate::error::Result;
 use crate::output::TableOutput;
 use crate::output::{Output, TABLE_EXTENSIONS};
@@ -35,6 +35,8 @@ pub fn run(args: &CoherenceArgs, limits: &Limits) -> Result<()> {
     let params = args.welch.params(&table, &args.input)?;
     let x = column(&table, &args.x, &args.input)?;
     let y = column(&table, &args.y, &args.input)?;
+    let sizes = params.sizes(table.rows())?;
+    check_welch_memory(limits, &sizes, Table::text_bytes(sizes.nfft / 2 + 1, 2))?;
     let c = params.check(table.rows())?.coherence(x, y)?;
     Table::new(vec!["frequency_hz".into(), "coherence".into()], vec![c.frequency_hz, c.values])
         .write(&output)

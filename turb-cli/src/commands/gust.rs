@@ -3,7 +3,7 @@
 use super::turbulence_args::TurbulenceArgs;
 use crate::error::Result;
 use crate::output::TableOutput;
-use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS};
+use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS, check_streamed};
 use clap::Args;
 use std::io::IsTerminal;
 use turb_filters::{GustConfig, Method, RateSigns, SinusoidOptions};
@@ -94,6 +94,7 @@ pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
         cols.extend((0..6).map(|i| samples.iter().map(|s| s[i]).collect::<Vec<f64>>()));
         return Table::new(NAMES.map(String::from).to_vec(), cols).write(&output);
     }
+    check_streamed(limits, "the streamed gust record", (BLOCK_STEPS.min(n) * 48) as f64)?;
     stream(&cfg, n, args.dt, &output)
 }
 
@@ -108,6 +109,7 @@ fn stream(cfg: &turb_filters::ValidGustConfig, n: usize, dt: f64, output: &Outpu
         .then(|| indicatif::ProgressBar::new(n as u64));
     let mut k = 0;
     while k < n {
+        crate::interrupt::check()?;
         let len = BLOCK_STEPS.min(n - k);
         g.fill(&mut block[..len]);
         for s in &block[..len] {

@@ -34,7 +34,7 @@ pub struct LsimArgs {
 /// Runs `turb lsim`: writes `time` then one column per model output.
 pub fn run(args: &LsimArgs, limits: &Limits) -> Result<()> {
     let output = Output::check(args.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
-    let file = read_model(&args.model)?;
+    let file = read_model(&args.model, limits)?;
     let sys = file.to_state_space()?;
     if sys.n_outputs() == 0 {
         return Err(CliError::Usage(format!("{}: the model has no outputs", args.model)));
@@ -123,6 +123,9 @@ impl Simulation<'_> {
         let header: Vec<&str> = names.iter().map(String::as_str).collect();
         let mut w = RecordWriter::new(output, &header, rows)?;
         for (k, &t) in self.time.iter().enumerate() {
+            if k % 4096 == 0 {
+                crate::interrupt::check()?;
+            }
             input_row(k, &mut u);
             row[0] = t;
             sim.step(&u, &mut row[1..]);

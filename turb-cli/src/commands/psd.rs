@@ -1,6 +1,7 @@
 //! `turb psd`: Welch PSD of columns of a CSV file.
 
-use super::welch_args::{WelchArgs, column};
+use super::welch_args::{WelchArgs, check_welch_memory, column};
+use crate::error::CliError;
 use crate::error::Result;
 use crate::output::TableOutput;
 use crate::output::{Output, TABLE_EXTENSIONS};
@@ -28,15 +29,17 @@ pub struct PsdArgs {
 /// Runs `turb psd`: writes `frequency_hz` then one PSD column per input column.
 pub fn run(args: &PsdArgs, limits: &Limits) -> Result<()> {
     let output = Output::check(args.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
+    let names = column_names(args)?;
     let table = Table::read_csv(&args.input, limits)?;
     let params = args.welch.params(&table, &args.input)?;
-    let names: Vec<String> = match &args.columns {
-        Some(c) => c.clone(),
+    let names = match names {
+        Some(n) => n,
         None => table.names.iter().filter(|n| *n != "time").cloned().collect(),
     };
+    let sizes = params.sizes(table.rows())?;
+    let bins = sizes.nfft / 2 + 1;
+    check_welch_memory(limits, &sizes, Table::text_bytes(bins, names.len() + 1))?;
     let valid = params.check(table.rows())?;
-    let bins = valid.frequencies_hz().len();
-    limits.check("the PSD", Table::text_bytes(bins, names.len() + 1), "columns as text")?;
     let mut out_names = vec!["frequency_hz".to_string()];
     let mut out_cols = vec![valid.frequencies_hz()];
     for name in &names {
@@ -45,4 +48,21 @@ pub fn run(args: &PsdArgs, limits: &Limits) -> Result<()> {
         out_names.push(name.clone());
     }
     Table::new(out_names, out_cols).write(&output)
+}
+
+/// The columns asked for, each once (`--columns u,w --columns u` names `u` twice: an
+/// error, as the table's own reader would refuse the header).
+fn column_names(args: &PsdArgs) -> Result<Option<Vec<String>>> {
+    let Some(c) = &args.columns else { return Ok(None) };
+    if let Some((i, n)) = c.iter().enumerate().find(|(i, n)| c[..*i].contains(n)) {
+        return Err(CliError::Usage(format!(
+            "--columns: '{}' is named twice (item {})",
+            turb_output::limits::quoted(n),
+            i + 1
+        )));
+    }
+    if c.iter().any(String::is_empty) {
+        return Err(CliError::Usage("--columns: an empty column name".into()));
+    }
+    Ok(Some(c.clone()))
 }

@@ -38,9 +38,14 @@ pub fn run(args: &RunArgs, limits: &Limits) -> Result<()> {
         ProgressStyle::with_template("{spinner} {prefix}: {msg} [{elapsed}]").expect("template"),
     );
     bar.set_prefix(name);
-    let report = turb_study::run_to_folder(&plan, file, &out, &mut |stage| {
-        bar.set_message(stage.to_string())
-    });
+    let stop = turb_study::Stop(&crate::interrupt::requested);
+    let report = turb_study::run_to_folder_until(
+        &plan,
+        file,
+        &out,
+        &mut |stage| bar.set_message(stage.to_string()),
+        stop,
+    );
     bar.finish_and_clear();
     report.map(|_| ()).map_err(CliError::from)
 }

@@ -34,7 +34,7 @@ pub struct SimulateArgs {
 /// Runs `turb simulate`: `time` then the vehicle outputs (u v w p q r for the presets).
 pub fn run(args: &SimulateArgs, limits: &Limits) -> Result<()> {
     let output = Output::check(args.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
-    let v = prepared(&args.vehicle, args.stabilize)?;
+    let v = prepared(&args.vehicle, args.stabilize, limits)?;
     let table = Table::read_csv(&args.gusts, limits)?;
     let time = table
         .column("time")

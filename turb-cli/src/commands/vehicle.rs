@@ -2,10 +2,11 @@
 //! `turb simulate`.
 
 use crate::error::{CliError, Context, Result};
-use crate::model_io::MODEL_EXTENSIONS;
+use crate::model_io::{MODEL_EXTENSIONS, check_model_memory};
 use crate::output::{Output, stdout_bytes};
 use clap::Args;
 use turb_lti_sim::Matrix;
+use turb_output::limits::Limits;
 use turb_vehicles::{Fidelity, LinearVehicle, Stabilization, modes, presets};
 
 /// Options of `turb vehicle`.
@@ -48,19 +49,22 @@ pub fn load_at(spec: &str, fidelity: Option<Fidelity>) -> Result<LinearVehicle> 
     Ok(turb_study::vehicles::load(spec, fidelity)?)
 }
 
-/// The vehicle, closed-loop if asked.
-pub fn prepared(spec: &str, stabilize: Option<Stabilization>) -> Result<LinearVehicle> {
-    prepared_at(spec, None, stabilize)
+/// The vehicle, its order checked against the memory cap, closed-loop if asked.
+pub fn prepared(
+    spec: &str,
+    stabilize: Option<Stabilization>,
+    limits: &Limits,
+) -> Result<LinearVehicle> {
+    let v = load_at(spec, None)?;
+    check_vehicle_memory(limits, spec, &v)?;
+    close(spec, v, stabilize)
 }
 
-/// The vehicle at a fidelity level, closed-loop if asked.
-pub fn prepared_at(
-    spec: &str,
-    fidelity: Option<Fidelity>,
-    stabilize: Option<Stabilization>,
-) -> Result<LinearVehicle> {
-    let v = load_at(spec, fidelity)?;
-    close(spec, v, stabilize)
+/// Refuses work on a vehicle whose dense algorithms (modes, mirroring, c2d) would hold more
+/// than the cap.
+fn check_vehicle_memory(limits: &Limits, spec: &str, v: &LinearVehicle) -> Result<()> {
+    let order = v.n_states() + v.input_names().len() + turb_vehicles::GUST_NAMES.len();
+    check_model_memory(limits, spec, order)
 }
 
 fn close(spec: &str, v: LinearVehicle, stabilize: Option<Stabilization>) -> Result<LinearVehicle> {
@@ -128,7 +132,7 @@ fn modes_by_kind(v: &LinearVehicle) -> Result<String> {
 }
 
 /// The quasi-static reduction asked for by `--reduce`.
-fn reduced(spec: &str, args: &VehicleArgs) -> Result<LinearVehicle> {
+fn reduced(spec: &str, args: &VehicleArgs, limits: &Limits) -> Result<LinearVehicle> {
     if args.preset.is_some() {
         let parts = presets::preset_parts(spec).ok_or_else(|| {
             CliError::Usage(format!("--reduce: {spec} has no rotor model (iris-plus-longitudinal)"))
@@ -136,11 +140,13 @@ fn reduced(spec: &str, args: &VehicleArgs) -> Result<LinearVehicle> {
         let level = args.fidelity.unwrap_or(Fidelity::Full);
         return parts.and_then(|p| p.residualized(level)).context(|| format!("--reduce {spec}"));
     }
-    load(spec)?.reduce_to_body().context(|| format!("--reduce {spec}"))
+    let v = load(spec)?;
+    check_vehicle_memory(limits, spec, &v)?;
+    v.reduce_to_body().context(|| format!("--reduce {spec}"))
 }
 
 /// Runs `turb vehicle`.
-pub fn run(args: &VehicleArgs) -> Result<()> {
+pub fn run(args: &VehicleArgs, limits: &Limits) -> Result<()> {
     let output = Output::check(args.output.as_deref(), &MODEL_EXTENSIONS, "-o")?;
     if args.describe && args.output.is_some() {
         return Err(CliError::Usage("--describe prints to standard output: drop -o".into()));
@@ -155,7 +161,9 @@ pub fn run(args: &VehicleArgs) -> Result<()> {
             "unknown preset '{spec}' (uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal)"
         )));
     }
-    let open = if args.reduce { reduced(spec, args)? } else { load_at(spec, args.fidelity)? };
+    let open =
+        if args.reduce { reduced(spec, args, limits)? } else { load_at(spec, args.fidelity)? };
+    check_vehicle_memory(limits, spec, &open)?;
     let v = close(spec, open.clone(), args.stabilize)?;
     if args.describe {
         let mut text = describe(&v)?;

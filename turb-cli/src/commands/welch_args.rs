@@ -2,8 +2,9 @@
 
 use crate::error::{CliError, Result};
 use clap::Args;
-use turb_analysis::{Average, Detrend, Scaling, WelchParams, Window};
+use turb_analysis::{Average, Detrend, Scaling, WelchParams, WelchSizes, Window};
 use turb_output::Table;
+use turb_output::limits::{Limits, quoted};
 
 /// Welch options.
 #[derive(Debug, Clone, Args)]
@@ -65,9 +66,24 @@ impl WelchArgs {
     }
 }
 
+/// Refuses a Welch estimate of `sizes` whose buffers ([`WelchSizes::memory_bytes`]) and
+/// output table (`table_bytes`) are above the cap, before any of them is allocated.
+pub fn check_welch_memory(limits: &Limits, sizes: &WelchSizes, table_bytes: f64) -> Result<()> {
+    let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
+    let bytes = sizes.memory_bytes(threads) + table_bytes;
+    let what = format!("the Welch estimate at --nfft {} (--nperseg {})", sizes.nfft, sizes.nperseg);
+    let detail = format!("FFT buffers of {threads} threads and the output table as text");
+    Ok(limits.check(&what, bytes, &detail)?)
+}
+
 /// Looks up a column by name, or says which columns exist.
 pub fn column<'a>(table: &'a Table, name: &str, path: &str) -> Result<&'a [f64]> {
     table.column(name).ok_or_else(|| {
-        CliError::Usage(format!("{path}: no column '{name}' (columns: {})", table.names.join(", ")))
+        let names: Vec<String> = table.names.iter().map(|n| quoted(n)).collect();
+        CliError::Usage(format!(
+            "{path}: no column '{}' (columns: {})",
+            quoted(name),
+            names.join(", ")
+        ))
     })
 }

@@ -107,10 +107,14 @@ pub fn run(args: &WindArgs, limits: &Limits) -> Result<()> {
     let table = Table::read_csv(&args.trajectory, limits)?;
     let (path, dt) = trajectory(args, &table)?;
     let rows = path.states().len();
+    let per_row = std::mem::size_of::<turb_wind::WindSample>() + 8 * NAMES.len();
     limits.check(
         &format!("{}: {rows} rows", args.trajectory),
-        rows as f64 * (NAMES.len() as f64) * 8.0 * 3.0,
-        &format!("{rows} rows x {} columns", NAMES.len()),
+        rows as f64 * per_row as f64 + Table::text_bytes(rows, NAMES.len()),
+        &format!(
+            "{rows} rows x ({per_row} B of samples and columns, and {} columns as text)",
+            NAMES.len()
+        ),
     )?;
     let cfg = config(args, dt)?.check()?;
     let wind = cfg.record(0, path.states())?;

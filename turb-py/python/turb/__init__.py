@@ -225,9 +225,9 @@ def _welch_options(n, fs, window, nperseg, noverlap, nfft, detrend, return_onesi
     )
 
 
-def _rows(a, axis):
-    """``a`` with ``axis`` moved last, as C-contiguous float64 rows, and the leading shape."""
-    a = np.moveaxis(np.asarray(a, dtype=np.float64), axis, -1)
+def _rows(a, axis, dtype=np.float64):
+    """``a`` with ``axis`` moved last, as C-contiguous rows of ``dtype``, and the leading shape."""
+    a = np.moveaxis(np.asarray(a, dtype=dtype), axis, -1)
     lead = a.shape[:-1]
     rows = int(np.prod(lead, dtype=np.int64))
     if rows == 0 or a.shape[-1] == 0:
@@ -244,15 +244,34 @@ def welch(x, fs=1.0, window="hann", nperseg=None, noverlap=None, nfft=None, detr
     """``(f, Pxx)``: Welch's PSD estimate, as ``scipy.signal.welch`` (same defaults and
     layout; windows by name). ``f`` in Hz; ``Pxx`` in unit^2/Hz (``density``) or unit^2
     (``spectrum``), one-sided by default."""
+    if np.iscomplexobj(x):
+        return _complex_welch("psd", x, x, axis, (fs, window, nperseg, noverlap, nfft, detrend, scaling, average))
     rows, lead = _rows(x, axis)
     opt = _welch_options(rows.shape[1], fs, window, nperseg, noverlap, nfft, detrend, return_onesided, scaling, average)
     results = [_turb.welch(r, opt) for r in rows]
     return _stack(results[0][0], [p for _, p in results], lead, axis, np.ndim(x))
 
 
+def _complex_welch(kind, x, y, axis, options):
+    """SciPy's result for complex input: two-sided, all ``nfft`` bins in ``fftfreq`` order
+    (with SciPy's warning); ``psd`` and ``coherence`` real, ``csd`` complex."""
+    fs, window, nperseg, noverlap, nfft, detrend, scaling, average = options
+    warnings.warn("Input data is complex, switching to return_onesided=False", stacklevel=3)
+    xr, lead = _rows(x, axis, np.complex128)
+    yr, _ = _rows(y, axis, np.complex128)
+    if xr.shape != yr.shape:
+        raise ValueError(f"x and y must have the same shape, got {np.shape(x)} and {np.shape(y)}")
+    opt = _welch_options(xr.shape[1], fs, window, nperseg, noverlap, nfft, detrend, False, scaling, average)
+    results = [_turb.welch_complex(kind, a, b, opt) for a, b in zip(xr, yr)]
+    values = [p if kind == "csd" else p.real for _, p in results]
+    return _stack(results[0][0], values, lead, axis, np.ndim(x))
+
+
 def csd(x, y, fs=1.0, window="hann", nperseg=None, noverlap=None, nfft=None, detrend="constant", return_onesided=True, scaling="density", axis=-1, average="mean"):
     """``(f, Pxy)``: the cross spectral density ``conj(X) Y``, as ``scipy.signal.csd``
     (complex; ``x`` and ``y`` of one shape)."""
+    if np.iscomplexobj(x) or np.iscomplexobj(y):
+        return _complex_welch("csd", x, y, axis, (fs, window, nperseg, noverlap, nfft, detrend, scaling, average))
     xr, lead = _rows(x, axis)
     yr, _ = _rows(y, axis)
     if xr.shape != yr.shape:
@@ -265,6 +284,8 @@ def csd(x, y, fs=1.0, window="hann", nperseg=None, noverlap=None, nfft=None, det
 def coherence(x, y, fs=1.0, window="hann", nperseg=None, noverlap=None, nfft=None, detrend="constant", axis=-1):
     """``(f, Cxy)``: the magnitude-squared coherence ``|Pxy|^2 / (Pxx Pyy)`` (0..1), as
     ``scipy.signal.coherence``."""
+    if np.iscomplexobj(x) or np.iscomplexobj(y):
+        return _complex_welch("coherence", x, y, axis, (fs, window, nperseg, noverlap, nfft, detrend, "density", "mean"))
     xr, lead = _rows(x, axis)
     yr, _ = _rows(y, axis)
     if xr.shape != yr.shape:
