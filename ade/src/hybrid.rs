@@ -14,9 +14,12 @@
 //! noise, so a delay of one of them changes no statistic of the output.
 
 use crate::{AdeError, AdeMapping, Result};
-use turb_ceti::{FirstOrderCeti, NoiseConvention, Uh60Ceti, generate};
-use turb_lti_sim::{Matrix, Signals, TransferFunction};
+use turb_ceti::{FirstOrderCeti, NoiseConvention, NoiseSource, Uh60Ceti, generate};
+use turb_lti_sim::{Interpolation, Matrix, Signals, StateSpace, TransferFunction, lsim};
 use turb_vehicles::LinearVehicle;
+
+/// The stream name of the Hybrid model unless told otherwise: that of `turb hybrid`.
+pub const HYBRID_STREAM: &str = "hybrid";
 
 /// The Hybrid model's parts.
 #[derive(Debug, Clone, PartialEq)]
@@ -57,6 +60,67 @@ pub fn iris_mapping(iris_long: &LinearVehicle) -> Result<AdeMapping> {
     let control = [d("u", "delta_lag")?, d("q", "delta_lag")?, d("theta", "delta_lag")?];
     let b = Matrix::from_fn(3, 1, |i, _| control[i]);
     AdeMapping::new(&bt, &b, None)
+}
+
+/// The Iris ADE (thesis eq. 22-25, `M_q = 0` as the thesis has it, or the hover `M_q`): a
+/// `lon` CETI record through the actuator lag `lag / (s + lag)` (the pure delay shifts every
+/// channel alike and is left out), mapped to `u_t` and `q_t` by [`iris_mapping`]. The one
+/// implementation of `turb ade --ceti iris-plus`, the scenario source kind `iris-ade` and
+/// Python's `turb.iris_ade`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IrisAde {
+    /// The mapping of the lagged input to `[u_t, q_t]` (its diagnostics).
+    pub map: AdeMapping,
+    /// `u_t` per unit lagged input, ft/s per input unit.
+    pub u_per_delta: f64,
+    /// `q_t` per unit lagged input, rad/s per input unit (0 with `M_q = 0`).
+    pub q_per_delta: f64,
+    /// The actuator lag, 1/s.
+    pub lag_per_s: f64,
+}
+
+impl IrisAde {
+    /// The ADE of the Iris 4-state longitudinal model (`u q theta delta_lag`).
+    pub fn new(iris_long: &LinearVehicle) -> Result<Self> {
+        let map = iris_mapping(iris_long)?;
+        let lag_per_s = -derivative(iris_long, "delta_lag", "delta_lag")?;
+        if !(lag_per_s.is_finite() && lag_per_s > 0.0) {
+            return Err(AdeError::Mismatch(format!(
+                "the Iris actuator lag must be a stable pole, got d(delta_lag)/d(delta_lag) = {}",
+                -lag_per_s
+            )));
+        }
+        let (u_per_delta, q_per_delta) = (map.mapping[(0, 0)], map.mapping[(1, 0)]);
+        Ok(Self { map, u_per_delta, q_per_delta, lag_per_s })
+    }
+
+    /// The gusts `u v w p q r` (ft/s, rad/s) of the `lon` record of the CETI `ceti` at step
+    /// `dt` s: `delta' = lag (lon - delta)` with a first-order hold (as every input of a
+    /// study), started at the stationary conditional mean of the lagged input given the first
+    /// sample, `delta(0) = lag / (a + lag) lon(0)` for the CETI `K / (s + a)` (the covariance
+    /// of a first-order lag of an Ornstein-Uhlenbeck process with its input), so that the
+    /// record has no start-up transient in its mean; `u_t = u_per_delta delta`,
+    /// `q_t = q_per_delta delta`.
+    pub fn map_record(&self, lon: &[f64], dt: f64, ceti: &FirstOrderCeti) -> Result<Signals> {
+        let err = |e: turb_lti_sim::LtiError| AdeError::Mismatch(e.to_string());
+        let lag = self.lag_per_s;
+        let one = |v: f64| Matrix::from_fn(1, 1, |_, _| v);
+        let filter = StateSpace::new(one(-lag), one(lag), one(1.0), one(0.0)).map_err(err)?;
+        let time: Vec<f64> = (0..lon.len()).map(|k| k as f64 * dt).collect();
+        let x0 = lon.first().map(|u| [lag / (ceti.break_rad_s + lag) * u]);
+        let lagged = lsim(&filter, lon, &time, x0.as_ref().map(|x| &x[..]), Interpolation::Foh)
+            .map_err(err)?
+            .output_column(0);
+        let n = lon.len();
+        let (mu, mq) = (self.u_per_delta, self.q_per_delta);
+        let scaled = |m: f64| lagged.iter().map(|d| m * d).collect::<Vec<f64>>();
+        let channels =
+            vec![scaled(mu), vec![0.0; n], vec![0.0; n], vec![0.0; n], scaled(mq), vec![0.0; n]];
+        let names = turb_vehicles::GUST_SIGNALS.map(String::from).to_vec();
+        let units = ["ft/s", "ft/s", "ft/s", "rad/s", "rad/s", "rad/s"].map(String::from).to_vec();
+        Signals::from_channels(dt, names, units, channels)
+            .map_err(|e| AdeError::Mismatch(e.to_string()))
+    }
 }
 
 fn derivative(v: &LinearVehicle, row: &str, column: &str) -> Result<f64> {
@@ -146,8 +210,14 @@ impl HybridModel {
     }
 
     /// `n` samples of the gusts `u v w p q r` (ft/s, rad/s; `p = q = r = 0`) at step `dt`
-    /// (s), seed `seed` (noise channels: u, v, collective), unit-intensity noise.
-    pub fn generate(&self, dt: f64, n: usize, seed: u64) -> Result<Signals> {
+    /// (s), noise from realization `realization` of `noise` (channels 0, 1, 2: u, v,
+    /// collective), unit-intensity noise.
+    pub fn generate(
+        &self,
+        dt: f64,
+        n: usize,
+        (noise, realization): (NoiseSource, u64),
+    ) -> Result<Signals> {
         let err = |e: turb_ceti::CetiError| AdeError::Mismatch(e.to_string());
         let lagged = self
             .iris
@@ -157,9 +227,9 @@ impl HybridModel {
             })
             .map_err(err)?;
         let col = self.uh60.transfer_functions().map_err(err)?[3].clone();
-        let h =
-            generate(&[lagged.clone(), lagged, col], dt, n, seed, NoiseConvention::UnitIntensity)
-                .map_err(err)?;
+        let conv = NoiseConvention::UnitIntensity;
+        let h = generate(&[lagged.clone(), lagged, col], dt, n, (noise, realization), conv)
+            .map_err(err)?;
         let k = self.lateral_scale * self.u_per_delta;
         let scaled = |j: usize, s: f64| h.iter().map(|r| s * r[j]).collect::<Vec<f64>>();
         let mut channels = vec![scaled(0, k), scaled(1, k), scaled(2, self.w_per_col)];

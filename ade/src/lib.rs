@@ -307,20 +307,6 @@ turb_names::names!(BtVariant, "gust matrix", {
     Physics => "physics",
 });
 
-/// The turbulence models whose gusts this crate gives from control inputs: the ADE of the
-/// UH-60 and Iris+ CETI models, and the Hybrid model (section 5 of `docs/ceti-ade.md`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum AdeModel {
-    /// The UH-60 CETI model (Lusardi 2004): channels `lat lon ped col`, in.
-    Uh60,
-    /// The Iris+ first-order CETI model: channel `lon`.
-    IrisPlus,
-    /// The thesis's Hybrid model: u, v from the Iris ADE x 0.2, w from the UH-60 collective.
-    Hybrid,
-}
-
-turb_names::names!(AdeModel, "model", { Uh60 => "uh60", IrisPlus => "iris-plus", Hybrid => "hybrid" });
-
 /// The thesis's crude gust matrices: the columns of A of the states `u v w p q r` (a zero
 /// column for any of them the model lacks, as the 4-state Iris model lacks v, w, p, r), with
 /// the kinematic rows (`phi' = p`, `theta' = q`, `psi' = r`) kept (`with_kinematics = true`,

@@ -167,8 +167,14 @@ fn uh60_response_to_ceti_and_to_its_ade() {
     let tfs = ceti.transfer_functions().unwrap();
     let dt = 0.01;
     let n = 60_000;
-    let deltas =
-        turb_ceti::generate(&tfs, dt, n, 2020, turb_ceti::NoiseConvention::UnitIntensity).unwrap();
+    let deltas = turb_ceti::generate(
+        &tfs,
+        dt,
+        n,
+        (turb_ceti::NoiseSource::new(2020, turb_ceti::CETI_STREAM), 0),
+        turb_ceti::NoiseConvention::UnitIntensity,
+    )
+    .unwrap();
     let time: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
     let a = Matrix::from_fn(9, 9, |i, j| closed.a()[(i, j)]);
     let b = Matrix::from_fn(9, 4, |i, j| closed.b()[(i, j)]);

@@ -26,13 +26,14 @@ fn hybrid_components_follow_their_definitions() {
     assert_eq!(h.w_per_col, uh60.b()[(2, 3)] / uh60.a()[(2, 2)]);
     let dt = 0.01;
     let n = 400_000;
-    let g = h.generate(dt, n, 77).unwrap();
+    let noise = (turb_ceti::NoiseSource::new(77, turb_ade::hybrid::HYBRID_STREAM), 0);
+    let g = h.generate(dt, n, noise).unwrap();
     let lag = TransferFunction::new(&[20.0], &[1.0, 20.0]).unwrap();
     let lagged =
         FirstOrderCeti::new(0.3, 1.2).unwrap().transfer_function().unwrap().series(&lag).unwrap();
     let col = Uh60Ceti::thesis().transfer_functions().unwrap()[3].clone();
     let tfs = [lagged.clone(), lagged, col];
-    let raw = generate(&tfs, dt, n, 77, NoiseConvention::UnitIntensity).unwrap();
+    let raw = generate(&tfs, dt, n, noise, NoiseConvention::UnitIntensity).unwrap();
     assert_eq!(g.names(), ["u", "v", "w", "p", "q", "r"]);
     assert_eq!(g.units(), ["ft/s", "ft/s", "ft/s", "rad/s", "rad/s", "rad/s"]);
     let (gu, gv, gw) = (g.channel("u").unwrap(), g.channel("v").unwrap(), g.channel("w").unwrap());

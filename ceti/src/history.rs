@@ -10,16 +10,20 @@
 //!   variance 1 held over each step (ZOH): equivalent to intensity T, so the output scales
 //!   with `sqrt(T)`. Offered to reproduce results made that way.
 //!
-//! One PCG stream per channel (`turb_lti_sim::channel_rng`), so the same seed gives
-//! the same history, and `turb ade` maps exactly what `turb ceti` writes.
+//! One PCG stream per channel (`turb_lti_sim::NoiseSource`: channel `c` of realization 0 of
+//! the source), so the same seed and source give the same history, and `turb ade` maps
+//! exactly what `turb ceti` writes (both draw the stream [`CETI_STREAM`]).
 
 use crate::error::{CetiError, Result, positive};
 use rand::RngExt;
 use rand_distr::StandardNormal;
+use turb_lti_sim::NoiseSource;
 use turb_lti_sim::Signals;
 use turb_lti_sim::channel::{DiscreteChannel, MAX_STATES};
-use turb_lti_sim::channel_rng;
 use turb_lti_sim::{Matrix, TransferFunction, covariance_factor, discretize_noise, zoh_matrices};
+
+/// The stream name of a CETI history unless told otherwise: that of `turb ceti`.
+pub const CETI_STREAM: &str = "ceti";
 
 /// How the white noise is scaled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -74,12 +78,12 @@ pub struct CetiStream {
 }
 
 impl CetiStream {
-    /// The channels of `tfs` at step `dt` (s), seed `seed`, each started in its stationary
-    /// distribution.
+    /// The channels of `tfs` at step `dt` (s), noise from `noise` (channel `c` of realization
+    /// `realization`), each started in its stationary distribution.
     pub fn new(
         tfs: &[TransferFunction],
         dt: f64,
-        seed: u64,
+        (noise, realization): (NoiseSource, u64),
         conv: NoiseConvention,
     ) -> Result<Self> {
         positive("dt (s)", dt)?;
@@ -89,7 +93,7 @@ impl CetiStream {
         let mut channels = Vec::with_capacity(tfs.len());
         for (c, tf) in tfs.iter().enumerate() {
             let mut ch = channel(tf, dt, conv)?;
-            let mut rng = channel_rng(seed, 0, c as u64);
+            let mut rng = noise.channel(realization, c as u64);
             let nst = ch.n_states();
             let l = ch.stationary_factor()?;
             let eta: Vec<f64> = (0..nst).map(|_| rng.sample(StandardNormal)).collect();
@@ -121,15 +125,16 @@ impl CetiStream {
 }
 
 /// Generates `n` samples (time-major: `out[k][channel]`) of each transfer function's
-/// output at step `dt` (s), seed `seed`; channels start in their stationary distribution.
+/// output at step `dt` (s), noise from realization `realization` of `noise`; channels start
+/// in their stationary distribution.
 pub fn generate(
     tfs: &[TransferFunction],
     dt: f64,
     n: usize,
-    seed: u64,
+    noise: (NoiseSource, u64),
     conv: NoiseConvention,
 ) -> Result<Vec<Vec<f64>>> {
-    let mut stream = CetiStream::new(tfs, dt, seed, conv)?;
+    let mut stream = CetiStream::new(tfs, dt, noise, conv)?;
     let mut out = vec![vec![0.0; tfs.len()]; n];
     for row in out.iter_mut() {
         stream.step(row);
@@ -144,7 +149,7 @@ pub fn record(
     channels: &[(&str, &str)],
     dt: f64,
     n: usize,
-    seed: u64,
+    noise: (NoiseSource, u64),
     conv: NoiseConvention,
 ) -> Result<Signals> {
     if channels.len() != tfs.len() {
@@ -154,7 +159,7 @@ pub fn record(
             tfs.len()
         )));
     }
-    let rows = generate(tfs, dt, n, seed, conv)?;
+    let rows = generate(tfs, dt, n, noise, conv)?;
     let names = channels.iter().map(|(n, _)| n.to_string()).collect();
     let units = channels.iter().map(|(_, u)| u.to_string()).collect();
     Ok(Signals::from_frames(dt, names, units, &rows).map_err(turb_lti_sim::LtiError::from)?)

@@ -18,7 +18,8 @@ pub use error::{CetiError, Result};
 pub use extract::{
     FirstOrderFit, SecondOrderFit, ceti_from_states, fit_first_order, fit_second_order,
 };
-pub use history::{CetiStream, NoiseConvention, generate, predicted_variance, record};
+pub use history::{CETI_STREAM, CetiStream, NoiseConvention, generate, predicted_variance, record};
 pub use model::{
     CetiKind, FirstOrderCeti, SecondOrderCeti, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients,
 };
+pub use turb_lti_sim::NoiseSource;

@@ -9,6 +9,11 @@ use turb_ceti::{
 };
 use turb_lti_sim::{Matrix, TransferFunction};
 
+/// The `turb ceti` stream of `seed`.
+fn src(seed: u64) -> turb_ceti::NoiseSource {
+    turb_ceti::NoiseSource::new(seed, turb_ceti::CETI_STREAM)
+}
+
 /// (1/pi) int_0^inf |G(j w)|^k dw by the trapezoid rule in ln w from 1e-6 to 1e6 rad/s plus
 /// the flat part below (`g(x0) x0`) and the power-law tail `g(X) X / (k - 1)` above (these
 /// G have relative degree 1, |G|^k ~ w^-k)
@@ -66,7 +71,7 @@ fn realized_rms_within_derived_bounds() {
     let tfs = m.transfer_functions().unwrap();
     let dt = 0.01;
     let n = 2_000_000; // 20000 s at 100 Hz
-    let h = generate(&tfs, dt, n, 7, NoiseConvention::UnitIntensity).unwrap();
+    let h = generate(&tfs, dt, n, (src(7), 0), NoiseConvention::UnitIntensity).unwrap();
     let pred = predicted_variance(&tfs, dt, NoiseConvention::UnitIntensity).unwrap();
     for c in 0..4 {
         let target = if c < 2 { m.cyclic_rms_closed_form().powi(2) } else { integral(&tfs[c], 2) };
@@ -108,10 +113,10 @@ fn unit_variance_samples_scale_with_the_step() {
 #[test]
 fn same_seed_same_history_and_channels_independent() {
     let tfs = Uh60Ceti::thesis().transfer_functions().unwrap();
-    let a = generate(&tfs, 0.01, 1000, 3, NoiseConvention::UnitIntensity).unwrap();
-    let b = generate(&tfs, 0.01, 1000, 3, NoiseConvention::UnitIntensity).unwrap();
+    let a = generate(&tfs, 0.01, 1000, (src(3), 0), NoiseConvention::UnitIntensity).unwrap();
+    let b = generate(&tfs, 0.01, 1000, (src(3), 0), NoiseConvention::UnitIntensity).unwrap();
     assert_eq!(a, b);
-    let c = generate(&tfs, 0.01, 1000, 4, NoiseConvention::UnitIntensity).unwrap();
+    let c = generate(&tfs, 0.01, 1000, (src(4), 0), NoiseConvention::UnitIntensity).unwrap();
     assert_ne!(a, c);
     // lat and lon share a transfer function but not their noise
     assert_ne!(column(&a, 0), column(&a, 1));
@@ -125,8 +130,14 @@ fn first_order_extraction_recovers_k_and_a() {
     let truth = FirstOrderCeti::new(0.35, 2.0).unwrap();
     let tf = truth.transfer_function().unwrap();
     let dt = 0.01;
-    let h = generate(std::slice::from_ref(&tf), dt, 1_000_000, 11, NoiseConvention::UnitIntensity)
-        .unwrap();
+    let h = generate(
+        std::slice::from_ref(&tf),
+        dt,
+        1_000_000,
+        (src(11), 0),
+        NoiseConvention::UnitIntensity,
+    )
+    .unwrap();
     let x = column(&h, 0);
     let psd = welch(&x, &WelchParams::new(1.0 / dt).nperseg(4096)).unwrap();
     let fit = fit_first_order(&psd, 0.01, 2.0).unwrap();
@@ -227,7 +238,7 @@ fn invalid_conditions_are_typed_errors() {
     assert!(FirstOrderCeti::new(0.0, 1.0).is_err());
     assert!(FirstOrderCeti::new(1.0, -1.0).is_err());
     let tfs = Uh60Ceti::thesis().transfer_functions().unwrap();
-    assert!(generate(&tfs, 0.0, 10, 1, NoiseConvention::UnitIntensity).is_err());
+    assert!(generate(&tfs, 0.0, 10, (src(1), 0), NoiseConvention::UnitIntensity).is_err());
     // the alternative coefficient set is a value, not a code change
     let alt = Uh60Ceti::new(Uh60Coefficients::alternative(), 3.0, 15.0, 26.83).unwrap();
     let p = alt.transfer_functions().unwrap()[3].poles().unwrap();
@@ -243,8 +254,14 @@ fn second_order_extraction_recovers_the_collective_form() {
     let m = Uh60Ceti::thesis();
     let tf = m.transfer_functions().unwrap()[3].clone();
     let dt = 0.005;
-    let h = generate(std::slice::from_ref(&tf), dt, 3_000_000, 21, NoiseConvention::UnitIntensity)
-        .unwrap();
+    let h = generate(
+        std::slice::from_ref(&tf),
+        dt,
+        3_000_000,
+        (src(21), 0),
+        NoiseConvention::UnitIntensity,
+    )
+    .unwrap();
     let x = column(&h, 0);
     let psd = welch(&x, &WelchParams::new(1.0 / dt).nperseg(8192)).unwrap();
     let r = 15.0 / 26.83;

@@ -5,7 +5,7 @@
 //!
 //! The gust generators' state-space methods (`turb-filters`) and the CETI histories
 //! (`turb-ceti`) both step one of these per noise channel, each fed by its own seeded stream
-//! ([`crate::noise::channel_rng`]).
+//! ([`crate::NoiseSource::channel`]).
 
 use crate::error::{LtiError, Result};
 use crate::{Matrix, covariance_factor, solve_discrete_lyapunov};
@@ -150,32 +150,14 @@ impl DiscreteChannel {
 
     /// Runs `eta.len() / q` steps with the standard normals `eta` (step-major, q per step),
     /// writing output `k` of step `s` to `out[s][outputs[k]]`. The same numbers as that
-    /// many [`DiscreteChannel::step`] calls.
+    /// many [`DiscreteChannel::step`] calls: it is the batch kernel of [`ChannelBatch`] with
+    /// one lane (orders and noise dimensions unrolled at compile time, the AVX2 compilation
+    /// where the CPU has it), whose operations per lane are the step's, in its order.
     pub fn run_block(&mut self, eta: &[f64], out: &mut [[f64; 6]], outputs: &[usize]) {
-        match self.n {
-            1 => self.run_block_n::<1>(eta, out, outputs),
-            2 => self.run_block_n::<2>(eta, out, outputs),
-            3 => self.run_block_n::<3>(eta, out, outputs),
-            _ => self.run_block_n::<4>(eta, out, outputs),
-        }
-    }
-
-    fn run_block_n<const N: usize>(
-        &mut self,
-        eta: &[f64],
-        out: &mut [[f64; 6]],
-        outputs: &[usize],
-    ) {
-        let q = self.q;
-        let mut e = [0.0; MAX_STATES];
-        let mut y = [0.0; 2];
-        for (es, o) in eta.chunks_exact(q).zip(out.iter_mut()) {
-            e[..q].copy_from_slice(es);
-            self.step_n::<N>(&e, &mut y);
-            for (k, &i) in outputs.iter().enumerate() {
-                o[i] = y[k];
-            }
-        }
+        let mut x = self.x;
+        let lanes = Lanes { ch: self, x: &mut x, lanes: 1 };
+        run_block(lanes, eta, out.as_flattened_mut(), 6, outputs, crate::batch::detect_avx2());
+        self.x = x;
     }
 
     fn mats(&self) -> (Matrix, Matrix, Matrix, Matrix) {
@@ -433,115 +415,124 @@ impl ChannelBatch {
     /// # Panics
     /// If `out` is shorter than the steps need or an output row is `>= width`.
     pub fn run_block(&mut self, eta: &[f64], out: &mut [f64], width: usize, outputs: &[usize]) {
-        #[cfg(target_arch = "x86_64")]
-        if self.avx2 {
-            // SAFETY: `avx2` is true only when the CPU reports AVX2 (`detect_avx2`).
-            return unsafe { self.run_block_avx2(eta, out, width, outputs) };
-        }
-        self.run_block_any(eta, out, width, outputs)
+        let lanes = Lanes { ch: &self.ch, x: &mut self.x, lanes: self.lanes };
+        run_block(lanes, eta, out, width, outputs, self.avx2);
     }
+}
 
-    /// [`ChannelBatch::run_block`] compiled for AVX2: four lanes per instruction, the same
-    /// separate multiplies and adds in the same order, so the same bits.
-    ///
-    /// # Safety
-    /// The CPU must support AVX2.
+/// A channel's matrices and the states of `lanes` copies of it (state `i` of lane `l` at
+/// `x[i lanes + l]`): what the block kernel works on, for a batch or (one lane) a scalar
+/// channel.
+struct Lanes<'a> {
+    ch: &'a DiscreteChannel,
+    x: &'a mut [f64],
+    lanes: usize,
+}
+
+/// The block kernel: the AVX2 compilation when `avx2` (the caller has checked the CPU),
+/// else the portable one; the same bits either way.
+fn run_block(l: Lanes, eta: &[f64], out: &mut [f64], width: usize, outputs: &[usize], avx2: bool) {
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn run_block_avx2(
-        &mut self,
-        eta: &[f64],
-        out: &mut [f64],
-        width: usize,
-        outputs: &[usize],
-    ) {
-        self.run_block_any(eta, out, width, outputs)
+    if avx2 {
+        // SAFETY: `avx2` is true only when the CPU reports AVX2 (`detect_avx2`).
+        return unsafe { run_block_avx2(l, eta, out, width, outputs) };
     }
+    let _ = avx2;
+    run_block_any(l, eta, out, width, outputs)
+}
 
-    /// The block loop in the instruction set of its caller.
-    #[inline(always)]
-    fn run_block_any(&mut self, eta: &[f64], out: &mut [f64], width: usize, outputs: &[usize]) {
-        match self.ch.q {
-            1 => self.run_block_q::<1>(eta, out, width, outputs),
-            2 => self.run_block_q::<2>(eta, out, width, outputs),
-            3 => self.run_block_q::<3>(eta, out, width, outputs),
-            _ => self.run_block_q::<4>(eta, out, width, outputs),
-        }
+/// [`run_block_any`] compiled for AVX2: four lanes per instruction, the same separate
+/// multiplies and adds in the same order, so the same bits.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn run_block_avx2(l: Lanes, eta: &[f64], out: &mut [f64], width: usize, outputs: &[usize]) {
+    run_block_any(l, eta, out, width, outputs)
+}
+
+/// The block loop in the instruction set of its caller.
+#[inline(always)]
+fn run_block_any(l: Lanes, eta: &[f64], out: &mut [f64], width: usize, outputs: &[usize]) {
+    match l.ch.q {
+        1 => run_block_q::<1>(l, eta, out, width, outputs),
+        2 => run_block_q::<2>(l, eta, out, width, outputs),
+        3 => run_block_q::<3>(l, eta, out, width, outputs),
+        _ => run_block_q::<4>(l, eta, out, width, outputs),
     }
+}
 
-    /// Dispatches on the order once per block: loops of compile-time length 1-4 unroll.
-    #[inline(always)]
-    fn run_block_q<const Q: usize>(
-        &mut self,
-        eta: &[f64],
-        out: &mut [f64],
-        width: usize,
-        outputs: &[usize],
-    ) {
-        match self.ch.n {
-            1 => self.run_block_n::<1, Q>(eta, out, width, outputs),
-            2 => self.run_block_n::<2, Q>(eta, out, width, outputs),
-            3 => self.run_block_n::<3, Q>(eta, out, width, outputs),
-            _ => self.run_block_n::<4, Q>(eta, out, width, outputs),
-        }
+/// Dispatches on the order once per block: loops of compile-time length 1-4 unroll.
+#[inline(always)]
+fn run_block_q<const Q: usize>(
+    l: Lanes,
+    eta: &[f64],
+    out: &mut [f64],
+    width: usize,
+    outputs: &[usize],
+) {
+    match l.ch.n {
+        1 => run_block_n::<1, Q>(l, eta, out, width, outputs),
+        2 => run_block_n::<2, Q>(l, eta, out, width, outputs),
+        3 => run_block_n::<3, Q>(l, eta, out, width, outputs),
+        _ => run_block_n::<4, Q>(l, eta, out, width, outputs),
     }
+}
 
-    #[inline(always)]
-    fn run_block_n<const N: usize, const Q: usize>(
-        &mut self,
-        eta: &[f64],
-        out: &mut [f64],
-        width: usize,
-        outputs: &[usize],
-    ) {
-        assert!(outputs.iter().take(self.ch.o).all(|&o| o < width), "output row outside the block");
-        let lanes = self.lanes;
-        let full = lanes / LANES_PER_PASS * LANES_PER_PASS;
-        for l0 in (0..full).step_by(LANES_PER_PASS) {
-            self.run_lanes::<N, Q, LANES_PER_PASS>(l0, eta, out, width, outputs);
-        }
-        for l0 in full..lanes {
-            self.run_lanes::<N, Q, 1>(l0, eta, out, width, outputs);
-        }
+#[inline(always)]
+fn run_block_n<const N: usize, const Q: usize>(
+    mut l: Lanes,
+    eta: &[f64],
+    out: &mut [f64],
+    width: usize,
+    outputs: &[usize],
+) {
+    assert!(outputs.iter().take(l.ch.o).all(|&o| o < width), "output row outside the block");
+    let full = l.lanes / LANES_PER_PASS * LANES_PER_PASS;
+    for l0 in (0..full).step_by(LANES_PER_PASS) {
+        run_lanes::<N, Q, LANES_PER_PASS>(&mut l, l0, eta, out, (width, outputs));
     }
+    for l0 in full..l.lanes {
+        run_lanes::<N, Q, 1>(&mut l, l0, eta, out, (width, outputs));
+    }
+}
 
-    /// Lanes `l0..l0 + W` through every step of the block, their states in registers.
-    #[inline(always)]
-    fn run_lanes<const N: usize, const Q: usize, const W: usize>(
-        &mut self,
-        l0: usize,
-        eta: &[f64],
-        out: &mut [f64],
-        width: usize,
-        outputs: &[usize],
-    ) {
-        let (q, lanes, ch) = (Q, self.lanes, &self.ch);
-        let load = |v: &[f64], row: usize| -> [f64; W] {
-            v[row * lanes + l0..row * lanes + l0 + W].try_into().expect("lane pass")
-        };
-        let mut x = [[0.0; W]; N];
-        for (j, xj) in x.iter_mut().enumerate() {
-            *xj = load(&self.x, j);
+/// Lanes `l0..l0 + W` through every step of the block, their states in registers.
+#[inline(always)]
+fn run_lanes<const N: usize, const Q: usize, const W: usize>(
+    l: &mut Lanes,
+    l0: usize,
+    eta: &[f64],
+    out: &mut [f64],
+    (width, outputs): (usize, &[usize]),
+) {
+    let (q, lanes, ch) = (Q, l.lanes, l.ch);
+    let load = |v: &[f64], row: usize| -> [f64; W] {
+        v[row * lanes + l0..row * lanes + l0 + W].try_into().expect("lane pass")
+    };
+    let mut x = [[0.0; W]; N];
+    for (j, xj) in x.iter_mut().enumerate() {
+        *xj = load(l.x, j);
+    }
+    for (s, es) in eta.chunks_exact(q * lanes).enumerate() {
+        let mut e = [[0.0; W]; Q];
+        for (j, ej) in e.iter_mut().enumerate() {
+            *ej = load(es, j);
         }
-        for (s, es) in eta.chunks_exact(q * lanes).enumerate() {
-            let mut e = [[0.0; W]; Q];
-            for (j, ej) in e.iter_mut().enumerate() {
-                *ej = load(es, j);
-            }
-            for (k, &o) in outputs.iter().enumerate().take(ch.o) {
-                let y = combine::<N, Q, W>(&ch.c[k], &x, &ch.h[k], &e);
-                let at = (s * width + o) * lanes + l0;
-                out[at..at + W].copy_from_slice(&y);
-            }
-            let mut next = [[0.0; W]; N];
-            for (i, xi) in next.iter_mut().enumerate() {
-                *xi = combine::<N, Q, W>(&ch.ad[i], &x, &ch.g[i], &e);
-            }
-            x = next;
+        for (k, &o) in outputs.iter().enumerate().take(ch.o) {
+            let y = combine::<N, Q, W>(&ch.c[k], &x, &ch.h[k], &e);
+            let at = (s * width + o) * lanes + l0;
+            out[at..at + W].copy_from_slice(&y);
         }
-        for (j, xj) in x.iter().enumerate() {
-            self.x[j * lanes + l0..j * lanes + l0 + W].copy_from_slice(xj);
+        let mut next = [[0.0; W]; N];
+        for (i, xi) in next.iter_mut().enumerate() {
+            *xi = combine::<N, Q, W>(&ch.ad[i], &x, &ch.g[i], &e);
         }
+        x = next;
+    }
+    for (j, xj) in x.iter().enumerate() {
+        l.x[j * lanes + l0..j * lanes + l0 + W].copy_from_slice(xj);
     }
 }
 

@@ -22,7 +22,8 @@
 //!   minimum-energy feedback mirroring right-half-plane poles.
 //! - [`DiscreteChannel`]: a small noise-driven recursion `x[k+1] = A_d x[k] + G eta[k]`,
 //!   `y = C x + H eta` in fixed arrays, stepped by the gust generators and CETI histories;
-//!   [`channel_rng`]: the seeded, independent PCG stream of each (realization, channel).
+//!   [`NoiseSource`]: the seeded, independent PCG stream of each (seed, source, realization,
+//!   channel), `docs/noise-streams.md`.
 //!
 //! ## When to use what
 //! A forming filter or vehicle model is built once (continuous), discretized once with
@@ -79,7 +80,7 @@ pub use noise::{covariance_factor, discretize_noise};
 pub use schur::{RealSchur, real_schur};
 pub use state_space::{StateSpace, SystemNames};
 pub use stepper::DiscreteStepper;
-pub use streams::channel_rng;
+pub use streams::NoiseSource;
 pub use transfer_function::TransferFunction;
 pub use turb_signals::{SignalError, Signals};
 

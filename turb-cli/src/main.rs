@@ -72,6 +72,12 @@ enum Command {
         after_help = "Example:\n  turb ade --ceti uh60 --bt columns --sigma 3 --u0 15 --dt 0.01 --duration 600 --seed 1 --diagnostics ade.json -o ade.csv"
     )]
     Ade(commands::ceti::AdeCmd),
+    /// The thesis's Hybrid model: time,u,v,w,p,q,r (u, v from the Iris ADE, w from the
+    /// UH-60 collective CETI)
+    #[command(
+        after_help = "Example:\n  turb hybrid --sigma 3 --u0 15 --dt 0.01 --duration 600 --seed 1 -o hybrid.csv"
+    )]
+    Hybrid(commands::ceti::HybridCmd),
     /// Simulate a model file over inputs from a CSV file
     #[command(
         after_help = "Example:\n  turb lsim --model plant.json --input u.csv --interp zoh -o y.csv"
@@ -137,6 +143,7 @@ fn main() {
                 Command::Wind(a) => commands::wind::run(a, l),
                 Command::Ceti(a) => commands::ceti::run_ceti(a, l),
                 Command::Ade(a) => commands::ceti::run_ade(a, l),
+                Command::Hybrid(a) => commands::ceti::run_hybrid(a, l),
                 Command::Vehicle(a) => commands::vehicle::run(a, l),
                 Command::Simulate(a) => commands::simulate::run(a, l),
                 Command::Spectrum(a) => commands::spectrum::run(a, l),

@@ -98,7 +98,7 @@ fn iris_and_hybrid_sources() {
     let dir = tempfile::tempdir().unwrap();
     let diag = dir.path().join("h.json");
     let base = ["--sigma", "3", "--u0", "15", "--dt", "0.01", "--duration", "20", "--seed", "4"];
-    let mut a = vec!["ade", "--ceti", "hybrid", "--diagnostics", diag.to_str().unwrap()];
+    let mut a = vec!["hybrid", "--diagnostics", diag.to_str().unwrap()];
     a.extend(base);
     let (code, out, err) = turb(&a);
     assert_eq!(code, 0, "{err}");
@@ -111,27 +111,30 @@ fn iris_and_hybrid_sources() {
     assert!(cols[1..4].iter().all(|c| c.iter().any(|v| *v != 0.0)));
     let d: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&diag).unwrap()).unwrap();
-    assert_eq!(d["rank"], 1, "Mq = 0: rank-1 Iris gust matrix");
-    assert_eq!(d["mapping"][1][0], 0.0, "q_t = 0");
     assert_eq!(d["lateral_scale"], 0.2);
     // same seed, same numbers
     let (_, again, _) = turb(&a);
     assert_eq!(again, out);
-    // the Iris CETI input and the Iris ADE
+    // the Iris CETI input and the Iris ADE, whose diagnostics are the Iris mapping's
     let mut c = vec!["ceti", "--model", "iris-plus"];
     c.extend(base);
     let (code, out, err) = turb(&c);
     assert_eq!(code, 0, "{err}");
     assert!(out.starts_with("time,lon\n"));
-    let mut i = vec!["ade", "--ceti", "iris-plus"];
+    let mut i = vec!["ade", "--ceti", "iris-plus", "--diagnostics", diag.to_str().unwrap()];
     i.extend(base);
     let (code, out, err) = turb(&i);
     assert_eq!(code, 0, "{err}");
     let (_, cols) = parse_csv(&out);
     assert!(cols[2..].iter().all(|c| c.iter().all(|v| *v == 0.0)), "only u_t");
+    let d: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&diag).unwrap()).unwrap();
+    assert_eq!(d["rank"], 1, "Mq = 0: rank-1 Iris gust matrix");
+    assert_eq!(d["q_per_delta"], 0.0, "q_t = 0");
+    // the CETI models are the two the help lists: hybrid is its own command
     let mut h = vec!["ceti", "--model", "hybrid"];
     h.extend(base);
-    assert_fails(&h, "turb ade --ceti hybrid");
+    assert_fails(&h, "possible values: uh60, iris-plus");
 }
 
 /// `turb ceti` streams its rows: CSV, NPY and JSON all equal `turb_ceti::generate` exactly,
@@ -146,7 +149,8 @@ fn streamed_ceti_equals_the_library_in_every_format() {
         .unwrap()
         .to_vec();
     let n = 100_001;
-    let lib = generate(&tfs, 0.01, n, 9, NoiseConvention::UnitIntensity).unwrap();
+    let noise = (turb_ceti::NoiseSource::new(9, turb_ceti::CETI_STREAM), 0);
+    let lib = generate(&tfs, 0.01, n, noise, NoiseConvention::UnitIntensity).unwrap();
     let base = ["ceti", "--sigma", "3", "--u0", "15", "--dt", "0.01", "--duration", "1000"];
     for ext in ["csv", "npy", "json"] {
         let out = dir.path().join(format!("c.{ext}"));

@@ -264,6 +264,10 @@ fn options_take_the_library_names_and_aliases() {
             "5",
             "--method",
             "exact",
+            // the stream of the scenario source `gust` below (by default turb gust draws its
+            // own, `gust`, independent of every scenario source)
+            "--common-noise",
+            "sources.gust",
         ])
     };
     // the transition band (1000-2000 ft), as scenarios take it too

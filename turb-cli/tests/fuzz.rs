@@ -169,6 +169,9 @@ fn base(sub: &str) -> Vec<&'static str> {
         "ade" => &["--sigma", "3", "--u0", "15", "--dt", "0.1", "--duration", "5", "-o", "out.csv"],
         "lsim" => &["--model", "model.json", "--input", "u.csv", "-o", "out.csv"],
         "run" => &["small.toml", "-o", "outdir"],
+        "hybrid" => {
+            &["--sigma", "3", "--u0", "15", "--dt", "0.1", "--duration", "5", "-o", "out.csv"]
+        }
         other => panic!("no base invocation for the new subcommand '{other}': add one here"),
     };
     v.to_vec()
@@ -259,6 +262,9 @@ fn value_for(opt: &Opt, rng: &mut Rng) -> String {
         "input" | "model" | "gusts" | "trajectory" | "from" | "vehicle" | "preset" => INPUTS,
         "columns" | "x" | "y" => COLUMNS,
         "max-memory" => SIZES,
+        "common-noise" => {
+            &["gust", "ceti", "wind", "hybrid", "sources.gust", "", "\u{e9}x", "s p a c e"]
+        }
         "discrete-gust" => &["w:3:80:5", "w:3:80", "q:1:1:1", "u:NaN:1:1", "w:1e308:1e-308:0", ""],
         _ => NUMBERS,
     };

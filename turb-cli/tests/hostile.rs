@@ -596,10 +596,12 @@ fn options_that_were_accepted_silently_are_one_line_errors() {
     let d = tmp.path();
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (
+            // The reproducer named `--ceti hybrid`, now the command `turb hybrid`: the Iris
+            // ADE, which maps through its own vehicle, refuses --vehicle the same way.
             vec![
                 "ade",
                 "--ceti",
-                "hybrid",
+                "iris-plus",
                 "--vehicle",
                 "NaN",
                 "--sigma",

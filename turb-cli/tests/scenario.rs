@@ -426,7 +426,8 @@ channels = ["u", "w"]
 }
 
 /// Rate-gust signs: `+q+r` flips r against the default `+q-r` and leaves the rest, sample for
-/// sample (same seed); an unknown sign convention is a one-line error naming the key.
+/// sample (the same noise, by `common_noise`); an unknown sign convention is a one-line error
+/// naming the key.
 #[test]
 fn rate_sign_conventions() {
     let tmp = tempfile::tempdir().unwrap();
@@ -439,7 +440,8 @@ fn rate_sign_conventions() {
     let text = format!(
         "[scenario]\nname = \"signs\"\ntitle = \"signs\"\ndt_s = 0.05\nduration_s = 100.0\nseed = 3\n\n{}\n{}",
         source("mil", ""),
-        source("jsbsim", "signs = \"+q+r\"")
+        // drawing the noise of `mil` (common_noise): the same record but for the sign of r
+        source("jsbsim", "signs = \"+q+r\"\ncommon_noise = \"mil\"")
     );
     let path = write(tmp.path(), "signs.toml", &text);
     let out = tmp.path().join("out");

@@ -38,6 +38,9 @@ fn a_constant_trajectory_gives_turb_gust() {
             "180",
             "--seed",
             "4",
+            // turb gust's stream (turb wind draws its own by default)
+            "--common-noise",
+            "gust",
         ]);
         assert_eq!(code, 0, "{err}");
         let (names, wind) = parse_csv(&out);

@@ -98,7 +98,7 @@ fn normals(c: &mut Criterion) {
     let mut g = c.benchmark_group("normals");
     g.throughput(Throughput::Elements(n as u64));
     let mut buf = vec![0.0f64; n];
-    let mut one = turb_lti_sim::channel_rng(1, 0, 0);
+    let mut one = turb_lti_sim::NoiseSource::new(1, "bench").channel(0, 0);
     g.bench_function("pcg64-ziggurat/1-stream", |b| {
         b.iter(|| {
             for e in buf.iter_mut() {
@@ -117,7 +117,10 @@ fn normals(c: &mut Criterion) {
             black_box(&buf);
         })
     });
-    let (mut a, mut b2) = (turb_lti_sim::channel_rng(1, 0, 0), turb_lti_sim::channel_rng(1, 1, 0));
+    let (mut a, mut b2) = (
+        turb_lti_sim::NoiseSource::new(1, "bench").channel(0, 0),
+        turb_lti_sim::NoiseSource::new(1, "bench").channel(1, 0),
+    );
     g.bench_function("pcg64-ziggurat/2-streams-in-registers", |b| {
         b.iter(|| {
             let (mut ra, mut rb) = (a.clone(), b2.clone());
@@ -129,7 +132,8 @@ fn normals(c: &mut Criterion) {
             black_box(&buf);
         })
     });
-    let mut eight: Vec<_> = (0..8).map(|k| turb_lti_sim::channel_rng(1, k, 0)).collect();
+    let mut eight: Vec<_> =
+        (0..8).map(|k| turb_lti_sim::NoiseSource::new(1, "bench").channel(k, 0)).collect();
     g.bench_function("pcg64-ziggurat/8-streams", |b| {
         b.iter(|| {
             for row in buf.chunks_exact_mut(8) {

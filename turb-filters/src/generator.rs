@@ -16,9 +16,9 @@ use rand::RngExt;
 use rand_distr::StandardNormal;
 use rand_pcg::Pcg64;
 use rayon::prelude::*;
+use turb_lti_sim::NoiseSource;
 use turb_lti_sim::Signals;
 use turb_lti_sim::channel::{DiscreteChannel, MAX_STATES};
-use turb_lti_sim::channel_rng;
 use turb_spectra::{Model, Spectra, TurbulenceParams, VonKarmanConstant};
 
 turb_names::names_with!(Method, "method", {
@@ -61,6 +61,9 @@ impl Method {
     }
 }
 
+/// The stream name of a gust generator unless told otherwise: that of `turb gust`.
+pub const GUST_STREAM: &str = "gust";
+
 /// Gust-generator configuration (builder). Validate with [`GustConfig::check`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GustConfig {
@@ -76,8 +79,9 @@ pub struct GustConfig {
     pub method: Method,
     /// Rate sign pair (default +q -r).
     pub signs: RateSigns,
-    /// Seed (default 0).
-    pub seed: u64,
+    /// The noise source: the seed (default 0) and the source's identity (default the name
+    /// [`GUST_STREAM`], that of `turb gust`); see `turb_lti_sim::streams`.
+    pub noise: NoiseSource,
     /// von Karman constant of the exact spectra used by the spectral methods.
     pub constant: VonKarmanConstant,
 }
@@ -92,7 +96,7 @@ impl GustConfig {
             dt,
             method: Method::Zoh,
             signs: RateSigns::default(),
-            seed: 0,
+            noise: NoiseSource::new(0, GUST_STREAM),
             constant: VonKarmanConstant::Spec,
         }
     }
@@ -106,9 +110,15 @@ impl GustConfig {
         self.signs = s;
         self
     }
-    /// Sets the seed.
+    /// Sets the seed (the source's identity is kept).
     pub fn seed(mut self, seed: u64) -> Self {
-        self.seed = seed;
+        self.noise = self.noise.with_seed(seed);
+        self
+    }
+    /// Sets the noise source: the seed and the identity (a scenario source's name, or a
+    /// command's tag); two configurations of different identities draw unrelated noise.
+    pub fn noise(mut self, noise: NoiseSource) -> Self {
+        self.noise = noise;
         self
     }
     /// Sets the von Karman constant for the spectral methods.
@@ -157,7 +167,7 @@ impl GustConfig {
     }
 
     fn rngs(&self, realization: u64) -> [Pcg64; 4] {
-        [0, 1, 2, 3].map(|c| channel_rng(self.seed, realization, c))
+        [0, 1, 2, 3].map(|c| self.noise.channel(realization, c))
     }
 }
 

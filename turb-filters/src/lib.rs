@@ -49,5 +49,6 @@ pub mod sinusoids;
 pub use batch::GustBatch;
 pub use error::{FilterError, Result};
 pub use forming::{NoiseChannel, RateSigns};
-pub use generator::{GustConfig, GustGenerator, GustSeries, Method, ValidGustConfig};
+pub use generator::{GUST_STREAM, GustConfig, GustGenerator, GustSeries, Method, ValidGustConfig};
 pub use sinusoids::{SinusoidOptions, Spacing};
+pub use turb_lti_sim::NoiseSource;

@@ -146,14 +146,21 @@ fn specifications_give_identical_realizations() {
 #[test]
 fn determinism_streaming_block_and_threads() {
     let p = table2(Specification::MilF8785C);
-    for m in [
+    let methods = [
         Method::Zoh,
         Method::Tustin,
         Method::Recursive,
         Method::Exact,
         Method::Sinusoids(SinusoidOptions { n_terms: 64, ..Default::default() }),
-    ] {
-        let cfg = GustConfig::new(Model::Dryden, p, V, 0.01).method(m).seed(11).check().unwrap();
+    ];
+    // The block fill (the batch kernel with one lane) equals the step, bit for bit, for the
+    // Dryden and the higher-order von Karman filters.
+    for (model, m) in
+        [Model::Dryden, Model::VonKarman].into_iter().flat_map(|x| methods.map(|m| (x, m)))
+    {
+        let Ok(cfg) = GustConfig::new(model, p, V, 0.01).method(m).seed(11).check() else {
+            continue; // the recursion is Dryden's only
+        };
         let block = cfg.generate(2000, 0).unwrap();
         let mut g = cfg.generator(0).unwrap();
         let streamed: Vec<[f64; 6]> = (0..2000).map(|_| g.step()).collect();
@@ -167,7 +174,7 @@ fn determinism_streaming_block_and_threads() {
             block.samples[..10].to_vec(),
             "realizations differ"
         );
-        let other = GustConfig::new(Model::Dryden, p, V, 0.01).method(m).seed(12).check().unwrap();
+        let other = GustConfig::new(model, p, V, 0.01).method(m).seed(12).check().unwrap();
         assert_ne!(
             other.generate(10, 0).unwrap().samples,
             block.samples[..10].to_vec(),

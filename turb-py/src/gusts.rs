@@ -8,7 +8,9 @@ use crate::errors::{IntoPyResult, value_error};
 use numpy::PyReadonlyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use turb::filters::{GustConfig as Config, Method, RateSigns, SinusoidOptions, ValidGustConfig};
+use turb::filters::{
+    GustConfig as Config, Method, NoiseSource, RateSigns, SinusoidOptions, ValidGustConfig,
+};
 use turb::spectra::{
     Component, Exceedance, LengthUnit, Model, Severity, Specification, Spectra, TurbulenceParams,
     TurbulenceSpec,
@@ -140,9 +142,11 @@ impl Turbulence {
     }
 
     /// A checked realization of this turbulence: step `dt` (s), `method` (`zoh`, `tustin`,
-    /// `recursive`, `exact`, `sinusoids`, `fft`), noise `seed`, rate-filter `signs`
-    /// (`+q-r`, `+q+r`, `-q+r`) and `terms` per channel for `sinusoids`.
-    #[pyo3(signature = (*, dt, method="zoh", seed=0, signs="+q-r", terms=2048))]
+    /// `recursive`, `exact`, `sinusoids`, `fft`), noise `seed` of the stream `common_noise`
+    /// (default `gust`, that of `turb gust`; another command's tag or a scenario source's
+    /// `sources.NAME` for a paired comparison), rate-filter `signs` (`+q-r`, `+q+r`, `-q+r`)
+    /// and `terms` per channel for `sinusoids`.
+    #[pyo3(signature = (*, dt, method="zoh", seed=0, signs="+q-r", terms=2048, common_noise=None))]
     fn config(
         &self,
         dt: f64,
@@ -150,6 +154,7 @@ impl Turbulence {
         seed: u64,
         signs: &str,
         terms: usize,
+        common_noise: Option<&str>,
     ) -> PyResult<GustConfig> {
         let method = match parse::<Method>(method)? {
             Method::Sinusoids(_) => {
@@ -167,7 +172,7 @@ impl Turbulence {
         let cfg = Config::new(self.model, self.params, self.airspeed, dt)
             .method(method)
             .signs(parse::<RateSigns>(signs)?)
-            .seed(seed)
+            .noise(NoiseSource::new(seed, common_noise.unwrap_or(turb::filters::GUST_STREAM)))
             .check()
             .py()?;
         Ok(GustConfig { cfg })

@@ -45,6 +45,7 @@ fn _turb(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(vehicles::vehicle, m)?)?;
     m.add_function(wrap_pyfunction!(vehicles::ceti, m)?)?;
     m.add_function(wrap_pyfunction!(vehicles::ade, m)?)?;
+    m.add_function(wrap_pyfunction!(vehicles::iris_ade, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(limits::set_max_memory, m)?)?;
     Ok(())

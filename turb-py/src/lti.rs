@@ -39,6 +39,10 @@ pub fn c2d<'py>(
 ) -> PyResult<Discrete<'py>> {
     let method: Discretization = parse(method)?;
     let sys = system(a, b, c, d)?;
+    let order = sys.n_states() + sys.n_inputs() + sys.n_outputs();
+    let bytes = turb::lti::matrix::dense_work_bytes(order);
+    let detail = format!("sixteen {order} x {order} matrices of the dense algorithms");
+    crate::limits::limits().check(&format!("c2d of order {order}"), bytes, &detail).py()?;
     let s = py.detach(|| discretize(&sys, dt, method)).py()?;
     Ok((
         faer_array(py, s.a())?,

@@ -10,9 +10,10 @@ use crate::gusts::parse;
 use numpy::PyReadonlyArray2;
 use pyo3::prelude::*;
 use pyo3::types::{PyComplex, PyDict};
-use turb::ade::{AdeModel, BtVariant, Weighting, vehicle_mapping_weighted};
+use turb::ade::{BtVariant, Weighting, vehicle_mapping_weighted};
 use turb::ceti::{
-    CetiStream, FirstOrderCeti, NoiseConvention, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients,
+    CETI_STREAM, CetiKind, CetiStream, FirstOrderCeti, NoiseConvention, NoiseSource, UH60_CHANNELS,
+    Uh60Ceti, Uh60Coefficients,
 };
 use turb::vehicles::{Fidelity, LinearVehicle, Stabilization, modes};
 
@@ -154,38 +155,36 @@ pub fn vehicle(py: Python<'_>, spec: &str, fidelity: Option<&str>) -> PyResult<V
 
 /// The control histories of a CETI model, sample `k` at `k dt` s.
 fn ceti_stream(
-    model: AdeModel,
+    model: CetiKind,
     uh60: Option<Uh60Ceti>,
     dt: f64,
-    seed: u64,
+    source: NoiseSource,
     noise: NoiseConvention,
 ) -> PyResult<(CetiStream, Vec<String>)> {
     let (tfs, names) = match (model, uh60) {
-        (AdeModel::Uh60, Some(m)) => {
+        (CetiKind::Uh60, Some(m)) => {
             (m.transfer_functions().py()?.to_vec(), UH60_CHANNELS.map(String::from).to_vec())
         }
-        (AdeModel::Uh60, None) => {
+        (CetiKind::Uh60, None) => {
             return Err(value_error("the uh60 CETI model needs sigma and u0"));
         }
-        (AdeModel::IrisPlus, _) => (
+        (CetiKind::IrisPlus, _) => (
             vec![FirstOrderCeti::iris_plus_derived().transfer_function().py()?],
             vec!["lon".into()],
         ),
-        (AdeModel::Hybrid, _) => {
-            return Err(value_error("the hybrid model has no control history of its own"));
-        }
     };
-    Ok((CetiStream::new(&tfs, dt, seed, noise).py()?, names))
+    Ok((CetiStream::new(&tfs, dt, (source, 0), noise).py()?, names))
 }
 
 /// `(time, controls, names)`: a CETI control history as `turb ceti` writes it: the UH-60
 /// model (`lat lon ped col`, in; needs `sigma` and `u0` in ft/s, `length` in ft, the
 /// `alternative` transcription if asked) or the Iris+ model (`lon`), step `dt` s,
-/// `n = round(duration / dt) + 1` samples, noise `seed` and convention `noise`
-/// (`unit-intensity` or `unit-variance-samples`).
+/// `n = round(duration / dt) + 1` samples, noise `seed` of the stream `common_noise`
+/// (default `ceti`, that of `turb ceti`) and convention `noise` (`unit-intensity` or
+/// `unit-variance-samples`).
 #[pyfunction]
 #[pyo3(signature = (model="uh60", *, dt, duration, sigma=None, u0=None, length=26.83,
-    alternative=false, seed=0, noise="unit-intensity"))]
+    alternative=false, seed=0, noise="unit-intensity", common_noise=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn ceti<'py>(
     py: Python<'py>,
@@ -198,8 +197,9 @@ pub fn ceti<'py>(
     alternative: bool,
     seed: u64,
     noise: &str,
+    common_noise: Option<&str>,
 ) -> PyResult<Record<'py>> {
-    let model: AdeModel = parse(model)?;
+    let model: CetiKind = parse(model)?;
     let noise: NoiseConvention = parse(noise)?;
     let coefficients =
         if alternative { Uh60Coefficients::alternative() } else { Uh60Coefficients::default() };
@@ -208,7 +208,8 @@ pub fn ceti<'py>(
         (None, None) => None,
         _ => return Err(value_error("give both sigma and u0 (ft/s)")),
     };
-    let (mut stream, names) = ceti_stream(model, uh60, dt, seed, noise)?;
+    let source = NoiseSource::new(seed, common_noise.unwrap_or(CETI_STREAM));
+    let (mut stream, names) = ceti_stream(model, uh60, dt, source, noise)?;
     let m = names.len();
     let n = crate::gusts::record_samples(duration, dt, 8.0 * (m + 1) as f64)?;
     let mut values = vec![0.0; n * m];
@@ -261,4 +262,39 @@ pub fn ade<'py>(
     let text = serde_json::to_string(&record).map_err(|e| value_error(e.to_string()))?;
     let dict = py.import("json")?.call_method1("loads", (text,))?.cast_into::<PyDict>()?;
     Ok((matrix_array(py, n, 6, gusts)?, dict))
+}
+
+/// `(gusts, diagnostics)`: the Iris ADE (`turb ade --ceti iris-plus`, a scenario's
+/// `iris-ade` source) of the Iris+ CETI history `lon` (rad/s, as `turb.ceti("iris-plus")`
+/// gives it) at step `dt` s: the history through the actuator lag, mapped to `u_t` and
+/// `q_t` of the 4-state Iris+ longitudinal model; `gusts` is `(n, 6)` (`u v w` ft/s, `p q r`
+/// rad/s) and `diagnostics` the gains, lag and mapping diagnostics.
+#[pyfunction]
+pub fn iris_ade<'py>(
+    py: Python<'py>,
+    lon: numpy::PyReadonlyArray1<'py, f64>,
+    dt: f64,
+) -> PyResult<(Array<'py>, Bound<'py, PyDict>)> {
+    let lon = lon.as_slice()?;
+    if let Some(x) = lon.iter().find(|x| !x.is_finite()) {
+        return Err(value_error(format!("lon: a value is not finite ({x})")));
+    }
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(value_error(format!("dt must be finite and > 0, got {dt}")));
+    }
+    let iris = turb::study::vehicles::load("iris-plus-longitudinal", None).py()?;
+    let ade = turb::ade::hybrid::IrisAde::new(&iris).py()?;
+    let ceti = FirstOrderCeti::iris_plus_derived();
+    let g = py.detach(|| ade.map_record(lon, dt, &ceti)).py()?;
+    let n = lon.len();
+    let mut rows = vec![0.0; n * 6];
+    for (c, name) in turb::vehicles::GUST_SIGNALS.iter().enumerate() {
+        for (k, v) in g.channel(name).py()?.iter().enumerate() {
+            rows[k * 6 + c] = *v;
+        }
+    }
+    let record = turb::study::sources::iris_ade_record(&ade);
+    let text = serde_json::to_string(&record).map_err(|e| value_error(e.to_string()))?;
+    let dict = py.import("json")?.call_method1("loads", (text,))?.cast_into::<PyDict>()?;
+    Ok((matrix_array(py, n, 6, rows)?, dict))
 }

@@ -21,7 +21,8 @@ const RECORD_BYTES_PER_STEP: f64 = 200.0 + 17.0 * 8.0;
 
 /// The wind environment's configuration: turbulence of `model` whose intensities and scale
 /// lengths follow each step's height (`w20` or `severity`; `exceedance` above 2000 ft),
-/// `span` (rotor diameter), step `dt` (s), a state-space `method`, `seed`, the mean wind
+/// `span` (rotor diameter), step `dt` (s), a state-space `method`, `seed` (of the stream
+/// `common_noise`, default `wind`, that of `turb wind`), the mean wind
 /// (`mean_wind` at 20 ft, default the W20; from `wind_from_deg`, clockwise from north) with
 /// its profile (`shear`: `none`, `log` with `flight_phase` `c` or `other`, `power` with
 /// `shear_exponent`), the hover `airspeed_floor`, and 1-cosine `discrete_gusts` as
@@ -39,7 +40,7 @@ impl WindConfig {
     #[pyo3(signature = (model, *, span, dt, spec="mil-f-8785c", w20=None, severity=None,
         exceedance=None, method="zoh", seed=0, signs="+q-r", wind_from_deg=0.0,
         mean_wind=None, shear="none", flight_phase="c", shear_exponent=1.0 / 7.0,
-        airspeed_floor=None, discrete_gusts=Vec::new(), units="ft"))]
+        airspeed_floor=None, discrete_gusts=Vec::new(), units="ft", common_noise=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         model: &str,
@@ -60,6 +61,7 @@ impl WindConfig {
         airspeed_floor: Option<f64>,
         discrete_gusts: Vec<(String, f64, f64, f64)>,
         units: &str,
+        common_noise: Option<&str>,
     ) -> PyResult<Self> {
         let units: LengthUnit = parse(units)?;
         let ft = units.to_feet(1.0);
@@ -74,7 +76,8 @@ impl WindConfig {
         };
         let mut cfg = Config::new(parse::<Model>(model)?, turbulence, dt);
         cfg.method = parse::<Method>(method)?;
-        cfg.seed = seed;
+        cfg.noise =
+            turb::wind::NoiseSource::new(seed, common_noise.unwrap_or(turb::wind::WIND_STREAM));
         cfg.signs = parse::<RateSigns>(signs)?;
         cfg.wind_from_deg = wind_from_deg;
         cfg.mean_wind_20ft_ft_s = mean_wind.map(|v| v * ft);

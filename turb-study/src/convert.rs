@@ -9,7 +9,7 @@ use serde::Serialize;
 use std::f64::consts::PI;
 use turb_analysis::{Average, Scaling, WelchParams};
 use turb_ceti::{Uh60Ceti, Uh60Coefficients};
-use turb_filters::{GustConfig, Method, ValidGustConfig};
+use turb_filters::{GustConfig, Method, NoiseSource, ValidGustConfig};
 use turb_spectra::{Component, LengthUnit, Spectra, TurbulenceParams};
 
 fn invalid(message: String) -> StudyError {
@@ -47,31 +47,31 @@ pub fn uh60_ceti(c: &CetiSource) -> Result<Uh60Ceti> {
     Uh60Ceti::new(coeffs, s, u0, c.length_ft).context(|| "uh60 CETI".into())
 }
 
-/// The checked generator configuration of a theoretical source with a given method and step.
+/// The checked generator configuration of a theoretical source with a given method and step,
+/// drawing from `noise` (the source's, [`Scenario::noise_of`](crate::Scenario::noise_of)).
 pub fn gust_config(
     t: &TheoreticalSource,
     method: Method,
     dt_s: f64,
-    seed: u64,
+    noise: NoiseSource,
 ) -> Result<ValidGustConfig> {
     Ok(GustConfig::new(t.model, TurbulenceParams::try_from(t)?, airspeed_ft_s(t)?, dt_s)
         .method(method)
         .signs(t.signs)
-        .seed(seed)
+        .noise(noise)
         .check()?)
 }
 
 /// Gust signals (`n` samples of `u v w p q r`, ft/s and rad/s) of a theoretical source:
-/// realization `realization` of the stream `seed`.
+/// realization `realization` of `noise`.
 pub fn theoretical_series(
     t: &TheoreticalSource,
     method: Method,
-    dt_s: f64,
-    n: usize,
-    seed: u64,
+    (dt_s, n): (f64, usize),
+    noise: NoiseSource,
     realization: u64,
 ) -> Result<Signals> {
-    let cfg = gust_config(t, method, dt_s, seed)?;
+    let cfg = gust_config(t, method, dt_s, noise)?;
     Ok(cfg.record(n, realization)?)
 }
 

@@ -6,8 +6,9 @@
 //! At every level the vehicle is closed by pole mirroring (as the thesis and every thesis
 //! scenario here) and
 //!
-//! - the CETI response is `x' = A_cl x + B delta`, `delta` the CETI record of seed `s + r`
-//!   (realization `r`; realization 0 is the CETI source's own record) on the inputs it names
+//! - the CETI response is `x' = A_cl x + B delta`, `delta` realization `r` of the CETI
+//!   source's noise (`docs/noise-streams.md`; realization 0 is the source's own record, and
+//!   no realization of one seed is another seed's) on the inputs it names
 //!   (an Iris CETI drives `lon` alone; the other inputs are held at zero), and `B_CETI` below
 //!   is made of those inputs' columns;
 //! - the ADE response is `x' = A_cl x + Bt x_t`, `x_t = Bt+ B_CETI delta` (`turb_ade`), with
@@ -26,8 +27,8 @@
 //! error): 0 dB where they agree, and positive in 8-12 Hz for the thesis's ADE peak near
 //! 10 Hz.
 //!
-//! The numbers do not depend on the thread count: every (level, realization) job is seeded by
-//! its own index and the sums run in job order afterwards.
+//! The numbers do not depend on the thread count: every (level, realization) job draws the
+//! streams of its realization number and the sums run in job order afterwards.
 
 use crate::convert::welch_params;
 use crate::error::{Context, Result, Stop, StudyError};
@@ -120,7 +121,7 @@ pub fn ceti_ade_fidelity(
     stop: Stop,
 ) -> Result<StudyResult> {
     let Source::Ceti(c) = &s.sources[&f.ceti] else { unreachable!("validated") };
-    let seed = c.seed.unwrap_or(s.scenario.seed);
+    let noise = s.noise_of(&f.ceti);
     let dt = s.scenario.dt_s;
     let n = crate::checks::samples(s).map_err(StudyError::Invalid)?;
     let wp = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?;
@@ -139,8 +140,7 @@ pub fn ceti_ade_fidelity(
         .par_iter()
         .map(|&(i, r)| {
             stop.check()?;
-            let seed_r = seed.wrapping_add(r as u64);
-            run_one(&models[i], c, dt, n, seed_r, &wp)
+            run_one(&models[i], c, (dt, n), (noise, r as u64), &wp)
                 .context(|| format!("{} at {}, realization {r}", f.preset, models[i].level))
         })
         .collect::<Result<_>>()?;
@@ -151,7 +151,7 @@ pub fn ceti_ade_fidelity(
     let record = FidelityRecord {
         preset: f.preset.clone(),
         realizations: f.realizations,
-        seed,
+        seed: noise.seed,
         duration_s: (n - 1) as f64 * dt,
         level_order: f.levels.iter().map(|l| l.name().to_string()).collect(),
         levels,
@@ -231,12 +231,11 @@ fn max_pq_column_entry(v: &LinearVehicle) -> f64 {
 fn run_one(
     m: &LevelModel,
     c: &CetiSource,
-    dt: f64,
-    n: usize,
-    seed: u64,
+    (dt, n): (f64, usize),
+    noise: (turb_lti_sim::NoiseSource, u64),
     wp: &ValidWelch,
 ) -> Result<Run> {
-    let (ceti, _) = crate::sources::ceti(c, dt, n, seed)?;
+    let (ceti, _) = crate::sources::ceti(c, (dt, n), noise)?;
     let ceti_resp = m.closed.control_response(&all_inputs(m, &ceti)?)?;
     let mut ceti_rms = [0.0; 6];
     let mut ceti_psd = Vec::new();

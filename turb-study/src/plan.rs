@@ -72,11 +72,15 @@ impl Plan {
 
     /// Refuses a run whose memory estimate (see [`memory_estimate`]) is above the cap.
     pub fn check_memory(&self, limits: &Limits) -> Result<()> {
+        // Each vehicle as it will run: a preset at its fidelity level (a `full` UH-60 has 33
+        // states, not the quasi-static 9), a file as it is.
         let states = |name: &str| -> usize {
             let Some(v) = self.scenario.vehicles.get(name) else { return 0 };
             let loaded = match (&v.preset, &v.file) {
-                (Some(p), _) => vehicles::load(p, None).ok(),
-                (None, Some(f)) => vehicles::load(&self.base.join(f).to_string_lossy(), None).ok(),
+                (Some(p), _) => vehicles::load(p, v.fidelity).ok(),
+                (None, Some(f)) => crate::checks::scenario_file(&self.base, f, "file")
+                    .ok()
+                    .and_then(|p| vehicles::load(&p.to_string_lossy(), None).ok()),
                 _ => None,
             };
             loaded.map_or(0, |v| v.n_states())
@@ -205,26 +209,27 @@ impl Plan {
     ) -> Result<SourceOutputs> {
         let s = &self.scenario;
         let (dt, n) = (s.scenario.dt_s, self.samples);
-        let seed_of = |o: Option<u64>| o.unwrap_or(s.scenario.seed);
         let mut series = BTreeMap::new();
         let mut conditions = BTreeMap::new();
         let mut info = BTreeMap::new();
         for (k, src) in &s.sources {
             stop.check()?;
+            let noise = s.noise_of(k);
             let made = match src {
-                Source::Theoretical(t) => sources::theoretical(t, dt, n, seed_of(t.seed), stop),
-                Source::Wind(w) => sources::wind(w, &self.base, (dt, n, seed_of(w.seed)), stop)
-                    .map(|(ser, record)| {
+                Source::Theoretical(t) => sources::theoretical(t, (dt, n), noise, stop),
+                Source::Wind(w) => {
+                    sources::wind(w, &self.base, (dt, n, noise), stop).map(|(ser, record)| {
                         conditions.insert(format!("{k}_conditions"), ser.conditions);
                         (ser.wind, record)
-                    }),
-                Source::Ceti(c) => sources::ceti(c, dt, n, seed_of(c.seed)),
+                    })
+                }
+                Source::Ceti(c) => sources::ceti(c, (dt, n), (noise, 0)),
                 Source::Hybrid(h) => {
                     let target = h.calibrate_to.as_deref().map(|t| match &s.sources[t] {
                         Source::Theoretical(th) => (t, th),
                         _ => unreachable!("validated"),
                     });
-                    sources::hybrid(k, h, target, (dt, n, seed_of(h.seed)))
+                    sources::hybrid(k, h, target, (dt, n, noise))
                 }
                 Source::Ade(_) | Source::IrisAde(_) => continue,
             };

@@ -251,6 +251,9 @@ pub struct TheoreticalSource {
     pub signs: RateSigns,
     /// Seed (default: the scenario's).
     pub seed: Option<u64>,
+    /// Draw the noise of the source of this name (its seed and streams: a paired
+    /// comparison with common random numbers) instead of this source's own.
+    pub common_noise: Option<String>,
     /// Also run this many independent realizations (>= 2; a state-space method) of the
     /// record, realization 0 being the series written, and record each component's mean
     /// and RMS across them with standard errors ([`turb_ensemble`]).
@@ -372,6 +375,9 @@ pub struct WindSource {
     pub signs: RateSigns,
     /// Seed (default: the scenario's).
     pub seed: Option<u64>,
+    /// Draw the noise of the source of this name (its seed and streams: a paired
+    /// comparison with common random numbers) instead of this source's own.
+    pub common_noise: Option<String>,
     /// Also fly the path through this many independent realizations (>= 2; realization 0
     /// is the series written) and record the mean square of each normalized output
     /// `u_g / sigma_u ...` across them, with its standard error.
@@ -433,6 +439,9 @@ pub struct CetiSource {
     pub noise: turb_ceti::NoiseConvention,
     /// Seed (default: the scenario's).
     pub seed: Option<u64>,
+    /// Draw the noise of the source of this name (its seed and streams: a paired
+    /// comparison with common random numbers) instead of this source's own.
+    pub common_noise: Option<String>,
 }
 
 fn default_length() -> f64 {
@@ -499,6 +508,9 @@ pub struct HybridSource {
     pub calibrate_to: Option<String>,
     /// Seed (default: the scenario's).
     pub seed: Option<u64>,
+    /// Draw the noise of the source of this name (its seed and streams: a paired
+    /// comparison with common random numbers) instead of this source's own.
+    pub common_noise: Option<String>,
 }
 
 /// A vehicle: a preset or a model file, optionally stabilized.
@@ -624,8 +636,13 @@ pub struct VarianceStudy {
     pub dt_s: Vec<f64>,
     /// Length of each realization, s.
     pub duration_s: f64,
-    /// Realizations averaged per point.
+    /// Realizations averaged per point: point `j` (methods by steps, in order) takes the
+    /// source's realizations `j R .. (j + 1) R - 1`, independent of every other point.
     pub realizations: usize,
+    /// Every point takes the same realizations `0 .. R - 1` instead (common random numbers:
+    /// the points are a paired comparison, their differences less noisy than each).
+    #[serde(default)]
+    pub common_noise: bool,
 }
 
 /// `kind = "method-psd"`.
@@ -644,6 +661,11 @@ pub struct MethodPsdStudy {
     pub duration_s: f64,
     /// Band of the slope fit, Hz.
     pub slope_band_hz: [f64; 2],
+    /// Method `i` runs the source's realization `i` (independent records, the default), or
+    /// with `true` every method realization 0 (common random numbers: the methods' PSDs share
+    /// their sampling wiggles, so their differences show the methods alone).
+    #[serde(default)]
+    pub common_noise: bool,
 }
 
 /// `kind = "ceti-fit"`.

@@ -13,8 +13,7 @@ use crate::summary::{
 use std::path::Path;
 use turb_ceti::{CetiKind, FirstOrderCeti, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients};
 use turb_ensemble::EnsembleConfig;
-use turb_filters::ValidGustConfig;
-use turb_lti_sim::{Interpolation, TransferFunction, lsim};
+use turb_filters::{NoiseSource, ValidGustConfig};
 use turb_output::Table;
 use turb_output::limits::Limits;
 use turb_spectra::{Component, LengthUnit, TurbulenceParams, TurbulenceSpec};
@@ -28,12 +27,11 @@ use turb_wind::{
 /// deviations and the sampling error of a realized sigma over the record.
 pub fn theoretical(
     t: &TheoreticalSource,
-    dt_s: f64,
-    n: usize,
-    seed: u64,
+    (dt_s, n): (f64, usize),
+    noise: NoiseSource,
     stop: Stop,
 ) -> Result<(Signals, SourceRecord)> {
-    let cfg = gust_config(t, t.method, dt_s, seed)?;
+    let cfg = gust_config(t, t.method, dt_s, noise)?;
     let g = cfg.record(n, 0)?;
     let p = TurbulenceParams::try_from(t)?;
     let sp = spectra(t)?;
@@ -104,8 +102,14 @@ pub fn ceti_channels(c: &CetiSource) -> Vec<(&'static str, &'static str)> {
 
 /// A CETI source: the control histories of the UH-60 (four channels, in) or the Iris+
 /// (`lon`, rad/s) CETI model driven by white noise of the source's convention.
-pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, SourceRecord)> {
-    let noise = c.noise.name().to_string();
+/// The CETI source's record is realization `realization` of `noise` (0 for the scenario's
+/// series; the fidelity study draws the others).
+pub fn ceti(
+    c: &CetiSource,
+    (dt_s, n): (f64, usize),
+    (noise, realization): (NoiseSource, u64),
+) -> Result<(Signals, SourceRecord)> {
+    let convention = c.noise.name().to_string();
     let (tfs, channels, info) = if c.model == CetiKind::Uh60 {
         let m = uh60_ceti(c)?;
         let tfs = m.transfer_functions().context(|| "uh60 CETI".into())?.to_vec();
@@ -117,7 +121,7 @@ pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, 
             cyclic_rms_closed_form_in: m.cyclic_rms_closed_form(),
             cyclic_rms_predicted_in: turb_ceti::predicted_variance(&tfs[..1], dt_s, c.noise)?[0]
                 .sqrt(),
-            noise,
+            noise: convention,
         };
         (tfs, ceti_channels(c), info)
     } else {
@@ -131,11 +135,12 @@ pub fn ceti(c: &CetiSource, dt_s: f64, n: usize, seed: u64) -> Result<(Signals, 
             rms_predicted: turb_ceti::predicted_variance(std::slice::from_ref(&tf), dt_s, c.noise)?
                 [0]
             .sqrt(),
-            noise,
+            noise: convention,
         };
         (vec![tf], ceti_channels(c), info)
     };
-    let h = turb_ceti::record(&tfs, &channels, dt_s, n, seed, c.noise).context(|| "CETI".into())?;
+    let h = turb_ceti::record(&tfs, &channels, dt_s, n, (noise, realization), c.noise)
+        .context(|| "CETI".into())?;
     Ok((h, SourceRecord::Ceti(info)))
 }
 
@@ -146,7 +151,7 @@ pub fn hybrid(
     k: &str,
     h: &HybridSource,
     calibrate: Option<(&str, &TheoreticalSource)>,
-    (dt_s, n, seed): (f64, usize, u64),
+    (dt_s, n, noise): (f64, usize, NoiseSource),
 ) -> Result<(Signals, SourceRecord)> {
     let iris = crate::vehicles::load("iris-plus-longitudinal", None)?;
     let uh60 = crate::vehicles::load("uh60", None)?;
@@ -165,7 +170,7 @@ pub fn hybrid(
         (None, None) => (turb_ade::hybrid::HybridModel::THESIS_LATERAL_SCALE, "thesis".into()),
     };
     let m = m.with_lateral_scale(scale).context(|| k.into())?;
-    let g = m.generate(dt_s, n, seed).context(|| k.into())?;
+    let g = m.generate(dt_s, n, (noise, 0)).context(|| k.into())?;
     let info = SourceRecord::Hybrid(HybridRecord {
         lateral_scale: m.lateral_scale,
         lateral_scale_basis: basis,
@@ -255,8 +260,8 @@ pub fn ade_record(
     }
 }
 
-/// The Iris ADE: the lagged longitudinal CETI `lag / (s + lag) delta_lon` (thesis eq. 23-24;
-/// the pure delay shifts every channel alike and is left out) mapped to `u_t` and `q_t`.
+/// The Iris ADE of an `iris-plus` CETI source's record ([`turb_ade::hybrid::IrisAde`], the
+/// one implementation of `turb ade --ceti iris-plus` and Python's `turb.iris_ade`).
 pub fn iris_ade(
     k: &str,
     ceti_name: &str,
@@ -266,22 +271,24 @@ pub fn iris_ade(
     let lon = c.channel("lon").map_err(|_| {
         StudyError::Invalid(format!("sources.{k}: CETI '{ceti_name}' has no lon channel"))
     })?;
-    let map = turb_ade::hybrid::iris_mapping(v).context(|| k.into())?;
-    let lag = -v.derivative("delta_lag", "delta_lag")?;
-    let tf = TransferFunction::new(&[lag], &[1.0, lag])?.to_state_space()?;
-    let lagged = lsim(&tf, lon, &c.time_s(), None, Interpolation::Foh)?.output_column(0);
-    let (mu, mq) = (map.mapping[(0, 0)], map.mapping[(1, 0)]);
-    let rows: Vec<[f64; 6]> = lagged.iter().map(|d| [mu * d, 0.0, 0.0, 0.0, mq * d, 0.0]).collect();
-    let info = SourceRecord::IrisAde(IrisAdeRecord {
-        u_per_delta: mu,
-        q_per_delta: mq,
-        lag_per_s: lag,
-        singular_values: map.pinv.singular_values.clone(),
-        rank: map.pinv.rank,
-        residual: map.residual,
-        warnings: map.warnings.clone(),
-    });
-    Ok((gusts(c.dt_s(), &rows)?, info))
+    let ade = turb_ade::hybrid::IrisAde::new(v).context(|| k.into())?;
+    let g =
+        ade.map_record(lon, c.dt_s(), &FirstOrderCeti::iris_plus_derived()).context(|| k.into())?;
+    Ok((g, SourceRecord::IrisAde(iris_ade_record(&ade))))
+}
+
+/// The record of an Iris ADE: its gains, lag and the mapping's diagnostics; the same in a
+/// scenario's summary, `turb ade --ceti iris-plus --diagnostics` and Python's `turb.iris_ade`.
+pub fn iris_ade_record(ade: &turb_ade::hybrid::IrisAde) -> IrisAdeRecord {
+    IrisAdeRecord {
+        u_per_delta: ade.u_per_delta,
+        q_per_delta: ade.q_per_delta,
+        lag_per_s: ade.lag_per_s,
+        singular_values: ade.map.pinv.singular_values.clone(),
+        rank: ade.map.pinv.rank,
+        residual: ade.map.residual,
+        warnings: ade.map.warnings.clone(),
+    }
 }
 
 /// The two series of a wind source: the body-axis wind `u v w p q r` (ft/s, rad/s) and
@@ -320,12 +327,12 @@ pub const WIND_CONDITIONS: [(&str, &str); 16] = [
 pub fn wind(
     w: &WindSource,
     base: &Path,
-    (dt_s, n, seed): (f64, usize, u64),
+    (dt_s, n, noise): (f64, usize, NoiseSource),
     stop: Stop,
 ) -> Result<(WindSeries, SourceRecord)> {
     let path = trajectory(w, base)?;
     let states = path.resample(dt_s, n)?;
-    let cfg = wind_config(w, dt_s, seed)?.check()?;
+    let cfg = wind_config(w, dt_s, noise)?.check()?;
     let samples = cfg.record(0, &states)?;
     let rows: Vec<[f64; 6]> = samples
         .iter()
@@ -379,7 +386,7 @@ fn trajectory(w: &WindSource, base: &Path) -> Result<Trajectory> {
 pub(crate) fn wind_config(
     w: &WindSource,
     dt_s: f64,
-    seed: u64,
+    noise: NoiseSource,
 ) -> std::result::Result<WindConfig, turb_wind::WindError> {
     let turbulence = TurbulenceSpec {
         spec: w.spec,
@@ -392,7 +399,7 @@ pub(crate) fn wind_config(
     };
     let mut cfg = WindConfig::new(w.model, turbulence, dt_s);
     cfg.method = w.method;
-    cfg.seed = seed;
+    cfg.noise = noise;
     cfg.signs = w.signs;
     cfg.wind_from_deg = w.wind_from_deg;
     cfg.mean_wind_20ft_ft_s = w.mean_wind_ft_s;

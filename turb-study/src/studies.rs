@@ -74,16 +74,21 @@ fn variance_vs_dt(k: &str, v: &VarianceStudy, s: &Scenario, stop: Stop) -> Resul
     let mut sum = BTreeMap::new();
     // Every (method, step) configuration, then every realization of each, in parallel; the
     // sums run in a fixed order afterwards, so the numbers do not depend on the thread count.
+    let noise = s.noise_of(&v.source);
     let mut cfgs = Vec::new();
     for m in &v.methods {
         for dt in &v.dt_s {
-            let cfg = gust_config(t, *m, *dt, s.scenario.seed)
+            let cfg = gust_config(t, *m, *dt, noise)
                 .map_err(|e| StudyError::Invalid(format!("studies.{k}: {m} at dt {dt} s: {e}")))?;
             cfgs.push((cfg, (v.duration_s / dt).round() as usize));
         }
     }
+    // Point j takes realizations j R .. (j + 1) R - 1 of the source, or 0 .. R - 1 with
+    // common_noise (a paired comparison).
+    let per = v.realizations as u64;
+    let first = |j: usize| if v.common_noise { 0 } else { j as u64 * per };
     let jobs: Vec<(usize, u64)> =
-        (0..cfgs.len()).flat_map(|j| (0..v.realizations as u64).map(move |r| (j, r))).collect();
+        (0..cfgs.len()).flat_map(|j| (0..per).map(move |r| (j, first(j) + r))).collect();
     let variances: Vec<[f64; 6]> = jobs
         .par_iter()
         .map(|&(j, r)| -> Result<[f64; 6]> {
@@ -202,8 +207,11 @@ fn method_psd(m: &MethodPsdStudy, s: &Scenario) -> Result<StudyResult> {
     let mut lines = Vec::new();
     let mut sum = BTreeMap::new();
     let (lo, hi) = (m.slope_band_hz[0], m.slope_band_hz[1]);
+    let noise = s.noise_of(&m.source);
     for (i, me) in m.methods.iter().enumerate() {
-        let g = theoretical_series(t, *me, dt, n, s.scenario.seed, 0)?;
+        // Method i: realization i of the source, or 0 for all with common_noise.
+        let realization = if m.common_noise { 0 } else { i as u64 };
+        let g = theoretical_series(t, *me, (dt, n), noise, realization)?;
         let p = wp.psd(g.channel(comp.name())?)?;
         if cols.is_empty() {
             cols.push(p.frequency_hz.clone());
@@ -307,7 +315,7 @@ fn ceti_fit(
     })?;
     let dt = s.scenario.dt_s;
     let n = (s.scenario.duration_s / dt).round() as usize + 1;
-    let g = theoretical_series(t, t.method, dt, n, s.scenario.seed, 0)?;
+    let g = theoretical_series(t, t.method, (dt, n), s.noise_of(&c.source), 0)?;
     let d = turb_ade::ceti_equivalent(v, &g).map_err(usage)?;
     let p = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?.psd(d.channel(&c.channel)?)?;
     let fit = turb_ceti::fit_first_order(&p, c.band_hz[0], c.band_hz[1]).map_err(usage)?;

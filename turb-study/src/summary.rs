@@ -427,9 +427,10 @@ pub struct MeanSe {
 pub struct FidelityRecord {
     /// The vehicle preset.
     pub preset: String,
-    /// Independent realizations per level (seeds `seed` .. `seed + realizations - 1`).
+    /// Independent realizations per level (realizations `0 .. realizations - 1` of the CETI
+    /// source's noise).
     pub realizations: usize,
-    /// The first seed (the CETI source's).
+    /// The CETI source's seed.
     pub seed: u64,
     /// Length of each realization, s.
     pub duration_s: f64,

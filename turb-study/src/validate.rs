@@ -139,17 +139,41 @@ fn names(s: &Scenario) -> Check {
     Ok(())
 }
 
+/// `common_noise`: another source of the scenario that draws noise of its own, and no
+/// `seed` beside it (the streams come with their seed).
+fn common_noise(s: &Scenario, k: &str, src: &schema::Source) -> Check {
+    let Some(other) = src.common_noise() else { return Ok(()) };
+    let key = format!("key 'sources.{k}.common_noise'");
+    if src.seed().is_some() {
+        return Err(format!(
+            "{key}: give seed or common_noise, not both (the streams of '{other}' come with its seed)"
+        ));
+    }
+    match s.sources.get(other) {
+        _ if other == k => Err(format!("{key}: a source's own noise is its default")),
+        Some(o) if !o.draws_noise() => Err(format!(
+            "{key}: '{other}' draws no noise of its own (it maps a CETI source's record)"
+        )),
+        Some(o) if o.common_noise().is_some() => {
+            Err(format!("{key}: '{other}' draws another source's noise itself; name that source"))
+        }
+        Some(_) => Ok(()),
+        None => Err(format!("{key}: no source named '{other}'")),
+    }
+}
+
 fn sources(s: &Scenario, r: &Refs) -> Check {
     for (k, src) in &s.sources {
+        common_noise(s, k, src)?;
         match src {
             schema::Source::Theoretical(t) => {
                 TurbulenceParams::try_from(t).map_err(|e| format!("key 'sources.{k}': {e}"))?;
-                let cfg = gust_config(t, t.method, s.scenario.dt_s, 0)
+                let cfg = gust_config(t, t.method, s.scenario.dt_s, s.noise_of(k))
                     .map_err(|e| format!("key 'sources.{k}': {e}"))?;
                 realizations(k, t, &cfg)?;
             }
             schema::Source::Wind(w) => {
-                crate::sources::wind_config(w, s.scenario.dt_s, 0)
+                crate::sources::wind_config(w, s.scenario.dt_s, s.noise_of(k))
                     .and_then(|c| c.check())
                     .map_err(|e| format!("key 'sources.{k}': {e}"))?;
                 if let Some(r) = w.realizations

@@ -22,7 +22,7 @@ fn unit_variance_samples_scale_the_ceti_by_the_root_of_the_step() {
         &channels,
         0.01,
         n,
-        5,
+        (s.noise_of("b"), 0),
         turb_ceti::NoiseConvention::UnitVarianceSamples,
     )
     .unwrap();

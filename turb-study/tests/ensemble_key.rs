@@ -31,7 +31,7 @@ fn the_ensemble_record_equals_the_scalar_records() {
     // the oracle: the scalar generator's records 0..6, their mean squares averaged
     let s = turb_study::parse(&text, "s.toml").unwrap();
     let Source::Theoretical(t) = &s.sources["gust"] else { panic!() };
-    let cfg = turb_study::convert::gust_config(t, t.method, 0.05, 4).unwrap();
+    let cfg = turb_study::convert::gust_config(t, t.method, 0.05, s.noise_of("gust")).unwrap();
     let n = e.samples;
     let records: Vec<_> = (0..6).map(|r| cfg.generate(n, r).unwrap()).collect();
     let predicted = cfg.predicted_variance(n).unwrap();

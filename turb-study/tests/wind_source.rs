@@ -34,7 +34,7 @@ fn the_series_is_the_environment_record_along_the_trajectory() {
     // the oracle: the library, driven by hand
     let t = TurbulenceSpec { w20: Some(20.0), span: 26.0, ..Default::default() };
     let mut cfg = WindConfig::new(Model::Dryden, t, 0.05);
-    cfg.seed = 7;
+    cfg.noise = turb_wind::NoiseSource::new(7, &turb_study::noise::stream_name("wind"));
     cfg.shear = Shear::CATEGORY_C;
     cfg.wind_from_deg = 250.0;
     let c: [Vec<f64>; 6] = [

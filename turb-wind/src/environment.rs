@@ -8,7 +8,9 @@
 //!    ([`turb_filters::GustGenerator::set_conditions`]): its filter states are carried in
 //!    normalized form, so a new intensity acts on the next sample and a new length or
 //!    airspeed changes only the time scale, with no variance jump. A constant flight state
-//!    gives the numbers of the stationary generator (`turb gust`) of the same seed exactly.
+//!    gives the numbers of the stationary generator of the same noise source exactly (by
+//!    default the environment draws the stream [`WIND_STREAM`], not `turb gust`'s: the two
+//!    commands are independent unless one is told to draw the other's).
 //! 2. The gust `[u_g, v_g, w_g]` is in turbulence axes (along the mean wind) below 1000 ft
 //!    and in body axes above 2000 ft (MIL-F-8785C); it goes to body axes by
 //!    `C_bn C_nt(psi_w)` below, unchanged above, and by the slerp between the two rotations
@@ -29,6 +31,10 @@ use crate::error::{Result, WindError, positive};
 use crate::frames::{self, Dcm, IDENTITY};
 use crate::gust::{GustStart, OneMinusCosine, TimedGust, one_minus_cosine};
 use crate::shear::Shear;
+pub use turb_filters::NoiseSource;
+
+/// The stream name of the wind environment unless told otherwise: that of `turb wind`.
+pub const WIND_STREAM: &str = "wind";
 use turb_filters::{GustConfig, GustGenerator, Method, RateSigns};
 use turb_spectra::{LengthUnit, Model, TurbulenceParams, TurbulenceSpec};
 
@@ -47,8 +53,9 @@ pub struct WindConfig {
     pub dt_s: f64,
     /// State-space realization method (zoh, tustin, recursive, exact).
     pub method: Method,
-    /// Seed of the noise streams.
-    pub seed: u64,
+    /// The noise source: the seed and the identity (default the name [`WIND_STREAM`], that
+    /// of `turb wind`).
+    pub noise: NoiseSource,
     /// Rate-gust signs.
     pub signs: RateSigns,
     /// Where the mean wind comes from, deg clockwise from north.
@@ -76,7 +83,7 @@ impl WindConfig {
             turbulence: TurbulenceSpec { altitude: None, ..turbulence },
             dt_s,
             method: Method::Zoh,
-            seed: 0,
+            noise: NoiseSource::new(0, WIND_STREAM),
             signs: RateSigns::default(),
             wind_from_deg: 0.0,
             mean_wind_20ft_ft_s: None,
@@ -265,7 +272,7 @@ impl ValidWindConfig {
         let gusts = GustConfig::new(self.cfg.model, params, v, self.cfg.dt_s)
             .method(self.cfg.method)
             .signs(self.cfg.signs)
-            .seed(self.cfg.seed)
+            .noise(self.cfg.noise)
             .check()?;
         Ok(WindEnvironment {
             cfg: self.clone(),

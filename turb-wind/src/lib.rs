@@ -34,7 +34,8 @@ pub mod shear;
 pub mod trajectory;
 
 pub use environment::{
-    BLEND_BAND_FT, FlightState, ValidWindConfig, WindConfig, WindEnvironment, WindSample,
+    BLEND_BAND_FT, FlightState, NoiseSource, ValidWindConfig, WIND_STREAM, WindConfig,
+    WindEnvironment, WindSample,
 };
 pub use error::{Result, WindError};
 pub use gust::{Axis, GustStart, OneMinusCosine, TimedGust, one_minus_cosine};

@@ -85,7 +85,7 @@ fn the_record_is_the_environment_stepped_through_the_states() {
     let t = TurbulenceSpec { w20: Some(15.0), span: 26.0, ..Default::default() };
     let mut cfg = WindConfig::new(Model::VonKarman, t, 0.05);
     cfg.shear = Shear::CATEGORY_C;
-    cfg.seed = 9;
+    cfg.noise = cfg.noise.with_seed(9);
     let valid = cfg.check().unwrap();
     let path = trajectory(&columns(), LengthUnit::Feet, AngleUnit::Deg).unwrap();
     let states: Vec<FlightState> = path.resample(0.05, 601).unwrap();

@@ -202,11 +202,13 @@ fn a_constant_flight_state_gives_the_stationary_generator_exactly() {
             }
             let mut cfg = WindConfig::new(model, turbulence(), 0.01);
             cfg.method = method;
-            cfg.seed = 9;
+            cfg.noise = cfg.noise.with_seed(9);
             let s = state(20.0, 15.0, 0.2, -0.1, 2.0);
             let mut env = cfg.check().unwrap().environment(3, &s).unwrap();
             let p = TurbulenceSpec { altitude: Some(20.0), ..turbulence() }.params(model).unwrap();
-            let g = GustConfig::new(model, p, 15.0, 0.01).method(method).seed(9).check().unwrap();
+            // The same noise source (the environment's own, `wind`, seed 9).
+            let g = GustConfig::new(model, p, 15.0, 0.01).method(method).noise(cfg.noise);
+            let g = g.check().unwrap();
             let mut reference = g.generator(3).unwrap();
             for _ in 0..500 {
                 let w = env.step(&s).unwrap();

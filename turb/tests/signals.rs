@@ -64,8 +64,9 @@ fn ceti_records_and_ade_maps_are_their_row_forms() {
     let tfs = m.transfer_functions().unwrap().to_vec();
     let channels = turb::ceti::UH60_CHANNELS.map(|c| (c, "in"));
     let conv = NoiseConvention::UnitIntensity;
-    let s = turb::ceti::record(&tfs, &channels, 0.01, 1500, 5, conv).unwrap();
-    let rows = turb::ceti::generate(&tfs, 0.01, 1500, 5, conv).unwrap();
+    let noise = (turb::ceti::NoiseSource::new(5, turb::ceti::CETI_STREAM), 0);
+    let s = turb::ceti::record(&tfs, &channels, 0.01, 1500, noise, conv).unwrap();
+    let rows = turb::ceti::generate(&tfs, 0.01, 1500, noise, conv).unwrap();
     for (j, c) in turb::ceti::UH60_CHANNELS.iter().enumerate() {
         let col: Vec<f64> = rows.iter().map(|r| r[j]).collect();
         assert_eq!(s.channel(c).unwrap(), col.as_slice());

@@ -1,24 +1,30 @@
-//! `turb ceti`: CETI control histories; `turb ade`: their gust equivalents.
+//! `turb ceti`: CETI control histories; `turb ade`: their gust equivalents; `turb hybrid`:
+//! the thesis's Hybrid model.
+//!
+//! `turb ceti` and `turb ade` draw the stream `ceti` (the ADE maps the very history `turb
+//! ceti` writes for the same options), `turb hybrid` the stream `hybrid`
+//! (`docs/noise-streams.md`).
 
+use super::noise_args::NoiseArgs;
 use super::vehicle::load;
 use crate::error::{CliError, Result};
 use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS, check_streamed, stdout_bytes};
 use clap::Args;
-use turb_ade::hybrid::{HybridModel, iris_mapping};
-use turb_ade::{AdeModel, BtVariant, Weighting, vehicle_mapping_weighted};
+use turb_ade::hybrid::{HYBRID_STREAM, HybridModel, IrisAde};
+use turb_ade::{BtVariant, Weighting, vehicle_mapping_weighted};
 use turb_output::Format;
 use turb_output::Table;
 use turb_output::limits::{Limits, TEXT_BYTES_PER_VALUE, sample_count};
 use turb_output::number::number;
 
 use turb_ceti::{
-    CetiStream, FirstOrderCeti, NoiseConvention, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients,
-    generate,
+    CETI_STREAM, CetiKind, CetiStream, FirstOrderCeti, NoiseConvention, UH60_CHANNELS, Uh60Ceti,
+    Uh60Coefficients,
 };
 use turb_output::{FileTarget, Staged};
 
-/// Options shared by `turb ceti` and `turb ade` (sigma, U0, L scale the UH-60 model and the
-/// Hybrid model's collective part; the Iris set is at its derivation condition).
+/// Options shared by `turb ceti` and `turb ade` (sigma, U0, L scale the UH-60 model; the
+/// Iris set is at its derivation condition).
 #[derive(Debug, Args)]
 pub struct CetiArgs {
     /// Turbulence intensity sigma_v = sigma_w, ft/s
@@ -39,9 +45,9 @@ pub struct CetiArgs {
     /// Duration, s
     #[arg(long, allow_hyphen_values = true)]
     pub duration: f64,
-    /// Seed of the noise streams (one per channel)
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
-    pub seed: u64,
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[command(flatten)]
+    pub noise_source: NoiseArgs,
     /// Noise convention: unit-intensity continuous white noise (statistics independent of
     /// dt), or unit-variance samples held over each step (MATLAB randn practice; scales with
     /// sqrt(dt))
@@ -58,7 +64,7 @@ pub struct CetiCmd {
     /// CETI model: uh60 (Lusardi 2004 as in the thesis: lat, lon, ped, col in inches) or
     /// iris-plus (lon = K / (s + a), the physics-derived set)
     #[arg(long, value_enum, default_value = "uh60")]
-    pub model: AdeModel,
+    pub model: CetiKind,
     #[allow(missing_docs)] // flattened: documented on its own type
     #[command(flatten)]
     pub common: CetiArgs,
@@ -67,10 +73,10 @@ pub struct CetiCmd {
 /// Options of `turb ade`.
 #[derive(Debug, Args)]
 pub struct AdeCmd {
-    /// CETI model whose inputs are mapped: uh60, iris-plus, or hybrid (the thesis's Hybrid
-    /// model: u, v from the Iris ADE x 0.2, w from the UH-60 collective)
+    /// CETI model whose history is mapped: uh60 (through --vehicle's gust matrix) or
+    /// iris-plus (the Iris ADE, thesis eq. 22-25: u_t of the lagged input, M_q = 0)
     #[arg(long, value_enum, default_value = "uh60")]
-    pub ceti: AdeModel,
+    pub ceti: CetiKind,
     /// Gust matrix: the u..r columns of A with the kinematic rows (thesis variant a), without
     /// the three kinematic rows, without phi' and theta' only (the thesis's variant b), or the
     /// vehicle's physics-derived Bt
@@ -81,8 +87,8 @@ pub struct AdeCmd {
     #[arg(long, value_enum, default_value = "none")]
     pub weighting: Weighting,
     /// Vehicle whose B is B_CETI and whose A / Bt give the gust matrix (preset or file) of
-    /// the uh60 CETI [default: uh60]; iris-plus and hybrid map through their own fixed
-    /// vehicles and refuse it
+    /// the uh60 CETI [default: uh60]; iris-plus maps through the Iris+ longitudinal model and
+    /// refuses it
     #[arg(long)]
     pub vehicle: Option<String>,
     /// Write singular values, rank, tolerance, condition number, residual and the mapping
@@ -118,23 +124,18 @@ fn steps(a: &CetiArgs, limits: &Limits) -> Result<usize> {
 
 /// The control stream of `model` (`UH60_CHANNELS`, or `lon` for the Iris) and its sample
 /// count; validates dt, duration and (first) the UH-60 parameters.
-fn control_stream(model: AdeModel, a: &CetiArgs) -> Result<(usize, CetiStream)> {
+fn control_stream(model: CetiKind, a: &CetiArgs) -> Result<(usize, CetiStream)> {
     uh60_model(a)?;
     let n = sample_count(a.duration, a.dt, "--duration", "--dt")?;
     let usage = |e: turb_ceti::CetiError| CliError::Usage(e.to_string());
     let tfs = match model {
-        AdeModel::Uh60 => uh60_model(a)?.transfer_functions().map_err(usage)?.to_vec(),
-        AdeModel::IrisPlus => {
+        CetiKind::Uh60 => uh60_model(a)?.transfer_functions().map_err(usage)?.to_vec(),
+        CetiKind::IrisPlus => {
             vec![FirstOrderCeti::iris_plus_derived().transfer_function().map_err(usage)?]
         }
-        AdeModel::Hybrid => {
-            return Err(CliError::Usage(
-                "the hybrid model has no control history of its own: use turb ade --ceti hybrid"
-                    .into(),
-            ));
-        }
     };
-    let stream = CetiStream::new(&tfs, a.dt, a.seed, a.noise).map_err(usage)?;
+    let noise = (a.noise_source.source(CETI_STREAM), 0);
+    let stream = CetiStream::new(&tfs, a.dt, noise, a.noise).map_err(usage)?;
     Ok((n, stream))
 }
 
@@ -192,7 +193,7 @@ pub fn run_ceti(args: &CetiCmd, limits: &Limits) -> Result<()> {
     let output = Output::check(args.common.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
     let (n, mut stream) = control_stream(args.model, &args.common)?;
     let mut names = vec!["time"];
-    if args.model == AdeModel::Uh60 {
+    if args.model == CetiKind::Uh60 {
         names.extend(UH60_CHANNELS);
     } else {
         names.push("lon");
@@ -203,16 +204,16 @@ pub fn run_ceti(args: &CetiCmd, limits: &Limits) -> Result<()> {
     })
 }
 
-/// The outputs of `turb ade`, checked before any work.
-struct AdeOutputs {
+/// The outputs of `turb ade` and `turb hybrid`, checked before any work.
+struct GustOutputs {
     gusts: Output,
     diagnostics: Option<FileTarget>,
 }
 
-impl AdeOutputs {
-    fn check(args: &AdeCmd) -> Result<Self> {
-        let gusts = Output::check(args.common.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
-        let diagnostics = match &args.diagnostics {
+impl GustOutputs {
+    fn check(output: Option<&str>, diagnostics: Option<&str>) -> Result<Self> {
+        let gusts = Output::check(output, &TABLE_EXTENSIONS, "-o")?;
+        let diagnostics = match diagnostics {
             None => None,
             Some(p) => Some(
                 FileTarget::check(std::path::Path::new(p), &["json"])
@@ -248,58 +249,111 @@ impl AdeOutputs {
     }
 }
 
-/// `turb ade --ceti iris-plus|hybrid`: the Iris ADE (M_q = 0: u_t only) and the Hybrid model.
-fn run_small_quad(args: &AdeCmd, outputs: &AdeOutputs, limits: &Limits) -> Result<()> {
+/// `turb ade --ceti iris-plus`: the Iris ADE (`turb_ade::hybrid::IrisAde`, the scenario's
+/// `iris-ade` source) of the history `turb ceti --model iris-plus` writes.
+fn run_iris_ade(args: &AdeCmd, outputs: &GustOutputs, limits: &Limits) -> Result<()> {
     let usage = |e: turb_ade::AdeError| CliError::Usage(e.to_string());
     let iris = load("iris-plus-longitudinal")?;
-    let uh60 = load("uh60")?;
-    let h = HybridModel::new(
-        &iris,
-        FirstOrderCeti::iris_plus_derived(),
-        &uh60,
-        uh60_model(&args.common)?,
-    )
-    .map_err(usage)?;
+    let ade = IrisAde::new(&iris).map_err(usage)?;
     let n = steps(&args.common, limits)?;
-    let gusts = if args.ceti == AdeModel::Hybrid {
-        h.generate(args.common.dt, n, args.common.seed).map_err(usage)?
-    } else {
-        let tf = h.lagged_input().map_err(usage)?;
-        let d = generate(&[tf], args.common.dt, n, args.common.seed, args.common.noise)
-            .map_err(|e| CliError::Usage(e.to_string()))?;
-        let rows: Vec<[f64; 6]> =
-            d.iter().map(|r| [h.u_per_delta * r[0], 0.0, 0.0, 0.0, 0.0, 0.0]).collect();
-        turb_study::series::gusts(args.common.dt, &rows)?
-    };
-    let mut diagnostics = None;
-    if args.diagnostics.is_some() {
-        let map = iris_mapping(&iris).map_err(usage)?;
-        let mut d = diagnostics_value(&map, &["u_t", "q_t"], &["delta_lag"]);
-        d["vehicle"] = serde_json::json!(iris.name());
-        d["iris_ceti"] = serde_json::json!({"gain": h.iris.gain, "break_rad_s": h.iris.break_rad_s, "lag_per_s": h.lag_per_s});
-        if args.ceti == AdeModel::Hybrid {
-            d["lateral_scale"] = serde_json::json!(h.lateral_scale);
-            d["w_per_col_ft_s_per_in"] = serde_json::json!(h.w_per_col);
+    let (_, mut stream) = control_stream(CetiKind::IrisPlus, &args.common)?;
+    let mut lon = vec![0.0; n];
+    for (k, v) in lon.iter_mut().enumerate() {
+        if k % CHECK_ROWS == 0 {
+            crate::interrupt::check()?;
         }
-        diagnostics = Some(d);
+        stream.step(std::slice::from_mut(v));
     }
+    let ceti = FirstOrderCeti::iris_plus_derived();
+    let gusts = ade.map_record(&lon, args.common.dt, &ceti).map_err(usage)?;
+    let diagnostics = args.diagnostics.is_some().then(|| {
+        let record = turb_study::sources::iris_ade_record(&ade);
+        let mut d = serde_json::to_value(record).expect("a record serializes");
+        d["vehicle"] = serde_json::json!(iris.name());
+        d["iris_ceti"] = serde_json::json!({"gain": ceti.gain, "break_rad_s": ceti.break_rad_s});
+        d
+    });
+    outputs.write(&turb_study::series::table(&gusts), diagnostics)
+}
+
+/// Options of `turb hybrid`.
+#[derive(Debug, Args)]
+pub struct HybridCmd {
+    /// Turbulence intensity sigma of the UH-60 collective CETI, ft/s
+    #[arg(long, allow_hyphen_values = true)]
+    pub sigma: f64,
+    /// Mean wind U0 of the UH-60 collective CETI, ft/s
+    #[arg(long, allow_hyphen_values = true)]
+    pub u0: f64,
+    /// Length L of the UH-60 collective CETI, ft
+    #[arg(long, default_value_t = 26.83, allow_hyphen_values = true)]
+    pub length: f64,
+    /// Scale of u_t and v_t from the Iris ADE [default: the thesis's 0.2]
+    #[arg(long, allow_hyphen_values = true)]
+    pub lateral_scale: Option<f64>,
+    /// Time step, s
+    #[arg(long, allow_hyphen_values = true)]
+    pub dt: f64,
+    /// Duration, s
+    #[arg(long, allow_hyphen_values = true)]
+    pub duration: f64,
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[command(flatten)]
+    pub noise_source: NoiseArgs,
+    /// Write the model's scales and gains (JSON)
+    #[arg(long)]
+    pub diagnostics: Option<String>,
+    /// Output file (.csv, .npy, .json); CSV on stdout if absent
+    #[arg(short = 'o', long)]
+    pub output: Option<String>,
+}
+
+/// Runs `turb hybrid`: `time,u,v,w,p,q,r` (ft/s, rad/s; p, q, r zero), the thesis's Hybrid
+/// model (`turb_ade::hybrid::HybridModel`, the scenario's `hybrid` source) drawing the stream
+/// `hybrid`.
+pub fn run_hybrid(args: &HybridCmd, limits: &Limits) -> Result<()> {
+    let outputs = GustOutputs::check(args.output.as_deref(), args.diagnostics.as_deref())?;
+    let usage = |e: turb_ade::AdeError| CliError::Usage(e.to_string());
+    let uh60 = Uh60Ceti::new(Uh60Coefficients::default(), args.sigma, args.u0, args.length)
+        .map_err(|e| CliError::Usage(e.to_string()))?;
+    let iris = load("iris-plus-longitudinal")?;
+    let mut h = HybridModel::new(&iris, FirstOrderCeti::iris_plus_derived(), &load("uh60")?, uh60)
+        .map_err(usage)?;
+    if let Some(scale) = args.lateral_scale {
+        h = h.with_lateral_scale(scale).map_err(usage)?;
+    }
+    let n = sample_count(args.duration, args.dt, "--duration", "--dt")?;
+    limits.check(
+        &format!("--duration {} s at --dt {} s", number(args.duration), number(args.dt)),
+        n as f64 * BYTES_PER_SAMPLE,
+        &format!("{n} samples x {BYTES_PER_SAMPLE} B"),
+    )?;
+    let noise = (args.noise_source.source(HYBRID_STREAM), 0);
+    let gusts = h.generate(args.dt, n, noise).map_err(usage)?;
+    let diagnostics = args.diagnostics.is_some().then(|| {
+        serde_json::json!({
+            "lateral_scale": h.lateral_scale,
+            "u_per_delta": h.u_per_delta,
+            "w_per_col_ft_s_per_in": h.w_per_col,
+            "u_rms_closed_form_ft_s": h.u_rms_closed_form(),
+            "iris_ceti": {"gain": h.iris.gain, "break_rad_s": h.iris.break_rad_s, "lag_per_s": h.lag_per_s},
+        })
+    });
     outputs.write(&turb_study::series::table(&gusts), diagnostics)
 }
 
 /// Runs `turb ade`: `time,u,v,w,p,q,r` (ft/s, rad/s) from the same histories `turb ceti`
 /// writes for the same options and seed.
 pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
-    let outputs = AdeOutputs::check(args)?;
-    if args.ceti != AdeModel::Uh60 {
+    let outputs = GustOutputs::check(args.common.output.as_deref(), args.diagnostics.as_deref())?;
+    if args.ceti == CetiKind::IrisPlus {
         if let Some(v) = &args.vehicle {
             return Err(CliError::Usage(format!(
-                "--vehicle {}: the {} ADE maps through its own vehicles (the Iris+ longitudinal model{}); --vehicle applies to --ceti uh60",
+                "--vehicle {}: the iris-plus ADE maps through the Iris+ longitudinal model; --vehicle applies to --ceti uh60",
                 turb_output::limits::quoted(v),
-                args.ceti,
-                if args.ceti == AdeModel::Hybrid { " and the UH-60" } else { "" }
             )));
         }
-        return run_small_quad(args, &outputs, limits);
+        return run_iris_ade(args, &outputs, limits);
     }
     let spec = args.vehicle.as_deref().unwrap_or("uh60");
     let vehicle = load(spec)?;
@@ -313,7 +367,7 @@ pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
     let variant = args.bt;
     let map = vehicle_mapping_weighted(&vehicle, variant, args.weighting, None)
         .map_err(|e| CliError::Usage(e.to_string()))?;
-    let (n, mut stream) = control_stream(AdeModel::Uh60, &args.common)?;
+    let (n, mut stream) = control_stream(CetiKind::Uh60, &args.common)?;
     let mut staged = Staged::new();
     if let Some(target) = &outputs.diagnostics {
         let d = turb_study::sources::ade_record(&map, &vehicle, variant);
@@ -328,14 +382,4 @@ pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
         values.copy_from_slice(&x);
         Ok(())
     })
-}
-
-/// The mapping's diagnostics as a JSON object, for the command's own keys to join.
-fn diagnostics_value(
-    map: &turb_ade::AdeMapping,
-    rows: &[&str],
-    cols: &[&str],
-) -> serde_json::Value {
-    let d = turb_study::sources::mapping_diagnostics(map, rows, cols);
-    serde_json::to_value(d).expect("diagnostics serialize")
 }

@@ -1,5 +1,6 @@
 //! `turb gust`: a gust time series `time,u,v,w,p,q,r`.
 
+use super::noise_args::NoiseArgs;
 use super::turbulence_args::TurbulenceArgs;
 use crate::error::Result;
 use crate::output::TableOutput;
@@ -29,9 +30,9 @@ pub struct GustArgs {
     /// Duration, s
     #[arg(long, allow_hyphen_values = true)]
     pub duration: f64,
-    /// Seed of the noise streams
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
-    pub seed: u64,
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[command(flatten)]
+    pub noise: NoiseArgs,
     /// Sign pair of the q and r filters: +q-r (MIL upper signs, MATLAB's default), +q+r
     /// (JSBSim), -q+r
     #[arg(long, value_enum, default_value = "+q-r", allow_hyphen_values = true)]
@@ -78,7 +79,7 @@ pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
     let cfg = GustConfig::new(args.turbulence.model, params, args.turbulence.airspeed, args.dt)
         .method(method)
         .signs(signs)
-        .seed(args.seed)
+        .noise(args.noise.source(turb_filters::GUST_STREAM))
         .check()?;
     output.check_space(n, 7)?;
     if method == Method::Fft || output.format() == Format::Json {

@@ -5,6 +5,7 @@ pub mod ceti;
 pub mod coherence;
 pub mod gust;
 pub mod lsim;
+pub mod noise_args;
 pub mod psd;
 pub mod run;
 pub mod simulate;

@@ -1,5 +1,6 @@
 //! `turb wind`: the wind along a flight path, from a trajectory CSV.
 
+use super::noise_args::NoiseArgs;
 use crate::error::{CliError, Result};
 use crate::output::{Output, TABLE_EXTENSIONS, TableOutput};
 use clap::Args;
@@ -62,9 +63,9 @@ pub struct WindArgs {
     /// Realization method (state-space methods)
     #[arg(long, value_enum, default_value = "zoh")]
     pub method: Method,
-    /// Seed of the noise streams
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
-    pub seed: u64,
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[command(flatten)]
+    pub noise: NoiseArgs,
     /// Sign pair of the q and r filters
     #[arg(long, value_enum, default_value = "+q-r", allow_hyphen_values = true)]
     pub signs: RateSigns,
@@ -189,7 +190,7 @@ fn config(args: &WindArgs, dt: f64) -> Result<WindConfig> {
     };
     let mut cfg = WindConfig::new(args.model, turbulence, dt);
     cfg.method = args.method;
-    cfg.seed = args.seed;
+    cfg.noise = args.noise.source(turb_wind::WIND_STREAM);
     cfg.signs = args.signs;
     cfg.wind_from_deg = args.wind_direction;
     cfg.mean_wind_20ft_ft_s = scaled(args.mean_wind);

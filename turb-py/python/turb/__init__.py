@@ -32,6 +32,7 @@ from ._turb import (
     WindEnvironment,
     ade,
     ceti,
+    iris_ade,
     run_scenario,
     set_max_memory,
     vehicle,
@@ -59,6 +60,7 @@ __all__ = [
     "vehicle",
     "ceti",
     "ade",
+    "iris_ade",
     "run_scenario",
     "set_max_memory",
     "sweep",
@@ -101,16 +103,18 @@ def _count(name, value):
     return int(value)
 
 
-def gust_config(model, *, airspeed, span, dt, method="zoh", seed=0, signs="+q-r", terms=2048, **description):
+def gust_config(model, *, airspeed, span, dt, method="zoh", seed=0, signs="+q-r", terms=2048, common_noise=None, **description):
     """A checked :class:`GustConfig`: the turbulence of :func:`turbulence` realized at step
     ``dt`` (s) by ``method`` (``zoh``, ``tustin``, ``recursive``, ``exact``, ``sinusoids``,
-    ``fft``) from noise ``seed``, rate-filter ``signs`` (``+q-r``, ``+q+r``, ``-q+r``) and
+    ``fft``) from noise ``seed`` of the stream ``common_noise`` (default ``"gust"``, that of
+    ``turb gust``; another command's tag or a scenario source's ``"sources.NAME"`` to draw
+    its noise, a paired comparison), rate-filter ``signs`` (``+q-r``, ``+q+r``, ``-q+r``) and
     ``terms`` per channel for ``sinusoids``."""
     t = turbulence(model, airspeed=airspeed, span=span, **description)
-    return t.config(dt=dt, method=method, seed=_count("seed", seed), signs=signs, terms=_count("terms", terms))
+    return t.config(dt=dt, method=method, seed=_count("seed", seed), signs=signs, terms=_count("terms", terms), common_noise=common_noise)
 
 
-def gust(model, *, airspeed, span, dt, duration, method="zoh", seed=0, signs="+q-r", terms=2048, realization=0, **description):
+def gust(model, *, airspeed, span, dt, duration, method="zoh", seed=0, signs="+q-r", terms=2048, realization=0, common_noise=None, **description):
     """``(time, gusts, names)``: a gust record as ``turb gust`` writes it, bit for bit.
 
     ``time`` (s) has ``n = round(duration / dt) + 1`` samples; ``gusts`` is an ``(n, 6)``
@@ -118,7 +122,7 @@ def gust(model, *, airspeed, span, dt, duration, method="zoh", seed=0, signs="+q
     channel names. Options as :func:`gust_config` and :func:`turbulence`; ``realization``
     picks an independent stream of the same seed (``turb gust`` writes realization 0).
     """
-    cfg = gust_config(model, airspeed=airspeed, span=span, dt=dt, method=method, seed=seed, signs=signs, terms=terms, **description)
+    cfg = gust_config(model, airspeed=airspeed, span=span, dt=dt, method=method, seed=seed, signs=signs, terms=terms, common_noise=common_noise, **description)
     return cfg.record(duration, _count("realization", realization))
 
 

@@ -14,6 +14,7 @@ from ._turb import WindConfig as WindConfig
 from ._turb import WindEnvironment as WindEnvironment
 from ._turb import ade as ade
 from ._turb import ceti as ceti
+from ._turb import iris_ade as iris_ade
 from ._turb import run_scenario as run_scenario
 from ._turb import set_max_memory as set_max_memory
 from ._turb import vehicle as vehicle
@@ -25,11 +26,12 @@ ArrayLike = npt.ArrayLike
 def turbulence(model: str, *, airspeed: float, span: float, **description: Any) -> Turbulence: ...
 def gust_config(
     model: str, *, airspeed: float, span: float, dt: float, method: str = ..., seed: int = ...,
-    signs: str = ..., terms: int = ..., **description: Any
+    signs: str = ..., terms: int = ..., common_noise: Optional[str] = ..., **description: Any
 ) -> GustConfig: ...
 def gust(
     model: str, *, airspeed: float, span: float, dt: float, duration: float, method: str = ...,
-    seed: int = ..., signs: str = ..., terms: int = ..., realization: int = ..., **description: Any
+    seed: int = ..., signs: str = ..., terms: int = ..., realization: int = ...,
+    common_noise: Optional[str] = ..., **description: Any
 ) -> tuple[F64, F64, list[str]]: ...
 
 class GustGenerator:

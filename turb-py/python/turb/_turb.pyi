@@ -41,7 +41,8 @@ class Turbulence:
     def spectrum(self, component: str, omega_rad_s: F64) -> F64:
         """One-sided temporal PSD at omega (rad/s): integral over 0..inf = sigma^2."""
     def config(
-        self, *, dt: float, method: str = "zoh", seed: int = 0, signs: str = "+q-r", terms: int = 2048
+        self, *, dt: float, method: str = "zoh", seed: int = 0, signs: str = "+q-r", terms: int = 2048,
+        common_noise: Optional[str] = None,
     ) -> GustConfig: ...
 
 class GustConfig:
@@ -96,6 +97,7 @@ class WindConfig:
         airspeed_floor: float | None = None,
         discrete_gusts: list[tuple[str, float, float, float]] = ...,
         units: str = "ft",
+        common_noise: str | None = None,
     ) -> None: ...
     dt: float
     units: str
@@ -170,7 +172,9 @@ def ceti(
     alternative: bool = False,
     seed: int = 0,
     noise: str = "unit-intensity",
+    common_noise: Optional[str] = None,
 ) -> tuple[F64, F64, list[str]]: ...
 def ade(controls: F64, vehicle: Vehicle, *, bt: str = "columns", weighting: str = "none") -> tuple[F64, dict[str, Any]]: ...
+def iris_ade(lon: F64, dt: float) -> tuple[F64, dict[str, Any]]: ...
 def run_scenario(path: Any, out: Any, quick: Optional[float] = None) -> dict[str, Any]: ...
 def set_max_memory(size: Optional[str] = None) -> int: ...
