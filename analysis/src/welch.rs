@@ -580,15 +580,8 @@ impl ValidWelch {
     /// auto-spectrum is zero give 0.
     pub fn coherence(&self, x: &[f64], y: &[f64]) -> Result<Spectrum> {
         let pxy = self.csd(x, y)?;
-        let pxx = self.psd(x)?;
-        let pyy = self.psd(y)?;
-        let values = pxy
-            .values
-            .iter()
-            .zip(pxx.values.iter().zip(&pyy.values))
-            .map(|(c, (a, b))| if *a > 0.0 && *b > 0.0 { c.norm_sqr() / (a * b) } else { 0.0 })
-            .collect();
-        Ok(Spectrum { frequency_hz: pxy.frequency_hz, values, n_segments: pxy.n_segments })
+        let (pxx, pyy) = (self.psd(x)?, self.psd(y)?);
+        Ok(coherence_of_spectra(pxy, &pxx.values, &pyy.values))
     }
 
     /// H1 transfer-function estimate `P_xy / P_xx` from input `x` to output `y`
@@ -604,6 +597,17 @@ impl ValidWelch {
             .collect();
         Ok(ComplexSpectrum { frequency_hz: pxy.frequency_hz, values, n_segments: pxy.n_segments })
     }
+}
+
+/// `|P_xy|^2 / (P_xx P_yy)` bin by bin (0 where an auto-spectrum is 0), on `pxy`'s grid.
+pub(crate) fn coherence_of_spectra(pxy: ComplexSpectrum, pxx: &[f64], pyy: &[f64]) -> Spectrum {
+    let values = pxy
+        .values
+        .iter()
+        .zip(pxx.iter().zip(pyy))
+        .map(|(c, (a, b))| if *a > 0.0 && *b > 0.0 { c.norm_sqr() / (a * b) } else { 0.0 })
+        .collect();
+    Spectrum { frequency_hz: pxy.frequency_hz, values, n_segments: pxy.n_segments }
 }
 
 /// Segments per chunk of the deterministic parallel sum.

@@ -13,6 +13,8 @@
 //! `TURB_FUZZ_CASES` sets the number of cases (default 300; the note of issue 25 gives a
 //! larger run) and `TURB_FUZZ_SEED` the seed.
 
+mod common;
+
 use std::collections::BTreeMap;
 use std::io::Read;
 use std::os::unix::process::CommandExt;
@@ -106,24 +108,9 @@ fn base(sub: &str) -> Vec<&'static str> {
             &["--input", "log.csv", "--x", "u", "--y", "w", "--nperseg", "64", "-o", "out.csv"]
         }
         "c2d" => &["--model", "model.json", "--dt", "0.1", "-o", "out.json"],
-        "gust" => &[
-            "--model",
-            "dryden",
-            "--sigma",
-            "3",
-            "--length",
-            "500",
-            "--airspeed",
-            "50",
-            "--span",
-            "30",
-            "--dt",
-            "0.1",
-            "--duration",
-            "5",
-            "-o",
-            "out.csv",
-        ],
+        "gust" => {
+            return [&common::SMALL_GUST[1..], &["5", "-o", "out.csv"]].concat();
+        }
         "wind" => &[
             "--trajectory",
             "traj.csv",
@@ -136,22 +123,7 @@ fn base(sub: &str) -> Vec<&'static str> {
             "-o",
             "out.csv",
         ],
-        "spectrum" => &[
-            "--model",
-            "dryden",
-            "--component",
-            "w",
-            "--sigma",
-            "3",
-            "--length",
-            "500",
-            "--airspeed",
-            "50",
-            "--span",
-            "30",
-            "-o",
-            "out.csv",
-        ],
+        "spectrum" => return [&common::SMALL_SPECTRUM[1..], &["-o", "out.csv"]].concat(),
         "vehicle" => &["--preset", "nasa-quad", "-o", "out.json"],
         "simulate" => &[
             "--vehicle",
@@ -304,8 +276,6 @@ fn case(sub: &str, opts: &[Opt], rng: &mut Rng) -> Vec<String> {
     full
 }
 
-const SCENARIO: &str = "[scenario]\nname = \"small\"\ntitle = \"small\"\ndt_s = 0.05\nduration_s = 2.0\nseed = 1\n\n[sources.gust]\nkind = \"theoretical\"\nmodel = \"dryden\"\nsigma_ft_s = 3.0\nlength_ft = 500.0\nairspeed_ft_s = 30.0\nspan_ft = 26.0\n\n[vehicles.quad]\npreset = \"nasa-quad\"\n\n[simulations.sim]\nvehicle = \"quad\"\nsource = \"gust\"\n\n[analysis.welch]\nnperseg = 32\n";
-
 fn fixture(d: &Path) {
     let w = |n: &str, t: &str| std::fs::write(d.join(n), t).unwrap();
     let mut log = String::from("time,u,w\n");
@@ -324,7 +294,7 @@ fn fixture(d: &Path) {
     w("gusts.csv", &gusts);
     w("traj.csv", &traj);
     w("model.json", r#"{"a": [[-1.0]], "b": [[1.0]], "c": [[1.0]], "d": [[0.0]]}"#);
-    w("small.toml", SCENARIO);
+    w("small.toml", &common::SMALL_SCENARIO.replace("DURATION", "2.0"));
     w("victim.txt", "precious\n");
     w("victim.csv", "time,u\n0,1\n");
     w("garbage.csv", "\u{1}\u{2} not a table");

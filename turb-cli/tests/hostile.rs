@@ -85,22 +85,18 @@ fn assert_refused(o: &Output, args: &[&str], needles: &[&str]) {
     assert!(o.stdout.is_empty(), "{args:?}");
 }
 
-const GUST: [&str; 14] = [
-    "gust",
-    "--model",
-    "dryden",
-    "--sigma",
-    "3",
-    "--length",
-    "500",
-    "--airspeed",
-    "50",
-    "--span",
-    "30",
-    "--dt",
-    "0.1",
-    "--duration",
-];
+const GUST: [&str; 14] = common::SMALL_GUST;
+
+/// The CETI options of `turb ceti`, `turb ade` and `turb hybrid`: 1 s at 0.1 s.
+const CETI: [&str; 8] = ["--sigma", "3", "--u0", "15", "--dt", "0.1", "--duration", "1"];
+
+/// `head`, then the CETI options, then `tail`.
+fn ceti<'a>(head: &[&'a str], tail: &[&'a str]) -> Vec<&'a str> {
+    [head, &CETI[..], tail].concat()
+}
+
+/// A Dryden spectrum's options (`turb spectrum`).
+const SPECTRUM: [&str; 13] = common::SMALL_SPECTRUM;
 
 fn gust(duration: &'static str, out: &'static str) -> Vec<&'static str> {
     let mut v = GUST.to_vec();
@@ -108,32 +104,8 @@ fn gust(duration: &'static str, out: &'static str) -> Vec<&'static str> {
     v
 }
 
-const SCENARIO: &str = r#"
-[scenario]
-name = "small"
-title = "small"
-dt_s = 0.05
-duration_s = DURATION
-seed = 1
-
-[sources.gust]
-kind = "theoretical"
-model = "dryden"
-sigma_ft_s = 3.0
-length_ft = 500.0
-airspeed_ft_s = 30.0
-span_ft = 26.0
-
-[vehicles.quad]
-preset = "nasa-quad"
-
-[simulations.sim]
-vehicle = "quad"
-source = "gust"
-
-[analysis.welch]
-nperseg = 64
-"#;
+/// The small study of `common::small_scenario`, its duration a placeholder.
+const SCENARIO: &str = common::SMALL_SCENARIO;
 
 fn scenario(dir: &Path, name: &str, duration: f64) {
     std::fs::write(dir.join(name), SCENARIO.replace("DURATION", &format!("{duration:?}"))).unwrap();
@@ -199,81 +171,15 @@ fn every_output_path_refuses_a_symbolic_link_and_leaves_its_target() {
     let before = snapshot(d);
     let cases: Vec<Vec<&str>> = vec![
         gust("1", "link.csv"),
-        vec![
-            "spectrum",
-            "--model",
-            "dryden",
-            "--component",
-            "w",
-            "--sigma",
-            "3",
-            "--length",
-            "500",
-            "--airspeed",
-            "50",
-            "--span",
-            "30",
-            "-o",
-            "link.csv",
-        ],
+        [&SPECTRUM[..], &["-o", "link.csv"]].concat(),
         vec!["psd", "--input", "log.csv", "--nperseg", "64", "-o", "link.csv"],
-        vec![
-            "coherence",
-            "--input",
-            "log.csv",
-            "--x",
-            "u",
-            "--y",
-            "w",
-            "--nperseg",
-            "64",
-            "-o",
-            "link.csv",
-        ],
+        [&common::LOG_COHERENCE[..], &["-o", "link.csv"]].concat(),
         vec!["c2d", "--model", "model.json", "--dt", "0.1", "-o", "link.json"],
         vec!["lsim", "--model", "model.json", "--input", "log.csv", "-o", "link.csv"],
         vec!["vehicle", "--preset", "nasa-quad", "-o", "link.json"],
-        vec![
-            "ceti",
-            "--sigma",
-            "3",
-            "--u0",
-            "15",
-            "--dt",
-            "0.1",
-            "--duration",
-            "1",
-            "-o",
-            "link.csv",
-        ],
-        vec![
-            "ade",
-            "--sigma",
-            "3",
-            "--u0",
-            "15",
-            "--dt",
-            "0.1",
-            "--duration",
-            "1",
-            "-o",
-            "link.csv",
-        ],
-        vec![
-            "ade",
-            "--sigma",
-            "3",
-            "--u0",
-            "15",
-            "--dt",
-            "0.1",
-            "--duration",
-            "1",
-            "--diagnostics",
-            "link.json",
-            "-o",
-            "a.csv",
-        ],
+        ceti(&["ceti"], &["-o", "link.csv"]),
+        ceti(&["ade"], &["-o", "link.csv"]),
+        ceti(&["ade"], &["--diagnostics", "link.json", "-o", "a.csv"]),
         vec![
             "wind",
             "--trajectory",
@@ -395,21 +301,7 @@ fn options_that_size_buffers_are_judged_before_any_allocation() {
             vec!["--nfft 1073741824", "needs about", "set by --max-memory"],
         ),
         (
-            vec![
-                "coherence",
-                "--input",
-                "log.csv",
-                "--x",
-                "u",
-                "--y",
-                "w",
-                "--nperseg",
-                "64",
-                "--nfft",
-                "100000000",
-                "--max-memory",
-                "4GiB",
-            ],
+            [&common::LOG_COHERENCE[..], &["--nfft", "100000000", "--max-memory", "4GiB"]].concat(),
             vec!["--nfft 100000000", "needs about"],
         ),
         (
@@ -424,38 +316,8 @@ fn options_that_size_buffers_are_judged_before_any_allocation() {
             vec!["--max-memory", "1kB", "c2d", "--model", "model.json", "--dt", "0.1"],
             vec!["model.json (order 3) needs about"],
         ),
-        (
-            vec![
-                "--max-memory",
-                "1",
-                "ceti",
-                "--sigma",
-                "3",
-                "--u0",
-                "15",
-                "--dt",
-                "0.1",
-                "--duration",
-                "1",
-            ],
-            vec!["needs about"],
-        ),
-        (
-            vec![
-                "--max-memory",
-                "1",
-                "ade",
-                "--sigma",
-                "3",
-                "--u0",
-                "15",
-                "--dt",
-                "0.1",
-                "--duration",
-                "1",
-            ],
-            vec!["needs about"],
-        ),
+        (ceti(&["--max-memory", "1", "ceti"], &[]), vec!["needs about"]),
+        (ceti(&["--max-memory", "1", "ade"], &[]), vec!["needs about"]),
     ];
     let mut streamed = vec!["--max-memory", "1"];
     streamed.extend(gust("1", "g.csv"));
@@ -484,19 +346,7 @@ fn under_an_address_space_limit_nothing_aborts() {
     let cases: Vec<Vec<&str>> = vec![
         fft,
         vec!["psd", "--input", "log.csv", "--nperseg", "64", "--nfft", "1073741824"],
-        vec![
-            "coherence",
-            "--input",
-            "log.csv",
-            "--x",
-            "u",
-            "--y",
-            "w",
-            "--nperseg",
-            "64",
-            "--nfft",
-            "100000000",
-        ],
+        [&common::LOG_COHERENCE[..], &["--nfft", "100000000"]].concat(),
         vec![
             "ceti",
             "--sigma",
@@ -510,23 +360,7 @@ fn under_an_address_space_limit_nothing_aborts() {
             "-o",
             "c.json",
         ],
-        vec![
-            "spectrum",
-            "--model",
-            "dryden",
-            "--component",
-            "w",
-            "--sigma",
-            "3",
-            "--length",
-            "500",
-            "--airspeed",
-            "50",
-            "--span",
-            "30",
-            "--points",
-            "1000000000",
-        ],
+        [&SPECTRUM[..], &["--points", "1000000000"]].concat(),
         vec!["run", "long.toml", "-o", "out"],
     ];
     for args in &cases {
@@ -539,6 +373,22 @@ fn under_an_address_space_limit_nothing_aborts() {
     );
 }
 
+/// Sends `signal` to `child` after `delay`; asserts that it ends within a second with status
+/// 130 (interrupted) and returns its output.
+fn signal_after(
+    child: std::process::Child,
+    delay: Duration,
+    signal: rustix::process::Signal,
+) -> Output {
+    std::thread::sleep(delay);
+    let t0 = Instant::now();
+    rustix::process::kill_process(rustix::process::Pid::from_child(&child), signal).unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert!(t0.elapsed() < Duration::from_secs(1), "stopped after {:?}", t0.elapsed());
+    assert_eq!(o.status.code(), Some(130), "{}", text(&o.stderr));
+    o
+}
+
 #[test]
 fn a_signal_stops_a_stream_and_a_run_with_outputs_untouched() {
     let tmp = fixture();
@@ -549,16 +399,7 @@ fn a_signal_stops_a_stream_and_a_run_with_outputs_untouched() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    std::thread::sleep(Duration::from_millis(500));
-    let t0 = Instant::now();
-    rustix::process::kill_process(
-        rustix::process::Pid::from_child(&child),
-        rustix::process::Signal::INT,
-    )
-    .unwrap();
-    let o = child.wait_with_output().unwrap();
-    assert!(t0.elapsed() < Duration::from_secs(1), "stopped after {:?}", t0.elapsed());
-    assert_eq!(o.status.code(), Some(130), "{}", text(&o.stderr));
+    let o = signal_after(child, Duration::from_millis(500), rustix::process::Signal::INT);
     assert!(text(&o.stderr).contains("interrupted"));
     let before_run = snapshot(d);
     let names: Vec<&String> = before_run.keys().collect();
@@ -577,16 +418,7 @@ fn a_signal_stops_a_stream_and_a_run_with_outputs_untouched() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    std::thread::sleep(Duration::from_millis(700));
-    let t0 = Instant::now();
-    rustix::process::kill_process(
-        rustix::process::Pid::from_child(&child),
-        rustix::process::Signal::TERM,
-    )
-    .unwrap();
-    let o = child.wait_with_output().unwrap();
-    assert!(t0.elapsed() < Duration::from_secs(1), "stopped after {:?}", t0.elapsed());
-    assert_eq!(o.status.code(), Some(130), "{}", text(&o.stderr));
+    signal_after(child, Duration::from_millis(700), rustix::process::Signal::TERM);
     assert!(snapshot(d) == before, "the old output whole, no staging folder, no lock");
 }
 
@@ -598,41 +430,10 @@ fn options_that_were_accepted_silently_are_one_line_errors() {
         (
             // The reproducer named `--ceti hybrid`, now the command `turb hybrid`: the Iris
             // ADE, which maps through its own vehicle, refuses --vehicle the same way.
-            vec![
-                "ade",
-                "--ceti",
-                "iris-plus",
-                "--vehicle",
-                "NaN",
-                "--sigma",
-                "3",
-                "--u0",
-                "15",
-                "--dt",
-                "0.1",
-                "--duration",
-                "1",
-            ],
+            ceti(&["ade", "--ceti", "iris-plus", "--vehicle", "NaN"], &[]),
             "--vehicle NaN",
         ),
-        (
-            vec![
-                "ade",
-                "--ceti",
-                "iris-plus",
-                "--vehicle",
-                "uh60",
-                "--sigma",
-                "3",
-                "--u0",
-                "15",
-                "--dt",
-                "0.1",
-                "--duration",
-                "1",
-            ],
-            "--vehicle",
-        ),
+        (ceti(&["ade", "--ceti", "iris-plus", "--vehicle", "uh60"], &[]), "--vehicle"),
         (vec!["c2d", "--model", "model.json", "--dt", "1e-320"], "normal number"),
         (
             vec!["c2d", "--model", "model.json", "--dt", "1e-320", "--method", "tustin"],

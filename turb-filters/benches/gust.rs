@@ -75,7 +75,7 @@ fn params() -> TurbulenceParams {
 fn batch(c: &mut Criterion) {
     let cfg = GustConfig::new(Model::Dryden, params(), 15.0, 0.01).seed(1).check().unwrap();
     let mut g = c.benchmark_group("gust-batch");
-    for lanes in [1usize, 8, 64, 1024] {
+    for lanes in [1usize, 8, 64, 256, 1024, 4096, 10_000] {
         let steps = (1 << 20) / lanes;
         g.throughput(Throughput::Elements((lanes * steps) as u64));
         let mut b = cfg.batch(0, lanes).unwrap();
@@ -83,6 +83,23 @@ fn batch(c: &mut Criterion) {
         g.bench_function(format!("dryden/zoh/N{lanes}"), |bch| {
             bch.iter(|| {
                 b.fill_batch(&mut out).unwrap();
+                black_box(&out);
+            })
+        });
+    }
+    g.finish();
+    // One step per call, as a simulator steps it (the states go to memory between calls).
+    let mut g = c.benchmark_group("gust-batch-step");
+    for lanes in [64usize, 256, 1024, 4096, 10_000] {
+        let steps = (1 << 20) / lanes;
+        g.throughput(Throughput::Elements((lanes * steps) as u64));
+        let mut b = cfg.batch(0, lanes).unwrap();
+        let mut out = vec![0.0; 6 * lanes];
+        g.bench_function(format!("dryden/zoh/N{lanes}"), |bch| {
+            bch.iter(|| {
+                for _ in 0..steps {
+                    b.step_batch(&mut out);
+                }
                 black_box(&out);
             })
         });

@@ -61,14 +61,3 @@ pub type Vector<'py> = Bound<'py, PyArray1<f64>>;
 pub type Array<'py> = Bound<'py, PyArray2<f64>>;
 /// A record: `(time, values, channel names)`.
 pub type Record<'py> = (Vector<'py>, Array<'py>, Vec<String>);
-
-/// An `(a, b, c)` C-ordered float64 array owning `flat` (row-major).
-pub fn cube_array(
-    py: Python<'_>,
-    shape: (usize, usize, usize),
-    flat: Vec<f64>,
-) -> PyResult<Bound<'_, numpy::PyArray3<f64>>> {
-    let a = numpy::ndarray::Array3::from_shape_vec(shape, flat)
-        .map_err(|e| crate::errors::value_error(e.to_string()))?;
-    Ok(a.into_pyarray(py))
-}

@@ -3,7 +3,7 @@
 //! and `GustConfig.ensemble` (turb-ensemble's statistics across realizations, optionally of
 //! a vehicle's gust response, with standard errors). Computed without the GIL.
 
-use crate::arrays::{cube_array, matrix_array, vec_array};
+use crate::arrays::{matrix_array, vec_array};
 use crate::errors::{IntoPyResult, value_error};
 use crate::signal::WelchOptions;
 use numpy::{PyArrayMethods, PyUntypedArrayMethods};
@@ -41,16 +41,27 @@ impl GustBatch {
     }
 
     /// The next step of every lane: a `(6, lanes)` array.
+    ///
+    /// The array is numpy's own (`PyArray::zeros`, numpy's allocator) and filled in place:
+    /// no Rust buffer handed over, no container object.
     fn step<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
-        let lanes = self.inner.lanes();
-        let mut out = vec![0.0; 6 * lanes];
-        self.inner.step_batch(&mut out);
-        matrix_array(py, 6, lanes, out)
+        let out = numpy::PyArray2::<f64>::zeros(py, [6, self.inner.lanes()], false);
+        // SAFETY: the array is new, C-contiguous and referenced nowhere else yet, so no other
+        // view of its buffer exists while it is written (numpy's borrow tracking, a global
+        // table, would only cost time here).
+        let flat = unsafe { out.as_slice_mut() }.expect("a new array is contiguous");
+        self.inner.step_batch(flat);
+        Ok(out)
     }
 
     /// The next `n` steps of every lane: an `(n, 6, lanes)` array, new, or `out` (a
     /// writable C-contiguous float64 array of that shape) filled in place and returned, for
-    /// a loop that reuses one buffer (no allocation, no first-touch page faults).
+    /// a loop that reuses one buffer.
+    ///
+    /// A new array is numpy's (`numpy.zeros`): numpy's allocator asks the kernel for huge
+    /// pages for a large array (`madvise(MADV_HUGEPAGE)`), so its first touch costs one page
+    /// fault per 2 MiB instead of per 4 KiB, which made a Rust `Vec` handed to numpy half as
+    /// fast as a reused buffer (measured: 26-31 against 60-68 M realization-steps/s).
     #[pyo3(signature = (n, out=None))]
     fn fill<'py>(
         &mut self,
@@ -59,34 +70,35 @@ impl GustBatch {
         out: Option<Bound<'py, numpy::PyArray3<f64>>>,
     ) -> PyResult<Bound<'py, numpy::PyArray3<f64>>> {
         let lanes = self.inner.lanes();
-        if let Some(out) = out {
-            let shape = out.shape().to_vec();
-            if shape != [n, 6, lanes] {
-                return Err(value_error(format!(
-                    "out: shape {shape:?}, expected [{n}, 6, {lanes}] (n, components, lanes)"
-                )));
+        let out = match out {
+            Some(out) => {
+                let shape = out.shape().to_vec();
+                if shape != [n, 6, lanes] {
+                    return Err(value_error(format!(
+                        "out: shape {shape:?}, expected [{n}, 6, {lanes}] (n, components, lanes)"
+                    )));
+                }
+                if !out.is_c_contiguous() {
+                    return Err(value_error("out: not C-contiguous".to_string()));
+                }
+                out
             }
-            if !out.is_c_contiguous() {
-                return Err(value_error("out: not C-contiguous".to_string()));
+            None => {
+                let count = n
+                    .checked_mul(6 * lanes)
+                    .ok_or_else(|| value_error(format!("fill({n}): too many samples")))?;
+                check_bytes(&format!("fill({n}) of {lanes} lanes"), count as f64 * 8.0)?;
+                numpy::PyArray3::<f64>::zeros(py, [n, 6, lanes], false)
             }
-            {
-                let mut rw = out.try_readwrite().map_err(|e| value_error(format!("out: {e}")))?;
-                let flat = rw
-                    .as_slice_mut()
-                    .map_err(|_| value_error("out: not C-contiguous".to_string()))?;
-                let inner = &mut self.inner;
-                py.detach(|| inner.fill_batch(flat)).py()?;
-            }
-            return Ok(out);
+        };
+        {
+            let mut rw = out.try_readwrite().map_err(|e| value_error(format!("out: {e}")))?;
+            let flat =
+                rw.as_slice_mut().map_err(|_| value_error("out: not C-contiguous".to_string()))?;
+            let inner = &mut self.inner;
+            py.detach(|| inner.fill_batch(flat)).py()?;
         }
-        let count = n
-            .checked_mul(6 * lanes)
-            .ok_or_else(|| value_error(format!("fill({n}): too many samples")))?;
-        check_bytes(&format!("fill({n}) of {lanes} lanes"), count as f64 * 8.0)?;
-        let mut out = vec![0.0; count];
-        let inner = &mut self.inner;
-        py.detach(|| inner.fill_batch(&mut out)).py()?;
-        cube_array(py, (n, 6, lanes), out)
+        Ok(out)
     }
 }
 

@@ -36,3 +36,26 @@ def turb_cli():
         return p
 
     return run
+
+
+# A small scenario: von Karman gusts (covariance-exact, 3 ft/s, L 500 ft, 60 ft/s) for 5 s at
+# 0.05 s, Welch segments of 64 (test_errors, test_hostile).
+SMALL_SCENARIO = """[scenario]
+name = "s"
+title = "t"
+dt_s = 0.05
+duration_s = 5.0
+seed = 0
+
+[sources.gust]
+kind = "theoretical"
+model = "von-karman"
+method = "exact"
+sigma_ft_s = 3.0
+length_ft = 500.0
+airspeed_ft_s = 60.0
+span_ft = 26.0
+
+[analysis.welch]
+nperseg = 64
+"""

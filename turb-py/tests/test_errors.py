@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import turb
+from conftest import SMALL_SCENARIO as SCENARIO
 
 GUST = {"altitude": 100.0, "w20": 30.0, "airspeed": 60.0, "span": 40.0, "dt": 0.01, "duration": 1.0}
 
@@ -87,23 +88,3 @@ def test_files_raise_oserror(tmp_path):
     with pytest.raises(OSError):
         turb.vehicle(str(tmp_path / "missing.json"))
 
-
-SCENARIO = """[scenario]
-name = "s"
-title = "t"
-dt_s = 0.05
-duration_s = 5.0
-seed = 0
-
-[sources.gust]
-kind = "theoretical"
-model = "von-karman"
-method = "exact"
-sigma_ft_s = 3.0
-length_ft = 500.0
-airspeed_ft_s = 60.0
-span_ft = 26.0
-
-[analysis.welch]
-nperseg = 64
-"""

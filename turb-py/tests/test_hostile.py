@@ -12,6 +12,7 @@ import pytest
 import scipy.signal
 
 import turb
+from conftest import SMALL_SCENARIO as SCENARIO
 
 GUST = {"altitude": 100.0, "w20": 30.0, "airspeed": 60.0, "span": 40.0, "dt": 0.01}
 
@@ -92,30 +93,3 @@ def test_an_fft_length_that_would_not_fit_is_refused_before_allocation():
         turb.set_max_memory(None)
     assert time.monotonic() - t0 < 2.0
 
-
-SCENARIO = """[scenario]
-name = "s"
-title = "t"
-dt_s = 0.05
-duration_s = 5.0
-seed = 0
-
-[sources.gust]
-kind = "theoretical"
-model = "von-karman"
-method = "exact"
-sigma_ft_s = 3.0
-length_ft = 500.0
-airspeed_ft_s = 60.0
-span_ft = 26.0
-
-[vehicles.quad]
-preset = "nasa-quad"
-
-[simulations.sim]
-vehicle = "quad"
-source = "gust"
-
-[analysis.welch]
-nperseg = 64
-"""

@@ -73,13 +73,7 @@ impl ValidWelch {
     pub fn coherence_complex(&self, x: &[Complex<f64>], y: &[Complex<f64>]) -> Result<Spectrum> {
         let pxy = self.csd_complex(x, y)?;
         let (pxx, pyy) = (self.psd_complex(x)?, self.psd_complex(y)?);
-        let values = pxy
-            .values
-            .iter()
-            .zip(pxx.values.iter().zip(&pyy.values))
-            .map(|(c, (a, b))| if *a > 0.0 && *b > 0.0 { c.norm_sqr() / (a * b) } else { 0.0 })
-            .collect();
-        Ok(Spectrum { frequency_hz: pxy.frequency_hz, values, n_segments: pxy.n_segments })
+        Ok(super::coherence_of_spectra(pxy, &pxx.values, &pyy.values))
     }
 
     fn check_complex(&self, x: &[Complex<f64>], y: &[Complex<f64>]) -> Result<()> {

@@ -6,6 +6,7 @@
 //! (`docs/noise-streams.md`).
 
 use super::noise_args::NoiseArgs;
+use super::record_args::RecordArgs;
 use super::vehicle::load;
 use crate::error::{CliError, Result};
 use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS, check_streamed, stdout_bytes};
@@ -14,7 +15,7 @@ use turb_ade::hybrid::{HYBRID_STREAM, HybridModel, IrisAde};
 use turb_ade::{BtVariant, Weighting, vehicle_mapping_weighted};
 use turb_output::Format;
 use turb_output::Table;
-use turb_output::limits::{Limits, TEXT_BYTES_PER_VALUE, sample_count};
+use turb_output::limits::{Limits, TEXT_BYTES_PER_VALUE};
 use turb_output::number::number;
 
 use turb_ceti::{
@@ -23,10 +24,10 @@ use turb_ceti::{
 };
 use turb_output::{FileTarget, Staged};
 
-/// Options shared by `turb ceti` and `turb ade` (sigma, U0, L scale the UH-60 model; the
-/// Iris set is at its derivation condition).
-#[derive(Debug, Args)]
-pub struct CetiArgs {
+/// The condition of the UH-60 CETI model (its gains and breaks follow sigma, U0 and L),
+/// shared by `turb ceti`, `turb ade` and `turb hybrid`.
+#[derive(Debug, Clone, Args)]
+pub struct Uh60Condition {
     /// Turbulence intensity sigma_v = sigma_w, ft/s
     #[arg(long, allow_hyphen_values = true)]
     pub sigma: f64,
@@ -36,15 +37,29 @@ pub struct CetiArgs {
     /// Length L, ft (thesis: the UH-60 rotor radius)
     #[arg(long, default_value_t = 26.83, allow_hyphen_values = true)]
     pub length: f64,
+}
+
+impl Uh60Condition {
+    /// The UH-60 CETI model at this condition with `coefficients`.
+    fn model(&self, coefficients: Uh60Coefficients) -> Result<Uh60Ceti> {
+        Uh60Ceti::new(coefficients, self.sigma, self.u0, self.length)
+            .map_err(|e| CliError::Usage(e.to_string()))
+    }
+}
+
+/// Options shared by `turb ceti` and `turb ade` (sigma, U0, L scale the UH-60 model; the
+/// Iris set is at its derivation condition).
+#[derive(Debug, Args)]
+pub struct CetiArgs {
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[command(flatten)]
+    pub condition: Uh60Condition,
     /// Use the alternative published coefficient set (pole 9.45, factor 3, pedal L 5.5 ft)
     #[arg(long)]
     pub alternative: bool,
-    /// Time step, s
-    #[arg(long, allow_hyphen_values = true)]
-    pub dt: f64,
-    /// Duration, s
-    #[arg(long, allow_hyphen_values = true)]
-    pub duration: f64,
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[command(flatten)]
+    pub record: RecordArgs,
     #[allow(missing_docs)] // flattened: documented on its own type
     #[command(flatten)]
     pub noise_source: NoiseArgs,
@@ -102,31 +117,38 @@ pub struct AdeCmd {
 fn uh60_model(a: &CetiArgs) -> Result<Uh60Ceti> {
     let coeffs =
         if a.alternative { Uh60Coefficients::alternative() } else { Uh60Coefficients::default() };
-    Uh60Ceti::new(coeffs, a.sigma, a.u0, a.length).map_err(|e| CliError::Usage(e.to_string()))
+    a.condition.model(coeffs)
 }
 
 /// Bytes held per sample: the control histories (a 4-value row and its vector header),
 /// the gusts, and the seven table columns with their text.
 const BYTES_PER_SAMPLE: f64 = 72.0 + 48.0 + 7.0 * (8.0 + TEXT_BYTES_PER_VALUE as f64);
 
-/// Number of samples of the run: validates dt and duration (and, first, the UH-60
-/// parameters, which every model's options carry) and the memory the run holds.
-fn steps(a: &CetiArgs, limits: &Limits) -> Result<usize> {
-    uh60_model(a)?;
-    let n = sample_count(a.duration, a.dt, "--duration", "--dt")?;
+/// The samples of `record`, with the memory a whole record holds ([`BYTES_PER_SAMPLE`])
+/// checked against the cap.
+fn record_samples(record: &RecordArgs, limits: &Limits) -> Result<usize> {
+    let n = record.samples()?;
+    let (dt, duration) = (record.dt, record.duration);
     limits.check(
-        &format!("--duration {} s at --dt {} s", number(a.duration), number(a.dt)),
+        &format!("--duration {} s at --dt {} s", number(duration), number(dt)),
         n as f64 * BYTES_PER_SAMPLE,
         &format!("{n} samples x {BYTES_PER_SAMPLE} B"),
     )?;
     Ok(n)
 }
 
+/// Number of samples of the run: validates dt and duration (and, first, the UH-60
+/// parameters, which every model's options carry) and the memory the run holds.
+fn steps(a: &CetiArgs, limits: &Limits) -> Result<usize> {
+    uh60_model(a)?;
+    record_samples(&a.record, limits)
+}
+
 /// The control stream of `model` (`UH60_CHANNELS`, or `lon` for the Iris) and its sample
 /// count; validates dt, duration and (first) the UH-60 parameters.
 fn control_stream(model: CetiKind, a: &CetiArgs) -> Result<(usize, CetiStream)> {
     uh60_model(a)?;
-    let n = sample_count(a.duration, a.dt, "--duration", "--dt")?;
+    let n = a.record.samples()?;
     let usage = |e: turb_ceti::CetiError| CliError::Usage(e.to_string());
     let tfs = match model {
         CetiKind::Uh60 => uh60_model(a)?.transfer_functions().map_err(usage)?.to_vec(),
@@ -135,7 +157,7 @@ fn control_stream(model: CetiKind, a: &CetiArgs) -> Result<(usize, CetiStream)> 
         }
     };
     let noise = (a.noise_source.source(CETI_STREAM), 0);
-    let stream = CetiStream::new(&tfs, a.dt, noise, a.noise).map_err(usage)?;
+    let stream = CetiStream::new(&tfs, a.record.dt, noise, a.noise).map_err(usage)?;
     Ok((n, stream))
 }
 
@@ -198,7 +220,7 @@ pub fn run_ceti(args: &CetiCmd, limits: &Limits) -> Result<()> {
     } else {
         names.push("lon");
     }
-    write_rows(&output, &names, (n, args.common.dt), limits, Staged::new(), |values| {
+    write_rows(&output, &names, (n, args.common.record.dt), limits, Staged::new(), |values| {
         stream.step(values);
         Ok(())
     })
@@ -265,7 +287,7 @@ fn run_iris_ade(args: &AdeCmd, outputs: &GustOutputs, limits: &Limits) -> Result
         stream.step(std::slice::from_mut(v));
     }
     let ceti = FirstOrderCeti::iris_plus_derived();
-    let gusts = ade.map_record(&lon, args.common.dt, &ceti).map_err(usage)?;
+    let gusts = ade.map_record(&lon, args.common.record.dt, &ceti).map_err(usage)?;
     let diagnostics = args.diagnostics.is_some().then(|| {
         let record = turb_study::sources::iris_ade_record(&ade);
         let mut d = serde_json::to_value(record).expect("a record serializes");
@@ -279,24 +301,15 @@ fn run_iris_ade(args: &AdeCmd, outputs: &GustOutputs, limits: &Limits) -> Result
 /// Options of `turb hybrid`.
 #[derive(Debug, Args)]
 pub struct HybridCmd {
-    /// Turbulence intensity sigma of the UH-60 collective CETI, ft/s
-    #[arg(long, allow_hyphen_values = true)]
-    pub sigma: f64,
-    /// Mean wind U0 of the UH-60 collective CETI, ft/s
-    #[arg(long, allow_hyphen_values = true)]
-    pub u0: f64,
-    /// Length L of the UH-60 collective CETI, ft
-    #[arg(long, default_value_t = 26.83, allow_hyphen_values = true)]
-    pub length: f64,
+    #[allow(missing_docs)] // flattened: documented on its own type (of the collective CETI)
+    #[command(flatten)]
+    pub condition: Uh60Condition,
     /// Scale of u_t and v_t from the Iris ADE [default: the thesis's 0.2]
     #[arg(long, allow_hyphen_values = true)]
     pub lateral_scale: Option<f64>,
-    /// Time step, s
-    #[arg(long, allow_hyphen_values = true)]
-    pub dt: f64,
-    /// Duration, s
-    #[arg(long, allow_hyphen_values = true)]
-    pub duration: f64,
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[command(flatten)]
+    pub record: RecordArgs,
     #[allow(missing_docs)] // flattened: documented on its own type
     #[command(flatten)]
     pub noise_source: NoiseArgs,
@@ -314,22 +327,16 @@ pub struct HybridCmd {
 pub fn run_hybrid(args: &HybridCmd, limits: &Limits) -> Result<()> {
     let outputs = GustOutputs::check(args.output.as_deref(), args.diagnostics.as_deref())?;
     let usage = |e: turb_ade::AdeError| CliError::Usage(e.to_string());
-    let uh60 = Uh60Ceti::new(Uh60Coefficients::default(), args.sigma, args.u0, args.length)
-        .map_err(|e| CliError::Usage(e.to_string()))?;
+    let uh60 = args.condition.model(Uh60Coefficients::default())?;
     let iris = load("iris-plus-longitudinal")?;
     let mut h = HybridModel::new(&iris, FirstOrderCeti::iris_plus_derived(), &load("uh60")?, uh60)
         .map_err(usage)?;
     if let Some(scale) = args.lateral_scale {
         h = h.with_lateral_scale(scale).map_err(usage)?;
     }
-    let n = sample_count(args.duration, args.dt, "--duration", "--dt")?;
-    limits.check(
-        &format!("--duration {} s at --dt {} s", number(args.duration), number(args.dt)),
-        n as f64 * BYTES_PER_SAMPLE,
-        &format!("{n} samples x {BYTES_PER_SAMPLE} B"),
-    )?;
+    let n = record_samples(&args.record, limits)?;
     let noise = (args.noise_source.source(HYBRID_STREAM), 0);
-    let gusts = h.generate(args.dt, n, noise).map_err(usage)?;
+    let gusts = h.generate(args.record.dt, n, noise).map_err(usage)?;
     let diagnostics = args.diagnostics.is_some().then(|| {
         serde_json::json!({
             "lateral_scale": h.lateral_scale,
@@ -376,7 +383,7 @@ pub fn run_ade(args: &AdeCmd, limits: &Limits) -> Result<()> {
     }
     let mut delta = [0.0; 4];
     let names = ["time", "u", "v", "w", "p", "q", "r"];
-    write_rows(&outputs.gusts, &names, (n, args.common.dt), limits, staged, |values| {
+    write_rows(&outputs.gusts, &names, (n, args.common.record.dt), limits, staged, |values| {
         stream.step(&mut delta);
         let x = map.map_one(&delta).map_err(|e| CliError::Usage(e.to_string()))?;
         values.copy_from_slice(&x);

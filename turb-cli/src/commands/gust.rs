@@ -1,6 +1,7 @@
 //! `turb gust`: a gust time series `time,u,v,w,p,q,r`.
 
 use super::noise_args::NoiseArgs;
+use super::record_args::RecordArgs;
 use super::turbulence_args::TurbulenceArgs;
 use crate::error::Result;
 use crate::output::TableOutput;
@@ -10,7 +11,7 @@ use std::io::IsTerminal;
 use turb_filters::{GustConfig, Method, RateSigns, SinusoidOptions};
 use turb_output::Format;
 use turb_output::Table;
-use turb_output::limits::{Limits, TEXT_BYTES_PER_VALUE, sample_count};
+use turb_output::limits::{Limits, TEXT_BYTES_PER_VALUE};
 use turb_output::number::number;
 
 /// Options of `turb gust`.
@@ -24,12 +25,9 @@ pub struct GustArgs {
     /// step, sum of sinusoids or FFT synthesis on the exact spectrum
     #[arg(long, value_enum, default_value = "zoh")]
     pub method: Method,
-    /// Time step, s
-    #[arg(long, allow_hyphen_values = true)]
-    pub dt: f64,
-    /// Duration, s
-    #[arg(long, allow_hyphen_values = true)]
-    pub duration: f64,
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[command(flatten)]
+    pub record: RecordArgs,
     #[allow(missing_docs)] // flattened: documented on its own type
     #[command(flatten)]
     pub noise: NoiseArgs,
@@ -63,7 +61,8 @@ const SINUSOID_BYTES_PER_TERM: f64 = 4.0 * 48.0 + 2.0 * 16.0;
 pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
     let output = Output::check(args.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
     let params = args.turbulence.params()?;
-    let n = sample_count(args.duration, args.dt, "--duration", "--dt")?;
+    let (dt, duration) = (args.record.dt, args.record.duration);
+    let n = args.record.samples()?;
     let method = match args.method {
         Method::Sinusoids(_) => {
             limits.check(
@@ -76,7 +75,7 @@ pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
         other => other,
     };
     let signs = args.signs;
-    let cfg = GustConfig::new(args.turbulence.model, params, args.turbulence.airspeed, args.dt)
+    let cfg = GustConfig::new(args.turbulence.model, params, args.turbulence.airspeed, dt)
         .method(method)
         .signs(signs)
         .noise(args.noise.source(turb_filters::GUST_STREAM))
@@ -85,18 +84,18 @@ pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
     if method == Method::Fft || output.format() == Format::Json {
         let per = whole_record_bytes_per_sample(method);
         limits.check(
-            &format!("--duration {} s at --dt {} s", number(args.duration), number(args.dt)),
+            &format!("--duration {} s at --dt {} s", number(duration), number(dt)),
             n as f64 * per as f64,
             &format!("{n} samples x {per} B; --method zoh, tustin, recursive, exact or sinusoids to .csv or .npy streams instead"),
         )?;
         let samples = cfg.generate(n, 0)?.samples;
-        let time: Vec<f64> = (0..n).map(|k| k as f64 * args.dt).collect();
+        let time: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
         let mut cols = vec![time];
         cols.extend((0..6).map(|i| samples.iter().map(|s| s[i]).collect::<Vec<f64>>()));
         return Table::new(NAMES.map(String::from).to_vec(), cols).write(&output);
     }
     check_streamed(limits, "the streamed gust record", (BLOCK_STEPS.min(n) * 48) as f64)?;
-    stream(&cfg, n, args.dt, &output)
+    stream(&cfg, n, dt, &output)
 }
 
 const NAMES: [&str; 7] = ["time", "u", "v", "w", "p", "q", "r"];

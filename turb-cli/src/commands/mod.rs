@@ -7,6 +7,7 @@ pub mod gust;
 pub mod lsim;
 pub mod noise_args;
 pub mod psd;
+pub mod record_args;
 pub mod run;
 pub mod simulate;
 pub mod spectrum;

@@ -65,3 +65,72 @@ pub fn write_file(dir: &std::path::Path, name: &str, text: &str) -> String {
     std::fs::write(&p, text).unwrap();
     p.to_string_lossy().to_string()
 }
+
+/// A small study (`DURATION` to replace): Dryden gusts (3 ft/s, L 500 ft, 30 ft/s) into the
+/// mirror-stabilized NASA quad at 0.05 s, Welch segments of 64.
+pub const SMALL_SCENARIO: &str = r#"
+[scenario]
+name = "small"
+title = "small"
+dt_s = 0.05
+duration_s = DURATION
+seed = 1
+
+[sources.gust]
+kind = "theoretical"
+model = "dryden"
+sigma_ft_s = 3.0
+length_ft = 500.0
+airspeed_ft_s = 30.0
+span_ft = 26.0
+
+[vehicles.quad]
+preset = "nasa-quad"
+
+[simulations.sim]
+vehicle = "quad"
+source = "gust"
+
+[analysis.welch]
+nperseg = 64
+"#;
+
+/// A small Dryden gust record's options for `turb gust` (3 ft/s, L 500 ft, 50 ft/s, b 30
+/// ft, dt 0.1 s), the duration to follow.
+pub const SMALL_GUST: [&str; 14] = [
+    "gust",
+    "--model",
+    "dryden",
+    "--sigma",
+    "3",
+    "--length",
+    "500",
+    "--airspeed",
+    "50",
+    "--span",
+    "30",
+    "--dt",
+    "0.1",
+    "--duration",
+];
+
+/// A Dryden spectrum's options for `turb spectrum`.
+pub const SMALL_SPECTRUM: [&str; 13] = [
+    "spectrum",
+    "--model",
+    "dryden",
+    "--component",
+    "w",
+    "--sigma",
+    "3",
+    "--length",
+    "500",
+    "--airspeed",
+    "50",
+    "--span",
+    "30",
+];
+
+/// The coherence of columns u and w of `log.csv` (`turb coherence`), segments of 64.
+pub const LOG_COHERENCE: [&str; 9] =
+    ["coherence", "--input", "log.csv", "--x", "u", "--y", "w", "--nperseg", "64"];
