@@ -159,6 +159,17 @@ impl EnsembleConfig {
     }
 }
 
+/// Most gust steps generated per block inside a batch.
+const BLOCK_STEPS: usize = 256;
+/// Lane-steps per gust block: wide batches take fewer steps per block, so that the block
+/// (6 values per lane-step) stays in the second-level cache beside the states.
+const BLOCK_LANE_STEPS: usize = 8192;
+
+/// Steps per gust block for `lanes` lanes: `8192 / lanes`, between 1 and [`BLOCK_STEPS`].
+pub(crate) fn block_steps(lanes: usize) -> usize {
+    (BLOCK_LANE_STEPS / lanes).clamp(1, BLOCK_STEPS)
+}
+
 fn check_welch(p: &WelchParams, dt: f64, used: usize) -> Result<ValidWelch> {
     if (p.fs_hz * dt - 1.0).abs() > 1e-9 {
         return Err(invalid("welch fs_hz", &format!("1 / dt = {} Hz", 1.0 / dt), p.fs_hz));
@@ -199,8 +210,7 @@ impl ValidEnsemble {
         let welch =
             self.welch.as_ref().map_or(0, |w| WelchAccumulator::memory_bytes(w, self.lanes));
         let batch =
-            8 * lanes * (6 * crate::run::block_steps(self.lanes) as u128 + 4 * (n + 6 + p) + 2 * p)
-                + p * welch;
+            8 * lanes * (6 * block_steps(self.lanes) as u128 + 4 * (n + 6 + p) + 2 * p) + p * welch;
         let threads = self.cfg.threads.unwrap_or_else(rayon::current_num_threads) as u128;
         let bins = self.welch.as_ref().map_or(0, |w| w.nfft() / 2 + 1) as u128;
         batch * threads + 8 * self.cfg.realizations as u128 * p * (2 + bins)

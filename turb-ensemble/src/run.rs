@@ -1,22 +1,11 @@
 //! Running an ensemble: batches of lanes in parallel, statistics reduced on the fly, then
 //! combined across realizations in realization order.
 
-use crate::config::ValidEnsemble;
+use crate::config::{ValidEnsemble, block_steps};
 use crate::error::{EnsembleError, Result};
 use rayon::prelude::*;
 use turb_analysis::WelchAccumulator;
 use turb_lti_sim::BatchStepper;
-
-/// Most gust steps generated per block inside a batch.
-pub(crate) const BLOCK_STEPS: usize = 256;
-/// Lane-steps per gust block: wide batches take fewer steps per block, so that the block
-/// (6 values per lane-step) stays in the second-level cache beside the states.
-const BLOCK_LANE_STEPS: usize = 8192;
-
-/// Steps per gust block for `lanes` lanes: `8192 / lanes`, between 1 and [`BLOCK_STEPS`].
-pub(crate) fn block_steps(lanes: usize) -> usize {
-    (BLOCK_LANE_STEPS / lanes).clamp(1, BLOCK_STEPS)
-}
 
 /// A value across realizations and its standard error.
 #[derive(Debug, Clone, Copy, PartialEq)]

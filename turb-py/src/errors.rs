@@ -2,8 +2,8 @@
 //! message: `OSError` when a file or folder could not be read or written (or is refused, or
 //! locked by another run), `ValueError` for everything else (bad input).
 
-use pyo3::PyErr;
 use pyo3::exceptions::{PyOSError, PyValueError};
+use pyo3::{PyErr, PyResult};
 use turb::output::OutputError;
 use turb::study::StudyError;
 
@@ -51,4 +51,15 @@ impl<T, E: Into<turb::Error>> IntoPyResult<T> for Result<T, E> {
     fn py(self) -> pyo3::PyResult<T> {
         self.map_err(to_py)
     }
+}
+
+/// Parses an option's name (`"von-karman"`, `"exact"`, ...) with the library's one message.
+pub fn parse<T: std::str::FromStr<Err = turb::names::ParseNameError>>(s: &str) -> PyResult<T> {
+    s.parse::<T>().py()
+}
+
+pub fn parse_opt<T: std::str::FromStr<Err = turb::names::ParseNameError>>(
+    s: Option<&str>,
+) -> PyResult<Option<T>> {
+    s.map(parse).transpose()
 }

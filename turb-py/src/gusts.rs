@@ -4,7 +4,8 @@
 //! `turb gust` with the same options: the same library calls in the same order.
 
 use crate::arrays::{Array, Record, Vector, frames_array, vec_array};
-use crate::errors::{IntoPyResult, value_error};
+use crate::errors::{IntoPyResult, parse, parse_opt, value_error};
+use crate::limits::record_samples;
 use numpy::PyReadonlyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -26,17 +27,6 @@ fn record_bytes_per_sample(method: Method) -> f64 {
 /// Bytes of the sinusoid bank per term (as `turb gust --terms`): four channels of rotor,
 /// coefficient and phasor (16 B each), two of them with a rate coefficient.
 const SINUSOID_BYTES_PER_TERM: f64 = 4.0 * 48.0 + 2.0 * 16.0;
-
-/// Parses an option's name (`"von-karman"`, `"exact"`, ...) with the library's one message.
-pub fn parse<T: std::str::FromStr<Err = turb::names::ParseNameError>>(s: &str) -> PyResult<T> {
-    s.parse::<T>().py()
-}
-
-fn parse_opt<T: std::str::FromStr<Err = turb::names::ParseNameError>>(
-    s: Option<&str>,
-) -> PyResult<Option<T>> {
-    s.map(parse).transpose()
-}
 
 /// A turbulence description: the spectrum model with its intensities and scale lengths
 /// (low altitude from `altitude` and `w20` or `severity`, the exceedance table above 2000
@@ -195,20 +185,6 @@ impl Turbulence {
 #[derive(Clone)]
 pub struct GustConfig {
     cfg: ValidGustConfig,
-}
-
-/// The number of samples of a record of `duration` s at `dt` s (`round(duration / dt) + 1`),
-/// and the memory check of holding it at `bytes_per_sample` bytes a sample.
-pub fn record_samples(duration: f64, dt: f64, bytes_per_sample: f64) -> PyResult<usize> {
-    let n = turb::output::limits::sample_count(duration, dt, "duration", "dt").py()?;
-    crate::limits::limits()
-        .check(
-            &format!("duration {duration} s at dt {dt} s"),
-            n as f64 * bytes_per_sample,
-            &format!("{n} samples x {bytes_per_sample} B"),
-        )
-        .py()?;
-    Ok(n)
 }
 
 impl GustConfig {

@@ -3,7 +3,7 @@
 //! module allocates for a record is estimated against it first, so a huge request raises
 //! `ValueError` instead of aborting the interpreter.
 
-use crate::errors::value_error;
+use crate::errors::{IntoPyResult, value_error};
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicU64, Ordering};
 use turb::output::limits::Limits;
@@ -39,4 +39,18 @@ pub fn set_max_memory(size: Option<&str>) -> PyResult<u64> {
     };
     MAX_MEMORY_BYTES.store(bytes, Ordering::Relaxed);
     Ok(limits().max_memory_bytes)
+}
+
+/// The number of samples of a record of `duration` s at `dt` s (`round(duration / dt) + 1`),
+/// and the memory check of holding it at `bytes_per_sample` bytes a sample.
+pub fn record_samples(duration: f64, dt: f64, bytes_per_sample: f64) -> PyResult<usize> {
+    let n = turb::output::limits::sample_count(duration, dt, "duration", "dt").py()?;
+    limits()
+        .check(
+            &format!("duration {duration} s at dt {dt} s"),
+            n as f64 * bytes_per_sample,
+            &format!("{n} samples x {bytes_per_sample} B"),
+        )
+        .py()?;
+    Ok(n)
 }

@@ -4,8 +4,7 @@
 //! array-likes and squeezes as SciPy does. Simulated without the GIL.
 
 use crate::arrays::{Array, faer_array, matrix_array, to_faer};
-use crate::errors::{IntoPyResult, value_error};
-use crate::gusts::parse;
+use crate::errors::{IntoPyResult, parse, value_error};
 use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use turb::lti::{Discretization, Interpolation, StateSpace, c2d as discretize, lsim as simulate};

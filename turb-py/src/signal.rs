@@ -3,8 +3,7 @@
 //! `axis` and array-likes. Computed without the GIL.
 
 use crate::arrays::{Vector, vec_array};
-use crate::errors::{IntoPyResult, value_error};
-use crate::gusts::parse;
+use crate::errors::{IntoPyResult, parse, value_error};
 use numpy::{Complex64, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use turb::analysis::{Average, Detrend, Scaling, ValidWelch, WelchParams, Window};

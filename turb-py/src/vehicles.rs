@@ -5,8 +5,7 @@
 //! matrix, with the diagnostics `turb ade --diagnostics` writes).
 
 use crate::arrays::{Array, Record, faer_array, matrix_array, vec_array};
-use crate::errors::{IntoPyResult, value_error};
-use crate::gusts::parse;
+use crate::errors::{IntoPyResult, parse, value_error};
 use numpy::PyReadonlyArray2;
 use pyo3::prelude::*;
 use pyo3::types::{PyComplex, PyDict};
@@ -211,7 +210,7 @@ pub fn ceti<'py>(
     let source = NoiseSource::new(seed, common_noise.unwrap_or(CETI_STREAM));
     let (mut stream, names) = ceti_stream(model, uh60, dt, source, noise)?;
     let m = names.len();
-    let n = crate::gusts::record_samples(duration, dt, 8.0 * (m + 1) as f64)?;
+    let n = crate::limits::record_samples(duration, dt, 8.0 * (m + 1) as f64)?;
     let mut values = vec![0.0; n * m];
     py.detach(|| values.chunks_exact_mut(m).for_each(|row| stream.step(row)));
     let time = (0..n).map(|k| k as f64 * dt).collect();

@@ -4,8 +4,7 @@
 //! same options: the same library calls in the same order.
 
 use crate::arrays::{frames_array, vec_array};
-use crate::errors::IntoPyResult;
-use crate::gusts::parse;
+use crate::errors::{IntoPyResult, parse};
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;

@@ -32,9 +32,9 @@
 
 use crate::convert::welch_params;
 use crate::error::{Context, Result, Stop, StudyError};
+use crate::results::StudyResult;
 use crate::schema::{CetiSource, FidelityStudy, Scenario, Source};
 use crate::series::{GUST_CHANNELS, Signals};
-use crate::studies::StudyResult;
 use crate::summary::{FidelityBtRecord, FidelityLevelRecord, FidelityRecord, MeanSe, StudyRecord};
 use rayon::prelude::*;
 use std::collections::BTreeMap;

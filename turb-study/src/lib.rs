@@ -33,6 +33,7 @@ pub mod convert;
 pub mod error;
 pub mod fidelity;
 pub mod figures;
+pub mod memory;
 pub mod noise;
 pub mod plan;
 pub mod results;

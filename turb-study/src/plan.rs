@@ -2,10 +2,11 @@
 //! memory: vehicles, sources in dependency order, simulations, spectra and comparisons,
 //! studies, figures.
 
-use crate::checks::{input_files, memory_estimate};
+use crate::checks::input_files;
 use crate::convert::welch_params;
 use crate::error::{Context, Result, Stop, StudyError};
 use crate::figures::{self, FigureData};
+use crate::memory::memory_estimate;
 use crate::results::Results;
 use crate::schema::{Scenario, Source};
 use crate::series::Signals;

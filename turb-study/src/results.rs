@@ -12,13 +12,23 @@ use crate::convert::PsdRecord;
 use crate::error::{Context, Result};
 use crate::series::Signals;
 use crate::spectra::{PairCoherence, psd_table};
-use crate::studies::StudyResult;
-use crate::summary::{AdeRecord, SourceRecord, Summary};
+use crate::summary::{AdeRecord, SourceRecord, StudyRecord, Summary};
 use crate::vehicles::StudyVehicle;
 use std::collections::BTreeMap;
 use turb_analysis::Spectrum;
-use turb_output::{Destination, write_file};
-use turb_plot::Figure;
+use turb_output::{Destination, Table, write_file};
+use turb_plot::{Figure, LineFigure};
+
+/// What a study gives: its table, its figure and its record in `summary.json`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyResult {
+    /// The numbers behind the figure (`<name>.csv`).
+    pub table: Table,
+    /// The figure (`<name>.png`, `<name>.svg`).
+    pub figure: LineFigure,
+    /// The study's entry in `summary.json`.
+    pub summary: StudyRecord,
+}
 
 /// A run of a scenario, in memory.
 #[derive(Debug, Clone)]

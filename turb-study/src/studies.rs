@@ -4,6 +4,7 @@
 
 use crate::convert::{analytic_psd_hz, gust_config, spectra, theoretical_series, welch_params};
 use crate::error::{Result, Stop, StudyError};
+use crate::results::StudyResult;
 use crate::schema::{
     CetiFitStudy, IrisFrequencyStudy, MethodPsdStudy, Scenario, Source, Study, TheoreticalSource,
     VarianceStudy,
@@ -23,17 +24,6 @@ use turb_output::Table;
 use turb_plot::{Line, LineFigure, LineStyle, Panel};
 use turb_spectra::Component;
 use turb_vehicles::LinearVehicle;
-
-/// What a study gives: its table, its figure and its record in `summary.json`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StudyResult {
-    /// The numbers behind the figure (`<name>.csv`).
-    pub table: Table,
-    /// The figure (`<name>.png`, `<name>.svg`).
-    pub figure: LineFigure,
-    /// The study's entry in `summary.json`.
-    pub summary: StudyRecord,
-}
 
 fn usage(e: impl std::fmt::Display) -> StudyError {
     StudyError::Invalid(e.to_string())

@@ -255,7 +255,7 @@ pub(crate) struct VehicleSpec<'a> {
 pub(crate) fn assemble_full(spec: &VehicleSpec) -> Result<FullModel> {
     spec.actuation.validate()?;
     let mut lay = Layout::default();
-    for (name, unit) in crate::hover::STATES {
+    for (name, unit) in crate::model::BODY_STATE_UNITS {
         lay.add(name.into(), unit);
     }
     let rotor_states: Vec<RotorStates> =

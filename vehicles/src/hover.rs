@@ -18,24 +18,11 @@
 use crate::descriptor::Descriptor;
 use crate::dynamics::{Actuation, Fidelity, FullModel, RotorSpec, VehicleSpec};
 use crate::error::{Result, VehicleError, positive};
-use crate::model::LinearVehicle;
+use crate::model::{BODY_STATE_UNITS as STATES, LinearVehicle};
 use crate::rotor::{G_FT_S2, Part, RotorInput, RotorParams};
 use crate::vehicle_file::VehicleFile;
 use std::collections::BTreeMap;
 use turb_lti_sim::Matrix;
-
-/// State names and units of every hover model.
-pub const STATES: [(&str, &str); 9] = [
-    ("u", "ft/s"),
-    ("v", "ft/s"),
-    ("w", "ft/s"),
-    ("p", "rad/s"),
-    ("q", "rad/s"),
-    ("r", "rad/s"),
-    ("phi", "rad"),
-    ("theta", "rad"),
-    ("psi", "rad"),
-];
 
 /// Mass properties (weight in lb, inertias in slug ft^2).
 #[derive(Debug, Clone, Copy, PartialEq)]

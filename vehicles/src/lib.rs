@@ -27,7 +27,7 @@ pub mod vehicle_file;
 pub use dynamics::{Actuation, Fidelity, StateKind};
 pub use error::{Result, VehicleError};
 pub use hover::{Airframe, Gearing, Helicopter, HoverParts, Multirotor, RotorControl};
-pub use model::{BODY_STATES, GUST_NAMES, GUST_SIGNALS, LinearVehicle};
+pub use model::{BODY_STATE_UNITS, BODY_STATES, GUST_NAMES, GUST_SIGNALS, LinearVehicle};
 pub use rotor::{RotorParams, Spin};
 pub use stabilize::{Mode, Stabilization, modes, stabilize_mirror};
 pub use vehicle_file::VehicleFile;

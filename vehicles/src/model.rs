@@ -3,10 +3,9 @@
 //! D)` as a [`StateSpace`] whose states, inputs and outputs carry names and units, the gust
 //! matrix `Bt`, the trim condition and the provenance of every number; lookups go by name
 //! ([`LinearVehicle::derivative`]). Model files (JSON, TOML) use the row layout of
-//! [`VehicleFile`]; every matrix is checked for size and finiteness on load.
+//! [`VehicleFile`](crate::VehicleFile); every matrix is checked for size and finiteness on load.
 
 use crate::error::{Result, VehicleError};
-use crate::vehicle_file::VehicleFile;
 use std::collections::BTreeMap;
 use turb_lti_sim::{Interpolation, Matrix, Signals, StateSpace, SystemNames, lsim_signals};
 
@@ -17,11 +16,33 @@ pub const GUST_NAMES: [&str; 6] = ["u_g", "v_g", "w_g", "p_g", "q_g", "r_g"];
 /// `turb_filters` records them).
 pub const GUST_SIGNALS: [&str; 6] = ["u", "v", "w", "p", "q", "r"];
 
-/// The nine hover body states a quasi-static model keeps, in order.
-pub const BODY_STATES: [&str; 9] = ["u", "v", "w", "p", "q", "r", "phi", "theta", "psi"];
+/// The nine rigid-body states of every hover model, in order, with their units: the states
+/// a quasi-static model keeps.
+pub const BODY_STATE_UNITS: [(&str, &str); 9] = [
+    ("u", "ft/s"),
+    ("v", "ft/s"),
+    ("w", "ft/s"),
+    ("p", "rad/s"),
+    ("q", "rad/s"),
+    ("r", "rad/s"),
+    ("phi", "rad"),
+    ("theta", "rad"),
+    ("psi", "rad"),
+];
+
+/// The names of [`BODY_STATE_UNITS`].
+pub const BODY_STATES: [&str; 9] = {
+    let mut names = [""; 9];
+    let mut i = 0;
+    while i < 9 {
+        names[i] = BODY_STATE_UNITS[i].0;
+        i += 1;
+    }
+    names
+};
 
 /// A continuous-time linear vehicle model (hover or any trim) with a gust input matrix.
-/// Built by [`LinearVehicle::new`] or from a [`VehicleFile`]; every instance is checked
+/// Built by [`LinearVehicle::new`] or from a [`VehicleFile`](crate::VehicleFile); every instance is checked
 /// (named, continuous, finite, `Bt` n x 6).
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearVehicle {
@@ -181,31 +202,6 @@ impl LinearVehicle {
     /// Number of outputs.
     pub fn n_outputs(&self) -> usize {
         self.system.n_outputs()
-    }
-
-    /// The model-file layout of this vehicle.
-    pub fn to_file(&self) -> VehicleFile {
-        VehicleFile::from(self)
-    }
-    #[cfg(feature = "serde")]
-    /// Parses a JSON model file and checks it.
-    pub fn from_json(text: &str) -> Result<Self> {
-        VehicleFile::from_json(text)?.try_into()
-    }
-    #[cfg(feature = "serde")]
-    /// Parses a TOML model file and checks it.
-    pub fn from_toml(text: &str) -> Result<Self> {
-        VehicleFile::from_toml(text)?.try_into()
-    }
-    #[cfg(feature = "serde")]
-    /// The model file as pretty JSON.
-    pub fn to_json(&self) -> String {
-        self.to_file().to_json()
-    }
-    #[cfg(feature = "serde")]
-    /// The model file as TOML.
-    pub fn to_toml(&self) -> String {
-        self.to_file().to_toml()
     }
 
     /// The stability derivative `dx_row'/dx_column` (the entry of A in the row of state

@@ -142,6 +142,34 @@ impl VehicleFile {
     }
 }
 
+/// The model-file forms of a vehicle.
+impl LinearVehicle {
+    /// The model-file layout of this vehicle.
+    pub fn to_file(&self) -> VehicleFile {
+        VehicleFile::from(self)
+    }
+    #[cfg(feature = "serde")]
+    /// Parses a JSON model file and checks it.
+    pub fn from_json(text: &str) -> Result<Self> {
+        VehicleFile::from_json(text)?.try_into()
+    }
+    #[cfg(feature = "serde")]
+    /// Parses a TOML model file and checks it.
+    pub fn from_toml(text: &str) -> Result<Self> {
+        VehicleFile::from_toml(text)?.try_into()
+    }
+    #[cfg(feature = "serde")]
+    /// The model file as pretty JSON.
+    pub fn to_json(&self) -> String {
+        self.to_file().to_json()
+    }
+    #[cfg(feature = "serde")]
+    /// The model file as TOML.
+    pub fn to_toml(&self) -> String {
+        self.to_file().to_toml()
+    }
+}
+
 impl TryFrom<VehicleFile> for LinearVehicle {
     type Error = VehicleError;
 
