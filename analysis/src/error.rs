@@ -3,16 +3,9 @@
 /// Every way an analysis function can refuse its input; each names the parameter.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AnalysisError {
-    /// A parameter is outside its valid range.
-    #[error("{name} must be {requirement}, got {value}")]
-    InvalidParameter {
-        /// Parameter name (`fs`, `nperseg`, ...).
-        name: &'static str,
-        /// What the parameter must be.
-        requirement: String,
-        /// The offending value, formatted.
-        value: String,
-    },
+    /// A parameter outside its valid range (the toolkit's one shape, [`turb_names::InvalidParameter`]).
+    #[error(transparent)]
+    InvalidParameter(#[from] turb_names::InvalidParameter),
     /// A sample is NaN or infinite.
     #[error("{name}: sample {index} is not finite ({value})")]
     NonFinite {
@@ -59,13 +52,6 @@ pub(crate) fn check_finite(name: &'static str, x: &[f64]) -> Result<()> {
 }
 
 pub(crate) fn check_positive(name: &'static str, v: f64) -> Result<()> {
-    if v.is_finite() && v > 0.0 {
-        Ok(())
-    } else {
-        Err(AnalysisError::InvalidParameter {
-            name,
-            requirement: "finite and > 0".into(),
-            value: v.to_string(),
-        })
-    }
+    turb_names::positive(name, v)?;
+    Ok(())
 }

@@ -54,18 +54,18 @@ pub fn band_power(frequency: &[f64], psd: &[f64], f_lo: f64, f_hi: f64) -> Resul
     check_finite("frequency", frequency)?;
     check_finite("psd", psd)?;
     if !(f_lo.is_finite() && f_hi.is_finite() && f_lo < f_hi) {
-        return Err(AnalysisError::InvalidParameter {
-            name: "band",
-            requirement: "finite with f_lo < f_hi".into(),
-            value: format!("[{f_lo}, {f_hi}]"),
-        });
+        return Err(AnalysisError::InvalidParameter(turb_names::InvalidParameter::new(
+            "band",
+            "finite with f_lo < f_hi",
+            format!("[{f_lo}, {f_hi}]"),
+        )));
     }
     if frequency.windows(2).any(|w| w[1] <= w[0]) {
-        return Err(AnalysisError::InvalidParameter {
-            name: "frequency",
-            requirement: "strictly increasing".into(),
-            value: "a non-increasing step".into(),
-        });
+        return Err(AnalysisError::InvalidParameter(turb_names::InvalidParameter::new(
+            "frequency",
+            "strictly increasing",
+            "a non-increasing step",
+        )));
     }
     let interp = |f: f64| -> f64 {
         let i = frequency.partition_point(|&x| x <= f).clamp(1, frequency.len() - 1);

@@ -63,18 +63,18 @@ impl BatchMeans {
     /// batch, `dt_s` finite and > 0.
     pub fn check(&self, n: usize) -> Result<ValidBatchMeans> {
         if self.batches < 2 {
-            return Err(AnalysisError::InvalidParameter {
-                name: "batches",
-                requirement: ">= 2".into(),
-                value: self.batches.to_string(),
-            });
+            return Err(AnalysisError::InvalidParameter(turb_names::InvalidParameter::new(
+                "batches",
+                ">= 2",
+                self.batches.to_string(),
+            )));
         }
         if !(self.dt_s.is_finite() && self.dt_s > 0.0) {
-            return Err(AnalysisError::InvalidParameter {
-                name: "dt_s",
-                requirement: "finite and > 0".into(),
-                value: self.dt_s.to_string(),
-            });
+            return Err(AnalysisError::InvalidParameter(turb_names::InvalidParameter::new(
+                "dt_s",
+                "finite and > 0",
+                self.dt_s.to_string(),
+            )));
         }
         let needed = self.batches.saturating_mul(2);
         if n < needed {
@@ -143,11 +143,11 @@ impl ValidBatchMeans {
         let used = (self.batches * self.length).min(x.len());
         let (a, c) = (self.mean_square(x)?.value, self.mean_square(y)?.value);
         if a <= 0.0 {
-            return Err(AnalysisError::InvalidParameter {
-                name: "x",
-                requirement: "not identically zero (the reference of a ratio)".into(),
-                value: "0".into(),
-            });
+            return Err(AnalysisError::InvalidParameter(turb_names::InvalidParameter::new(
+                "x",
+                "not identically zero (the reference of a ratio)",
+                "0",
+            )));
         }
         let r = (c / a).sqrt();
         if c == 0.0 {

@@ -175,35 +175,33 @@ impl WelchParams {
             return Err(AnalysisError::TooShort { name: "x", needed: 1, got: 0 });
         }
         if self.nperseg == 0 {
-            return Err(AnalysisError::InvalidParameter {
-                name: "nperseg",
-                requirement: ">= 1".into(),
-                value: "0".into(),
-            });
+            return Err(AnalysisError::InvalidParameter(turb_names::InvalidParameter::new(
+                "nperseg", ">= 1", "0",
+            )));
         }
         let nperseg = self.nperseg.min(n_samples);
         let noverlap = self.noverlap.unwrap_or(nperseg / 2);
         if noverlap >= nperseg {
-            return Err(AnalysisError::InvalidParameter {
-                name: "noverlap",
-                requirement: format!("< nperseg ({nperseg})"),
-                value: noverlap.to_string(),
-            });
+            return Err(AnalysisError::InvalidParameter(turb_names::InvalidParameter::new(
+                "noverlap",
+                format!("< nperseg ({nperseg})"),
+                noverlap.to_string(),
+            )));
         }
         let nfft = self.nfft.unwrap_or(nperseg);
         if nfft < nperseg {
-            return Err(AnalysisError::InvalidParameter {
-                name: "nfft",
-                requirement: format!(">= nperseg ({nperseg})"),
-                value: nfft.to_string(),
-            });
+            return Err(AnalysisError::InvalidParameter(turb_names::InvalidParameter::new(
+                "nfft",
+                format!(">= nperseg ({nperseg})"),
+                nfft.to_string(),
+            )));
         }
         if nfft > MAX_NFFT {
-            return Err(AnalysisError::InvalidParameter {
-                name: "nfft",
-                requirement: format!("<= {MAX_NFFT} (2^30: each FFT buffer is 8 bytes a point)"),
-                value: nfft.to_string(),
-            });
+            return Err(AnalysisError::InvalidParameter(turb_names::InvalidParameter::new(
+                "nfft",
+                format!("<= {MAX_NFFT} (2^30: each FFT buffer is 8 bytes a point)"),
+                nfft.to_string(),
+            )));
         }
         let step = nperseg - noverlap;
         let n_segments = (n_samples - noverlap) / step;

@@ -56,12 +56,12 @@ fn accumulator_refuses_median_empty_short_and_non_finite() {
     let w = WelchParams::new(1.0).nperseg(64).check(1000).unwrap();
     assert!(matches!(
         w.accumulator(0),
-        Err(AnalysisError::InvalidParameter { name: "series", .. })
+        Err(AnalysisError::InvalidParameter(p)) if p.name == "series"
     ));
     let med = WelchParams::new(1.0).nperseg(64).average(Average::Median).check(1000).unwrap();
     assert!(matches!(
         med.accumulator(2),
-        Err(AnalysisError::InvalidParameter { name: "average", .. })
+        Err(AnalysisError::InvalidParameter(p)) if p.name == "average"
     ));
     let mut a = w.accumulator(1).unwrap();
     for k in 0..63 {

@@ -224,11 +224,9 @@ impl SecondOrderCeti {
         positive("pole p1 (rad/s)", poles_rad_s.0)?;
         positive("pole p2 (rad/s)", poles_rad_s.1)?;
         if !(zero_rad_s.is_finite() && zero_rad_s >= 0.0) {
-            return Err(crate::error::CetiError::InvalidParameter {
-                name: "zero z (rad/s)",
-                requirement: "finite and >= 0",
-                value: zero_rad_s,
-            });
+            return Err(crate::error::CetiError::InvalidParameter(
+                turb_names::InvalidParameter::new("zero z (rad/s)", "finite and >= 0", zero_rad_s),
+            ));
         }
         Ok(Self { gain, zero_rad_s, poles_rad_s })
     }

@@ -224,7 +224,7 @@ fn closed_loop_extraction_from_state_histories() {
 #[test]
 fn invalid_conditions_are_typed_errors() {
     let name = |r: Result<Uh60Ceti, CetiError>| match r {
-        Err(CetiError::InvalidParameter { name, .. }) => name,
+        Err(CetiError::InvalidParameter(p)) => p.name,
         other => panic!("{other:?}"),
     };
     assert_eq!(name(Uh60Ceti::new(Uh60Coefficients::default(), 0.0, 15.0, 26.83)), "sigma (ft/s)");

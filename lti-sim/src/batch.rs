@@ -65,20 +65,22 @@ impl BatchStepper {
             return Err(LtiError::WrongDomain { operation: "BatchStepper", needed: "discrete" });
         }
         if lanes == 0 || lanes > MAX_LANES {
-            return Err(LtiError::InvalidParameter {
-                name: "lanes",
-                requirement: "between 1 and 2^24",
-                value: lanes as f64,
-            });
+            return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                "lanes",
+                "between 1 and 2^24",
+                lanes as f64,
+            )));
         }
         let (n, m, p) = (sys.n_states(), sys.n_inputs(), sys.n_outputs());
         let padded_lanes = lanes.div_ceil(LANE_BLOCK) * LANE_BLOCK;
         let size = |rows: usize| {
-            rows.checked_mul(padded_lanes).ok_or(LtiError::InvalidParameter {
-                name: "lanes (buffer size overflows)",
-                requirement: "a product with the system order that fits in memory",
-                value: lanes as f64,
-            })
+            rows.checked_mul(padded_lanes).ok_or(LtiError::InvalidParameter(
+                turb_names::InvalidParameter::new(
+                    "lanes (buffer size overflows)",
+                    "a product with the system order that fits in memory",
+                    lanes as f64,
+                ),
+            ))
         };
         let (z_len, out_len) = (size(n + m)?, size(n + p)?);
         let mut packed = vec![0.0; (n + p) * (n + m)];

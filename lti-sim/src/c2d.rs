@@ -101,11 +101,11 @@ fn c2d_matrices(sys: &StateSpace, dt: f64, method: Discretization) -> Result<Sta
                 Some(w0) => {
                     check_positive("prewarp_rad_s", w0)?;
                     if w0 * dt >= std::f64::consts::PI {
-                        return Err(LtiError::InvalidParameter {
-                            name: "prewarp_rad_s",
-                            requirement: "below the Nyquist frequency pi / dt",
-                            value: w0,
-                        });
+                        return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                            "prewarp_rad_s",
+                            "below the Nyquist frequency pi / dt",
+                            w0,
+                        )));
                     }
                     2.0 * (w0 * dt / 2.0).tan() / w0
                 }

@@ -173,11 +173,11 @@ impl DiscreteChannel {
         let (ad, g, _, _) = self.mats();
         let eig = crate::state_space::eigenvalues(&ad)?;
         if let Some(l) = eig.iter().find(|l| l.norm() >= 1.0) {
-            return Err(LtiError::InvalidParameter {
-                name: "discrete pole magnitude (the step makes the recursion unstable)",
-                requirement: "< 1",
-                value: l.norm(),
-            });
+            return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                "discrete pole magnitude (the step makes the recursion unstable)",
+                "< 1",
+                l.norm(),
+            )));
         }
         solve_discrete_lyapunov(&ad, &(&g * g.transpose()))
     }
@@ -290,11 +290,11 @@ fn solve_small<const C: usize>(sys: &mut [[f64; C]], m: usize) -> Result<[f64; C
             .expect("a non-empty range");
         let value = sys[pivot][col];
         if !(value.is_finite() && value != 0.0) {
-            return Err(LtiError::InvalidParameter {
-                name: "stationary covariance system pivot (the recursion is not stable)",
-                requirement: "finite and not zero",
+            return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                "stationary covariance system pivot (the recursion is not stable)",
+                "finite and not zero",
                 value,
-            });
+            )));
         }
         sys.swap(col, pivot);
         for r in col + 1..m {
@@ -323,11 +323,11 @@ fn cholesky(p: &Factor, n: usize) -> Result<Factor> {
             let acc = p[i][j] - (0..j).map(|k| l[i][k] * l[j][k]).sum::<f64>();
             if i == j {
                 if !(acc > 0.0 && acc.is_finite()) {
-                    return Err(LtiError::InvalidParameter {
-                        name: "stationary covariance pivot (Cholesky)",
-                        requirement: "> 0 (a positive definite covariance)",
-                        value: acc,
-                    });
+                    return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                        "stationary covariance pivot (Cholesky)",
+                        "> 0 (a positive definite covariance)",
+                        acc,
+                    )));
                 }
                 l[i][i] = acc.sqrt();
             } else {
@@ -362,25 +362,25 @@ impl ChannelBatch {
     /// have a noise input (a block's length is counted in normals).
     pub fn new(ch: &DiscreteChannel, lanes: usize) -> Result<Self> {
         if ch.q == 0 {
-            return Err(LtiError::InvalidParameter {
-                name: "noise inputs of a batched channel",
-                requirement: ">= 1",
-                value: 0.0,
-            });
+            return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                "noise inputs of a batched channel",
+                ">= 1",
+                0.0,
+            )));
         }
         if lanes == 0 {
-            return Err(LtiError::InvalidParameter {
-                name: "lanes",
-                requirement: ">= 1",
-                value: 0.0,
-            });
+            return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                "lanes", ">= 1", 0.0,
+            )));
         }
         // MAX_STATES rows whatever the order: the unrolled step reads N <= MAX_STATES rows
-        let len = MAX_STATES.checked_mul(lanes).ok_or(LtiError::InvalidParameter {
-            name: "lanes (buffer size overflows)",
-            requirement: "a product with the channel order that fits in memory",
-            value: lanes as f64,
-        })?;
+        let len = MAX_STATES.checked_mul(lanes).ok_or(LtiError::InvalidParameter(
+            turb_names::InvalidParameter::new(
+                "lanes (buffer size overflows)",
+                "a product with the channel order that fits in memory",
+                lanes as f64,
+            ),
+        ))?;
         Ok(Self { ch: ch.clone(), lanes, x: vec![0.0; len], avx2: crate::batch::detect_avx2() })
     }
 

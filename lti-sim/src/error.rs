@@ -19,16 +19,9 @@ pub enum LtiError {
         /// The offending value.
         value: f64,
     },
-    /// A scalar parameter is outside its valid range.
-    #[error("{name} must be {requirement}, got {value}")]
-    InvalidParameter {
-        /// Parameter name (`dt`, `delay`, ...).
-        name: &'static str,
-        /// What the parameter must be, for example `finite and > 0`.
-        requirement: &'static str,
-        /// The offending value.
-        value: f64,
-    },
+    /// A parameter outside its valid range (the toolkit's one shape, [`turb_names::InvalidParameter`]).
+    #[error(transparent)]
+    InvalidParameter(#[from] turb_names::InvalidParameter),
     /// Matrix dimensions do not agree.
     #[error("{name}: expected {expected}, got {got}")]
     Dimension {

@@ -120,20 +120,20 @@ pub fn uniform_step(time: &[f64]) -> Result<f64> {
     }
     let dt = time[1] - time[0];
     if dt <= 0.0 || dt.is_nan() {
-        return Err(LtiError::InvalidParameter {
-            name: "time step",
-            requirement: "> 0 (time increasing)",
-            value: dt,
-        });
+        return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+            "time step",
+            "> 0 (time increasing)",
+            dt,
+        )));
     }
     for w in time.windows(2) {
         let step = w[1] - w[0];
         if (step - dt).abs() > 1e-8 + 1e-5 * dt {
-            return Err(LtiError::InvalidParameter {
-                name: "time step (samples must be uniformly spaced)",
-                requirement: "equal to the first step",
-                value: step,
-            });
+            return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                "time step (samples must be uniformly spaced)",
+                "equal to the first step",
+                step,
+            )));
         }
     }
     Ok(dt)
@@ -162,11 +162,11 @@ impl LsimStepper {
         interp: Interpolation,
     ) -> Result<Self> {
         if !(dt.is_finite() && dt >= 0.0) {
-            return Err(LtiError::InvalidParameter {
-                name: "time step",
-                requirement: "finite and >= 0 (0 for a single sample)",
-                value: dt,
-            });
+            return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                "time step",
+                "finite and >= 0 (0 for a single sample)",
+                dt,
+            )));
         }
         let (n, m) = (sys.n_states(), sys.n_inputs());
         if u0.len() != m {
@@ -195,11 +195,11 @@ impl LsimStepper {
         let (dsys, g2) = match sys.dt() {
             Some(sys_dt) => {
                 if dt > 0.0 && (dt - sys_dt).abs() > 1e-8 + 1e-5 * sys_dt {
-                    return Err(LtiError::InvalidParameter {
-                        name: "time step of a discrete system",
-                        requirement: "equal to the system's dt",
-                        value: dt,
-                    });
+                    return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                        "time step of a discrete system",
+                        "equal to the system's dt",
+                        dt,
+                    )));
                 }
                 (sys.clone(), None)
             }

@@ -68,11 +68,11 @@ pub fn check_shape(name: &'static str, m: &Matrix, rows: usize, cols: usize) -> 
 /// precision, and `dt / 2` of a Tustin map would round it again.
 pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
     if !(value.is_finite() && value >= f64::MIN_POSITIVE) {
-        return Err(LtiError::InvalidParameter {
+        return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
             name,
-            requirement: "finite and > 0 (a normal number, >= 2.2e-308)",
+            "finite and > 0 (a normal number, >= 2.2e-308)",
             value,
-        });
+        )));
     }
     Ok(())
 }
@@ -87,9 +87,7 @@ pub fn dense_work_bytes(n: usize) -> f64 {
 
 /// Checks that a scalar is finite and >= 0.
 pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
-    if !(value.is_finite() && value >= 0.0) {
-        return Err(LtiError::InvalidParameter { name, requirement: "finite and >= 0", value });
-    }
+    turb_names::non_negative(name, value)?;
     Ok(())
 }
 

@@ -67,11 +67,11 @@ pub fn covariance_factor(q: &Matrix) -> Result<Matrix> {
     for j in 0..n {
         let lam = s[j];
         if lam < -1e-10 * big {
-            return Err(LtiError::InvalidParameter {
-                name: "q (covariance) eigenvalue",
-                requirement: "positive semi-definite",
-                value: lam,
-            });
+            return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                "q (covariance) eigenvalue",
+                "positive semi-definite",
+                lam,
+            )));
         }
         let r = lam.max(0.0).sqrt();
         for i in 0..n {

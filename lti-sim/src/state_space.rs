@@ -328,11 +328,9 @@ impl StateSpace {
             });
         }
         if !(sign == 1.0 || sign == -1.0) {
-            return Err(LtiError::InvalidParameter {
-                name: "sign",
-                requirement: "+1 or -1",
-                value: sign,
-            });
+            return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                "sign", "+1 or -1", sign,
+            )));
         }
         let (n1, n2, m, p) = (self.n_states(), sys2.n_states(), self.n_inputs(), self.n_outputs());
         let n = n1 + n2;

@@ -93,11 +93,11 @@ impl TransferFunction {
         check_finite_slice("den", den)?;
         let den = strip(den);
         if den == [0.0] {
-            return Err(LtiError::InvalidParameter {
-                name: "den",
-                requirement: "a non-zero polynomial",
-                value: 0.0,
-            });
+            return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                "den",
+                "a non-zero polynomial",
+                0.0,
+            )));
         }
         let lead = den[0];
         let num: Vec<f64> = strip(num).iter().map(|x| x / lead).collect();
@@ -172,11 +172,9 @@ impl TransferFunction {
     pub fn feedback(&self, h: &TransferFunction, sign: f64) -> Result<TransferFunction> {
         let dt = self.same_dt(h)?;
         if !(sign == 1.0 || sign == -1.0) {
-            return Err(LtiError::InvalidParameter {
-                name: "sign",
-                requirement: "+1 or -1",
-                value: sign,
-            });
+            return Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                "sign", "+1 or -1", sign,
+            )));
         }
         let num = poly_mul(&self.num, &h.den);
         let loop_num: Vec<f64> = poly_mul(&self.num, &h.num).iter().map(|x| -sign * x).collect();

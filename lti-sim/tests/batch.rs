@@ -56,11 +56,11 @@ fn bad_batches_are_errors() {
     let sys = random_discrete(3, 1, 1, 1);
     assert!(matches!(
         BatchStepper::new(&sys, 0),
-        Err(LtiError::InvalidParameter { name: "lanes", .. })
+        Err(LtiError::InvalidParameter(p)) if p.name == "lanes"
     ));
     assert!(matches!(
         BatchStepper::new(&sys, usize::MAX),
-        Err(LtiError::InvalidParameter { name: "lanes", .. })
+        Err(LtiError::InvalidParameter(p)) if p.name == "lanes"
     ));
     let cont = StateSpace::new(
         Matrix::from_fn(1, 1, |_, _| -1.0),

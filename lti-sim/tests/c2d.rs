@@ -132,7 +132,7 @@ fn tustin_prewarp_matches_at_the_prewarp_frequency() {
     assert!((hp - hc).norm() > 0.1 * hc.norm());
     assert!(matches!(
         c2d(&g.to_state_space().unwrap(), t, Discretization::Tustin { prewarp_rad_s: Some(20.0) }),
-        Err(LtiError::InvalidParameter { name: "prewarp_rad_s", .. })
+        Err(LtiError::InvalidParameter(p)) if p.name == "prewarp_rad_s"
     ));
 }
 
@@ -194,13 +194,13 @@ fn c2d_rejects_bad_steps_and_discrete_input() {
     for dt in [0.0, -0.1, f64::NAN, f64::INFINITY] {
         assert!(matches!(
             c2d(&g, dt, Discretization::Zoh),
-            Err(LtiError::InvalidParameter { name: "dt", .. })
+            Err(LtiError::InvalidParameter(p)) if p.name == "dt"
         ));
     }
     let d = c2d(&g, 0.1, Discretization::Zoh).unwrap();
     assert!(matches!(c2d(&d, 0.1, Discretization::Zoh), Err(LtiError::WrongDomain { .. })));
     assert!(matches!(
         c2d_with_input_delay(&g, 0.1, -0.2),
-        Err(LtiError::InvalidParameter { name: "delay_s", .. })
+        Err(LtiError::InvalidParameter(p)) if p.name == "delay_s"
     ));
 }

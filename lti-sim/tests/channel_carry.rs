@@ -95,5 +95,5 @@ fn chained_carries_and_slow_poles_keep_the_law_and_unit_poles_are_errors() {
     }
     let unit = [[1.0, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.5]];
     let mut bad = channel(&unit, 1.0);
-    assert!(matches!(bad.carry_state_from(&chain[0]), Err(LtiError::InvalidParameter { .. })));
+    assert!(matches!(bad.carry_state_from(&chain[0]), Err(LtiError::InvalidParameter(_))));
 }

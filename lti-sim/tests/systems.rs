@@ -130,13 +130,13 @@ fn constructors_reject_bad_input() {
     for dt in [0.0, -1.0, f64::NAN] {
         assert!(matches!(
             StateSpace::new_discrete(a.clone(), b.clone(), c.clone(), d.clone(), dt),
-            Err(LtiError::InvalidParameter { name: "dt", .. })
+            Err(LtiError::InvalidParameter(p)) if p.name == "dt"
         ));
         assert!(TransferFunction::new_discrete(&[1.0], &[1.0, 0.5], dt).is_err());
     }
     assert!(matches!(
         TransferFunction::new(&[1.0], &[0.0, 0.0]),
-        Err(LtiError::InvalidParameter { name: "den", .. })
+        Err(LtiError::InvalidParameter(p)) if p.name == "den"
     ));
     assert!(matches!(
         TransferFunction::new(&[f64::NAN], &[1.0]),

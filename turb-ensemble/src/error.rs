@@ -4,16 +4,9 @@
 /// Every way an ensemble can refuse its input.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum EnsembleError {
-    /// A parameter is outside its valid range.
-    #[error("{name} must be {requirement}, got {value}")]
-    InvalidParameter {
-        /// Parameter name (`realizations`, `lanes`, ...).
-        name: &'static str,
-        /// What the parameter must be.
-        requirement: String,
-        /// The offending value, formatted.
-        value: String,
-    },
+    /// A parameter outside its valid range (the toolkit's one shape, [`turb_names::InvalidParameter`]).
+    #[error(transparent)]
+    InvalidParameter(#[from] turb_names::InvalidParameter),
     /// A simulated output left the floating-point range.
     #[error("output {channel} of realization {realization} is not finite at step {step}")]
     NonFinite {
@@ -46,9 +39,5 @@ pub(crate) fn invalid(
     requirement: &str,
     value: impl ToString,
 ) -> EnsembleError {
-    EnsembleError::InvalidParameter {
-        name,
-        requirement: requirement.to_string(),
-        value: value.to_string(),
-    }
+    turb_names::InvalidParameter::new(name, requirement.to_string(), value.to_string()).into()
 }

@@ -152,7 +152,7 @@ fn standard_errors_match_the_exact_ar1_values() {
 fn bad_ensembles_are_refused_with_the_parameter_named() {
     let g = gusts(Method::Zoh, LengthUnit::Feet);
     let name = |r: Result<turb_ensemble::ValidEnsemble, EnsembleError>| match r {
-        Err(EnsembleError::InvalidParameter { name, .. }) => name,
+        Err(EnsembleError::InvalidParameter(p)) => p.name,
         Err(e) => panic!("unexpected error {e}"),
         Ok(_) => panic!("accepted"),
     };

@@ -59,18 +59,18 @@ impl ValidGustConfig {
     /// [`MAX_LANES`], realization numbers past `u64::MAX`, or memory that cannot be had.
     pub fn batch(&self, first: u64, lanes: usize) -> Result<GustBatch> {
         if lanes == 0 || lanes > MAX_LANES {
-            return Err(FilterError::InvalidParameter {
-                name: "lanes",
-                requirement: "between 1 and 2^20",
-                value: lanes as f64,
-            });
+            return Err(FilterError::InvalidParameter(turb_names::InvalidParameter::new(
+                "lanes",
+                "between 1 and 2^20",
+                lanes as f64,
+            )));
         }
         if first.checked_add(lanes as u64 - 1).is_none() {
-            return Err(FilterError::InvalidParameter {
-                name: "first realization",
-                requirement: "such that first + lanes - 1 fits in 64 bits",
-                value: first as f64,
-            });
+            return Err(FilterError::InvalidParameter(turb_names::InvalidParameter::new(
+                "first realization",
+                "such that first + lanes - 1 fits in 64 bits",
+                first as f64,
+            )));
         }
         let not_applicable = || {
             FilterError::NotApplicable(format!(
@@ -129,11 +129,11 @@ impl GustBatch {
     pub fn fill_batch(&mut self, out: &mut [f64]) -> Result<()> {
         let per_step = COMPONENTS * self.lanes;
         if !out.len().is_multiple_of(per_step) {
-            return Err(FilterError::InvalidParameter {
-                name: "out length (a multiple of 6 x lanes)",
-                requirement: "a multiple of 6 * lanes",
-                value: out.len() as f64,
-            });
+            return Err(FilterError::InvalidParameter(turb_names::InvalidParameter::new(
+                "out length (a multiple of 6 x lanes)",
+                "a multiple of 6 * lanes",
+                out.len() as f64,
+            )));
         }
         for block in out.chunks_mut(self.block_steps * per_step) {
             let steps = block.len() / per_step;

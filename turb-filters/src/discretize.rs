@@ -99,11 +99,11 @@ pub fn discrete_channels(
 
 fn ratio_check(name: &'static str, ratio: f64) -> Result<()> {
     if ratio >= 2.0 {
-        return Err(FilterError::InvalidParameter {
+        return Err(FilterError::InvalidParameter(turb_names::InvalidParameter::new(
             name,
-            requirement: "< 2 for a stable recursion",
-            value: ratio,
-        });
+            "< 2 for a stable recursion",
+            ratio,
+        )));
     }
     Ok(())
 }

@@ -286,11 +286,11 @@ impl ValidGustConfig {
                 out = self.cfg.sinusoid_bank(&o, &mut self.cfg.rngs(0))?.predicted_variance();
             }
             _ if n_steps < 2 => {
-                return Err(FilterError::InvalidParameter {
-                    name: "n_steps",
-                    requirement: ">= 2 for the fft method (its variance is that of an n_steps record)",
-                    value: n_steps as f64,
-                });
+                return Err(FilterError::InvalidParameter(turb_names::InvalidParameter::new(
+                    "n_steps",
+                    ">= 2 for the fft method (its variance is that of an n_steps record)",
+                    n_steps as f64,
+                )));
             }
             _ => out = self.cfg.fft_record(n_steps, 0)?.1,
         }

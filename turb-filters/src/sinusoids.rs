@@ -95,11 +95,9 @@ impl SinusoidBank {
         positive("dt", dt)?;
         positive("airspeed", airspeed)?;
         if opts.n_terms == 0 {
-            return Err(FilterError::InvalidParameter {
-                name: "n_terms",
-                requirement: ">= 1",
-                value: 0.0,
-            });
+            return Err(FilterError::InvalidParameter(turb_names::InvalidParameter::new(
+                "n_terms", ">= 1", 0.0,
+            )));
         }
         let w_max = opts.omega_max_rad_s.unwrap_or(PI / dt);
         positive("omega_max_rad_s", w_max)?;
@@ -107,11 +105,11 @@ impl SinusoidBank {
             && opts.omega_min_rad_s >= 0.0
             && opts.omega_min_rad_s < w_max)
         {
-            return Err(FilterError::InvalidParameter {
-                name: "omega_min_rad_s",
-                requirement: "finite, >= 0 and < omega_max_rad_s",
-                value: opts.omega_min_rad_s,
-            });
+            return Err(FilterError::InvalidParameter(turb_names::InvalidParameter::new(
+                "omega_min_rad_s",
+                "finite, >= 0 and < omega_max_rad_s",
+                opts.omega_min_rad_s,
+            )));
         }
         let dw = (w_max - opts.omega_min_rad_s) / opts.n_terms as f64;
         let (sq, sr) = signs.signs();

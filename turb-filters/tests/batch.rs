@@ -64,14 +64,14 @@ fn batches_of_spectral_methods_and_bad_sizes_are_errors() {
     let cfg = config(Model::Dryden, Method::Zoh).check().unwrap();
     for lanes in [0usize, usize::MAX] {
         match cfg.batch(0, lanes) {
-            Err(FilterError::InvalidParameter { name: "lanes", .. }) => {}
+            Err(FilterError::InvalidParameter(p)) if p.name == "lanes" => {}
             other => panic!("lanes {lanes}: {other:?}"),
         }
     }
     match cfg.batch(u64::MAX, 2) {
-        Err(FilterError::InvalidParameter { name: "first realization", .. }) => {}
+        Err(FilterError::InvalidParameter(p)) if p.name == "first realization" => {}
         other => panic!("{other:?}"),
     }
     let mut b = cfg.batch(0, 3).unwrap();
-    assert!(matches!(b.fill_batch(&mut [0.0; 17]), Err(FilterError::InvalidParameter { .. })));
+    assert!(matches!(b.fill_batch(&mut [0.0; 17]), Err(FilterError::InvalidParameter(_))));
 }

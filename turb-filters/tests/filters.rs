@@ -237,10 +237,10 @@ fn rate_signs_follow_the_convention() {
 fn bad_configurations_are_typed_errors() {
     let p = table2(Specification::MilF8785C);
     let name = |r: Result<turb_filters::ValidGustConfig, FilterError>| match r {
-        Err(FilterError::InvalidParameter { name, .. }) => name.to_string(),
-        Err(FilterError::Spectra(turb_spectra::SpectraError::InvalidParameter {
-            name, ..
-        })) => name.to_string(),
+        Err(FilterError::InvalidParameter(p)) => p.name.to_string(),
+        Err(FilterError::Spectra(turb_spectra::SpectraError::InvalidParameter(p))) => {
+            p.name.to_string()
+        }
         Err(e) => format!("other: {e}"),
         Ok(_) => "ok".into(),
     };
@@ -288,8 +288,8 @@ fn fft_predicted_variance_needs_a_record_length() {
     let cfg = GustConfig::new(Model::VonKarman, p, V, 0.01).method(Method::Fft).check().unwrap();
     for n in [0, 1] {
         match cfg.predicted_variance(n) {
-            Err(FilterError::InvalidParameter { name: "n_steps", value, .. }) => {
-                assert_eq!(value, n as f64)
+            Err(FilterError::InvalidParameter(p)) if p.name == "n_steps" => {
+                assert_eq!(p.value, n.to_string())
             }
             other => panic!("n_steps {n}: {other:?}"),
         }

@@ -29,6 +29,10 @@
 
 #![warn(missing_docs)]
 
+mod parameter;
+
+pub use parameter::{InvalidParameter, at_least, finite, non_negative, positive};
+
 /// A name that is not one of an enum's names.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{what} '{value}' is not one of {}", expected.join(", "))]

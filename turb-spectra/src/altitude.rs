@@ -130,11 +130,11 @@ fn low_altitude_ft(h_ft: f64, w20_ft_s: f64) -> ([f64; 3], [f64; 3]) {
 pub fn table_sigma_ft_s(h_ft: f64, exceedance: Exceedance) -> Result<f64> {
     let (lo, hi) = (TABLE_ALTITUDE_FT[0], TABLE_ALTITUDE_FT[11]);
     if !(h_ft.is_finite() && (lo..=hi).contains(&h_ft)) {
-        return Err(SpectraError::InvalidParameter {
-            name: "altitude_ft (exceedance table)",
-            requirement: "within 500-80000 ft",
-            value: h_ft,
-        });
+        return Err(SpectraError::InvalidParameter(turb_names::InvalidParameter::new(
+            "altitude_ft (exceedance table)",
+            "within 500-80000 ft",
+            h_ft,
+        )));
     }
     let row = &TABLE_SIGMA_FT_S[exceedance.row()];
     let i = TABLE_ALTITUDE_FT.partition_point(|&a| a <= h_ft).clamp(1, 11);
@@ -163,11 +163,11 @@ impl TurbulenceParams {
     ) -> Result<Self> {
         let h_ft = units.to_feet(positive("altitude", altitude)?);
         if h_ft > 1000.0 {
-            return Err(SpectraError::InvalidParameter {
-                name: "altitude (low-altitude model, ft)",
-                requirement: "<= 1000 ft",
-                value: h_ft,
-            });
+            return Err(SpectraError::InvalidParameter(turb_names::InvalidParameter::new(
+                "altitude (low-altitude model, ft)",
+                "<= 1000 ft",
+                h_ft,
+            )));
         }
         let w20_ft = units.to_feet(positive("w20", w20)?);
         let (s, l) = low_altitude_ft(h_ft, w20_ft);
@@ -187,11 +187,11 @@ impl TurbulenceParams {
         let h_ft = units.to_feet(positive("altitude", altitude)?);
         let s = table_sigma_ft_s(h_ft, exceedance)?;
         if s <= 0.0 {
-            return Err(SpectraError::InvalidParameter {
-                name: "sigma from the exceedance table (ft/s) at this altitude",
-                requirement: "> 0 (the table has no turbulence here)",
-                value: s,
-            });
+            return Err(SpectraError::InvalidParameter(turb_names::InvalidParameter::new(
+                "sigma from the exceedance table (ft/s) at this altitude",
+                "> 0 (the table has no turbulence here)",
+                s,
+            )));
         }
         let l = medium_high_length_ft(model);
         Self::from_feet(spec, [s; 3], [l; 3], span, units)

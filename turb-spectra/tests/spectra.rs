@@ -214,7 +214,7 @@ fn invalid_parameters_are_typed_errors() {
     let ft = LengthUnit::Feet;
     let spec = Specification::MilF8785C;
     let name = |r: Result<TurbulenceParams, SpectraError>| match r {
-        Err(SpectraError::InvalidParameter { name, .. }) => name,
+        Err(SpectraError::InvalidParameter(p)) => p.name,
         other => panic!("expected an error, got {other:?}"),
     };
     assert_eq!(name(TurbulenceParams::low_altitude(spec, 0.0, 15.0, 26.0, ft)), "altitude");
@@ -236,7 +236,7 @@ fn invalid_parameters_are_typed_errors() {
     for v in [0.0, -15.0, f64::NAN] {
         assert!(matches!(
             s.temporal(Component::U, 1.0, v),
-            Err(SpectraError::InvalidParameter { name: "airspeed", .. })
+            Err(SpectraError::InvalidParameter(p)) if p.name == "airspeed"
         ));
     }
     assert!("kolmogorov".parse::<Model>().is_err());

@@ -100,11 +100,11 @@ impl WindConfig {
         positive("dt_s", self.dt_s)?;
         positive("airspeed_floor_ft_s", self.airspeed_floor_ft_s)?;
         if self.turbulence.units != LengthUnit::Feet {
-            return Err(WindError::InvalidParameter {
-                name: "turbulence.units".into(),
-                requirement: "feet (the environment works in ft; convert at the boundary)",
-                value: f64::NAN,
-            });
+            return Err(WindError::InvalidParameter(turb_names::InvalidParameter::new(
+                "turbulence.units",
+                "feet (the environment works in ft; convert at the boundary)",
+                f64::NAN,
+            )));
         }
         if !self.wind_from_deg.is_finite() {
             return Err(invalid("wind_from_deg", "finite", self.wind_from_deg));
@@ -173,7 +173,11 @@ impl WindConfig {
 }
 
 fn invalid(name: &str, requirement: &'static str, value: f64) -> WindError {
-    WindError::InvalidParameter { name: name.into(), requirement, value }
+    WindError::InvalidParameter(turb_names::InvalidParameter::new(
+        name.to_string(),
+        requirement,
+        value,
+    ))
 }
 
 /// A validated configuration: makes environments.
@@ -295,10 +299,12 @@ impl ValidWindConfig {
     /// environment started at `states[0]` and stepped through them. Errors: no states, or a
     /// state refused at its step.
     pub fn record(&self, realization: u64, states: &[FlightState]) -> Result<Vec<WindSample>> {
-        let first = states.first().ok_or_else(|| WindError::InvalidParameter {
-            name: "flight states".into(),
-            requirement: "at least one",
-            value: 0.0,
+        let first = states.first().ok_or_else(|| {
+            WindError::InvalidParameter(turb_names::InvalidParameter::new(
+                "flight states",
+                "at least one",
+                0.0,
+            ))
         })?;
         let mut env = self.environment(realization, first)?;
         states.iter().map(|s| env.step(s)).collect()

@@ -3,16 +3,9 @@
 /// Every way the wind environment can refuse its input.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum WindError {
-    /// A parameter is outside its valid range.
-    #[error("{name} must be {requirement}, got {value}")]
-    InvalidParameter {
-        /// Parameter name (`airspeed_floor_ft_s`, `gusts[0].length_ft`, ...).
-        name: String,
-        /// What it must be.
-        requirement: &'static str,
-        /// The offending value.
-        value: f64,
-    },
+    /// A parameter outside its valid range (the toolkit's one shape, [`turb_names::InvalidParameter`]).
+    #[error(transparent)]
+    InvalidParameter(#[from] turb_names::InvalidParameter),
     /// A flight state is not usable at a step.
     #[error("flight state at step {step}: {name} must be {requirement}, got {value}")]
     FlightState {
@@ -48,11 +41,4 @@ pub enum WindError {
 /// Result alias of this crate.
 pub type Result<T> = std::result::Result<T, WindError>;
 
-/// Requires `value` finite and > 0.
-pub(crate) fn positive(name: impl Into<String>, value: f64) -> Result<f64> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(WindError::InvalidParameter { name: name.into(), requirement: "finite and > 0", value })
-    }
-}
+pub(crate) use turb_names::positive;

@@ -134,11 +134,11 @@ impl Trajectory {
         let (t0, span) = (self.time_s[0], self.time_s[self.time_s.len() - 1] - self.time_s[0]);
         let end = n.saturating_sub(1) as f64 * dt_s;
         if end > span * (1.0 + 1e-12) {
-            return Err(WindError::InvalidParameter {
-                name: format!("trajectory duration ({span} s from its first row)"),
-                requirement: "at least the record's duration",
-                value: end,
-            });
+            return Err(WindError::InvalidParameter(turb_names::InvalidParameter::new(
+                format!("trajectory duration ({span} s from its first row)"),
+                "at least the record's duration",
+                end,
+            )));
         }
         let mut row = 0;
         let mut out = Vec::with_capacity(n);

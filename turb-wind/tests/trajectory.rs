@@ -41,7 +41,7 @@ fn columns_convert_and_resampling_interpolates_linearly() {
     assert!((r[3].airspeed_ft_s - mid(s[1].airspeed_ft_s, s[2].airspeed_ft_s, 0.25)).abs() < 1e-12);
     assert!((r[5].psi_rad - mid(s[1].psi_rad, s[2].psi_rad, 0.75)).abs() < 1e-12);
     // the grid may not run past the last row
-    assert!(matches!(t.resample(5.0, 8), Err(WindError::InvalidParameter { .. })));
+    assert!(matches!(t.resample(5.0, 8), Err(WindError::InvalidParameter(_))));
     // uneven rows are not a uniform step; even ones are
     assert!(matches!(
         t.uniform_step_s(),

@@ -337,7 +337,7 @@ fn hover_uses_the_floor_and_bad_input_is_an_error_naming_it() {
     assert!(w.floored && w.airspeed_used_ft_s == 2.0);
     cfg.airspeed_floor_ft_s = 0.0;
     assert!(
-        matches!(cfg.check(), Err(WindError::InvalidParameter { name, .. }) if name == "airspeed_floor_ft_s")
+        matches!(cfg.check(), Err(WindError::InvalidParameter(p)) if p.name == "airspeed_floor_ft_s")
     );
     let mut env = valid.environment(0, &s).unwrap();
     env.step(&s).unwrap();
@@ -351,9 +351,7 @@ fn hover_uses_the_floor_and_bad_input_is_an_error_naming_it() {
     ));
     let mut bad = WindConfig::new(Model::Dryden, turbulence(), 0.1);
     bad.method = Method::Fft;
-    assert!(
-        matches!(bad.check(), Err(WindError::InvalidParameter { name, .. }) if name == "method")
-    );
+    assert!(matches!(bad.check(), Err(WindError::InvalidParameter(p)) if p.name == "method"));
 }
 
 /// A continuous climb from 10 to 1500 ft accelerating from 20 to 150 ft/s (new parameters

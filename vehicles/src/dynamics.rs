@@ -176,11 +176,11 @@ impl Actuation {
         if let Some(o) = self.pade_order
             && !(1..=2).contains(&o)
         {
-            return Err(VehicleError::InvalidParameter {
-                name: "actuation.pade_order".into(),
-                requirement: "1 or 2",
-                value: f64::from(o),
-            });
+            return Err(VehicleError::InvalidParameter(turb_names::InvalidParameter::new(
+                "actuation.pade_order",
+                "1 or 2",
+                f64::from(o),
+            )));
         }
         Ok(())
     }

@@ -53,11 +53,11 @@ impl Airframe {
         positive("izz", self.izz)?;
         crate::error::finite("ixz", self.ixz)?;
         if self.ixz * self.ixz >= self.ixx * self.izz {
-            return Err(VehicleError::InvalidParameter {
-                name: "ixz".into(),
-                requirement: "ixz^2 < ixx izz",
-                value: self.ixz,
-            });
+            return Err(VehicleError::InvalidParameter(turb_names::InvalidParameter::new(
+                "ixz",
+                "ixz^2 < ixx izz",
+                self.ixz,
+            )));
         }
         Ok(())
     }

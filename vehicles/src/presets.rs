@@ -330,11 +330,9 @@ pub fn iris_longitudinal(
 ) -> Result<LinearVehicle> {
     crate::error::positive("lag_per_s", lag_per_s)?;
     if !(delay_s.is_finite() && delay_s >= 0.0) {
-        return Err(crate::error::VehicleError::InvalidParameter {
-            name: "delay_s".into(),
-            requirement: "finite and >= 0",
-            value: delay_s,
-        });
+        return Err(crate::error::VehicleError::InvalidParameter(
+            turb_names::InvalidParameter::new("delay_s", "finite and >= 0", delay_s),
+        ));
     }
     let ilon = hover.input_index("lon")?;
     let lon_unit = hover.inputs()[ilon].1.clone();

@@ -239,51 +239,51 @@ impl RotorParams {
     /// Checks the physical ranges; errors name `<label>.<field>`.
     pub fn validate(&self, label: &str) -> Result<()> {
         let f = |n: &str| format!("{label}.{n}");
-        positive(&f("radius_ft"), self.radius_ft)?;
-        positive(&f("omega_rad_s"), self.omega_rad_s)?;
-        positive(&f("chord_ft"), self.chord_ft)?;
-        positive(&f("lift_slope_per_rad"), self.lift_slope_per_rad)?;
-        positive(&f("lock_number"), self.lock_number)?;
+        positive(f("radius_ft"), self.radius_ft)?;
+        positive(f("omega_rad_s"), self.omega_rad_s)?;
+        positive(f("chord_ft"), self.chord_ft)?;
+        positive(f("lift_slope_per_rad"), self.lift_slope_per_rad)?;
+        positive(f("lock_number"), self.lock_number)?;
         if self.blades == 0 {
-            return Err(VehicleError::InvalidParameter {
-                name: f("blades"),
-                requirement: ">= 1",
-                value: 0.0,
-            });
+            return Err(VehicleError::InvalidParameter(turb_names::InvalidParameter::new(
+                f("blades"),
+                ">= 1",
+                0.0,
+            )));
         }
         if !(self.solidity.is_finite() && self.solidity > 0.0 && self.solidity <= 1.0) {
-            return Err(VehicleError::InvalidParameter {
-                name: f("solidity"),
-                requirement: "in (0, 1]",
-                value: self.solidity,
-            });
+            return Err(VehicleError::InvalidParameter(turb_names::InvalidParameter::new(
+                f("solidity"),
+                "in (0, 1]",
+                self.solidity,
+            )));
         }
         if !(self.flap_frequency_ratio.is_finite() && self.flap_frequency_ratio >= 1.0) {
-            return Err(VehicleError::InvalidParameter {
-                name: f("flap_frequency_ratio"),
-                requirement: ">= 1",
-                value: self.flap_frequency_ratio,
-            });
+            return Err(VehicleError::InvalidParameter(turb_names::InvalidParameter::new(
+                f("flap_frequency_ratio"),
+                ">= 1",
+                self.flap_frequency_ratio,
+            )));
         }
         if !(self.cd0.is_finite() && self.cd0 >= 0.0) {
-            return Err(VehicleError::InvalidParameter {
-                name: f("cd0"),
-                requirement: "finite and >= 0",
-                value: self.cd0,
-            });
+            return Err(VehicleError::InvalidParameter(turb_names::InvalidParameter::new(
+                f("cd0"),
+                "finite and >= 0",
+                self.cd0,
+            )));
         }
-        crate::error::finite(&f("pitch_flap_coupling"), self.pitch_flap_coupling)?;
-        positive(&f("terms.moment_mass_flow_ratio"), self.terms.moment_mass_flow_ratio)?;
+        crate::error::finite(f("pitch_flap_coupling"), self.pitch_flap_coupling)?;
+        positive(f("terms.moment_mass_flow_ratio"), self.terms.moment_mass_flow_ratio)?;
         for v in self.hub_ft.iter().chain(&self.axis).chain([&self.twist_rad]) {
-            crate::error::finite(&f("hub_ft/axis/twist_rad"), *v)?;
+            crate::error::finite(f("hub_ft/axis/twist_rad"), *v)?;
         }
         let norm = self.axis.iter().map(|v| v * v).sum::<f64>().sqrt();
         if (norm - 1.0).abs() > 1e-9 {
-            return Err(VehicleError::InvalidParameter {
-                name: f("axis (norm)"),
-                requirement: "a unit vector",
-                value: norm,
-            });
+            return Err(VehicleError::InvalidParameter(turb_names::InvalidParameter::new(
+                f("axis (norm)"),
+                "a unit vector",
+                norm,
+            )));
         }
         Ok(())
     }
@@ -296,7 +296,7 @@ impl RotorParams {
     /// The rotor at trim thrust `thrust_lb` (> 0) in air of density `rho` (slug/ft^3).
     pub fn trim(&self, thrust_lb: f64, rho: f64, label: &str) -> Result<RotorTrim> {
         self.validate(label)?;
-        positive(&format!("{label} trim thrust (lb)"), thrust_lb)?;
+        positive(format!("{label} trim thrust (lb)"), thrust_lb)?;
         positive("rho_slug_ft3", rho)?;
         let (r, om) = (self.radius_ft, self.omega_rad_s);
         let tip = om * r;

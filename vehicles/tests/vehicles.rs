@@ -311,7 +311,7 @@ fn the_vehicle_holds_a_named_system_and_checks_it() {
 #[test]
 fn non_physical_parameters_are_typed_errors() {
     let field = |r: Result<LinearVehicle, VehicleError>| match r {
-        Err(VehicleError::InvalidParameter { name, .. }) => name,
+        Err(VehicleError::InvalidParameter(p)) => p.name,
         other => panic!("expected an error, got {:?}", other.map(|v| v.name().to_string())),
     };
     let base = nasa_quad_params(RotorControl::Collective);

@@ -78,11 +78,11 @@ impl ValidWelch {
 
     fn check_complex(&self, x: &[Complex<f64>], y: &[Complex<f64>]) -> Result<()> {
         if self.params.onesided {
-            return Err(AnalysisError::InvalidParameter {
-                name: "onesided",
-                requirement: "false for complex records (their spectrum is two-sided)".into(),
-                value: "true".into(),
-            });
+            return Err(AnalysisError::InvalidParameter(turb_names::InvalidParameter::new(
+                "onesided",
+                "false for complex records (their spectrum is two-sided)",
+                "true",
+            )));
         }
         if x.len() != y.len() {
             return Err(AnalysisError::LengthMismatch {

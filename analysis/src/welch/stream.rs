@@ -47,18 +47,16 @@ impl ValidWelch {
     /// segment and is an error; so is `series == 0`.
     pub fn accumulator(&self, series: usize) -> Result<WelchAccumulator> {
         if self.params.average == Average::Median {
-            return Err(AnalysisError::InvalidParameter {
-                name: "average",
-                requirement: "mean for a running (streamed) Welch estimate".into(),
-                value: "median".into(),
-            });
+            return Err(AnalysisError::InvalidParameter(turb_names::InvalidParameter::new(
+                "average",
+                "mean for a running (streamed) Welch estimate",
+                "median",
+            )));
         }
         if series == 0 {
-            return Err(AnalysisError::InvalidParameter {
-                name: "series",
-                requirement: ">= 1".into(),
-                value: "0".into(),
-            });
+            return Err(AnalysisError::InvalidParameter(turb_names::InvalidParameter::new(
+                "series", ">= 1", "0",
+            )));
         }
         let bins = self.n_rfft();
         Ok(WelchAccumulator {
