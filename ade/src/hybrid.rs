@@ -48,9 +48,7 @@ pub fn iris_mapping(iris_long: &LinearVehicle) -> Result<AdeMapping> {
             "the Iris model must have states u, q, theta, delta_lag, got {names}"
         )));
     }
-    let d = |row: &str, column: &str| {
-        iris_long.derivative(row, column).map_err(|e| AdeError::Mismatch(e.to_string()))
-    };
+    let d = |row: &str, column: &str| iris_long.derivative(row, column);
     let (xu, mu) = (d("u", "u")?, d("q", "u")?);
     let bt = Matrix::from_fn(3, 2, |i, j| match (i, j) {
         (0, 0) => -xu,
@@ -102,14 +100,12 @@ impl IrisAde {
     /// record has no start-up transient in its mean; `u_t = u_per_delta delta`,
     /// `q_t = q_per_delta delta`.
     pub fn map_record(&self, lon: &[f64], dt: f64, ceti: &FirstOrderCeti) -> Result<Signals> {
-        let err = |e: turb_lti_sim::LtiError| AdeError::Mismatch(e.to_string());
         let lag = self.lag_per_s;
         let one = |v: f64| Matrix::from_fn(1, 1, |_, _| v);
-        let filter = StateSpace::new(one(-lag), one(lag), one(1.0), one(0.0)).map_err(err)?;
+        let filter = StateSpace::new(one(-lag), one(lag), one(1.0), one(0.0))?;
         let time: Vec<f64> = (0..lon.len()).map(|k| k as f64 * dt).collect();
         let x0 = lon.first().map(|u| [lag / (ceti.break_rad_s + lag) * u]);
-        let lagged = lsim(&filter, lon, &time, x0.as_ref().map(|x| &x[..]), Interpolation::Foh)
-            .map_err(err)?
+        let lagged = lsim(&filter, lon, &time, x0.as_ref().map(|x| &x[..]), Interpolation::Foh)?
             .output_column(0);
         let n = lon.len();
         let (mu, mq) = (self.u_per_delta, self.q_per_delta);
@@ -118,13 +114,13 @@ impl IrisAde {
             vec![scaled(mu), vec![0.0; n], vec![0.0; n], vec![0.0; n], scaled(mq), vec![0.0; n]];
         let names = turb_vehicles::GUST_SIGNALS.map(String::from).to_vec();
         let units = ["ft/s", "ft/s", "ft/s", "rad/s", "rad/s", "rad/s"].map(String::from).to_vec();
-        Signals::from_channels(dt, names, units, channels)
-            .map_err(|e| AdeError::Mismatch(e.to_string()))
+        Ok(Signals::from_channels(dt, names, units, channels)
+            .map_err(turb_lti_sim::LtiError::from)?)
     }
 }
 
 fn derivative(v: &LinearVehicle, row: &str, column: &str) -> Result<f64> {
-    v.derivative(row, column).map_err(|e| AdeError::Mismatch(e.to_string()))
+    Ok(v.derivative(row, column)?)
 }
 
 impl HybridModel {
@@ -156,6 +152,15 @@ impl HybridModel {
             uh60,
             w_per_col: z_col / zw,
         })
+    }
+
+    /// The thesis's Hybrid model at the UH-60 CETI condition `uh60`: the Iris ADE of the
+    /// preset `iris-plus-longitudinal` with the Iris+ derived CETI, and `Z_col / Z_w` of the
+    /// preset `uh60` (what `turb hybrid`, the scenario's `hybrid` source and Python build).
+    pub fn thesis(uh60: Uh60Ceti) -> Result<Self> {
+        let iris = turb_vehicles::Preset::IrisPlusLongitudinal.build()?;
+        let vehicle = turb_vehicles::Preset::Uh60.build()?;
+        Self::new(&iris, FirstOrderCeti::iris_plus_derived(), &vehicle, uh60)
     }
 
     /// The thesis's scale of `u_t` and `v_t`.
@@ -200,13 +205,8 @@ impl HybridModel {
 
     /// The lagged Iris CETI input `K lag / ((s + a)(s + lag))`.
     pub fn lagged_input(&self) -> Result<TransferFunction> {
-        let err = |e: turb_lti_sim::LtiError| AdeError::Mismatch(e.to_string());
-        let lag = TransferFunction::new(&[self.lag_per_s], &[1.0, self.lag_per_s]).map_err(err)?;
-        self.iris
-            .transfer_function()
-            .map_err(|e| AdeError::Mismatch(e.to_string()))?
-            .series(&lag)
-            .map_err(err)
+        let lag = TransferFunction::new(&[self.lag_per_s], &[1.0, self.lag_per_s])?;
+        Ok(self.iris.transfer_function()?.series(&lag)?)
     }
 
     /// `n` samples of the gusts `u v w p q r` (ft/s, rad/s; `p = q = r = 0`) at step `dt`
@@ -218,25 +218,19 @@ impl HybridModel {
         n: usize,
         (noise, realization): (NoiseSource, u64),
     ) -> Result<Signals> {
-        let err = |e: turb_ceti::CetiError| AdeError::Mismatch(e.to_string());
-        let lagged = self
-            .iris
-            .transfer_function()
-            .and_then(|g| {
-                Ok(g.series(&TransferFunction::new(&[self.lag_per_s], &[1.0, self.lag_per_s])?)?)
-            })
-            .map_err(err)?;
-        let col = self.uh60.transfer_functions().map_err(err)?[3].clone();
+        let lagged = self.iris.transfer_function().and_then(|g| {
+            Ok(g.series(&TransferFunction::new(&[self.lag_per_s], &[1.0, self.lag_per_s])?)?)
+        })?;
+        let col = self.uh60.transfer_functions()?[3].clone();
         let conv = NoiseConvention::UnitIntensity;
-        let h = generate(&[lagged.clone(), lagged, col], dt, n, (noise, realization), conv)
-            .map_err(err)?;
+        let h = generate(&[lagged.clone(), lagged, col], dt, n, (noise, realization), conv)?;
         let k = self.lateral_scale * self.u_per_delta;
         let scaled = |j: usize, s: f64| h.iter().map(|r| s * r[j]).collect::<Vec<f64>>();
         let mut channels = vec![scaled(0, k), scaled(1, k), scaled(2, self.w_per_col)];
         channels.extend([vec![0.0; n], vec![0.0; n], vec![0.0; n]]);
         let names = turb_vehicles::GUST_SIGNALS.map(String::from).to_vec();
         let units = ["ft/s", "ft/s", "ft/s", "rad/s", "rad/s", "rad/s"].map(String::from).to_vec();
-        Signals::from_channels(dt, names, units, channels)
-            .map_err(|e| AdeError::Mismatch(e.to_string()))
+        Ok(Signals::from_channels(dt, names, units, channels)
+            .map_err(turb_lti_sim::LtiError::from)?)
     }
 }

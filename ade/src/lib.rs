@@ -17,6 +17,10 @@
 #![warn(missing_docs)]
 
 pub mod hybrid;
+pub mod options;
+pub mod records;
+
+pub use options::{AdeDiagnostics, AdeMapped, AdeOptions, HybridOptions, ValidAde, ValidHybrid};
 
 use turb_lti_sim::{Matrix, Signals};
 use turb_vehicles::LinearVehicle;
@@ -30,6 +34,18 @@ pub enum AdeError {
     /// The SVD did not converge.
     #[error("the SVD of {0} did not converge")]
     Svd(&'static str),
+    /// A parameter outside its valid range.
+    #[error(transparent)]
+    InvalidParameter(#[from] turb_names::InvalidParameter),
+    /// From the linear systems (a filter, a simulation, signals).
+    #[error(transparent)]
+    Lti(#[from] turb_lti_sim::LtiError),
+    /// From a CETI model or history.
+    #[error(transparent)]
+    Ceti(#[from] turb_ceti::CetiError),
+    /// From a vehicle model (a derivative that is not there, a preset, a model file).
+    #[error(transparent)]
+    Vehicle(#[from] turb_vehicles::VehicleError),
 }
 
 /// Result alias.

@@ -25,6 +25,7 @@
 #![warn(missing_docs)]
 
 pub mod error;
+pub mod options;
 pub mod slope;
 pub mod stats;
 pub mod uncertainty;
@@ -33,6 +34,7 @@ pub mod welch;
 pub mod window;
 
 pub use error::{AnalysisError, Result};
+pub use options::WelchOptions;
 pub use slope::{SlopeFit, spectral_slope};
 pub use stats::{band_power, band_rms, mean, rms, std, variance};
 pub use turb_signals::{SignalError, Signals};

@@ -13,6 +13,7 @@ pub mod error;
 pub mod extract;
 pub mod history;
 pub mod model;
+pub mod options;
 
 pub use error::{CetiError, Result};
 pub use extract::{
@@ -22,4 +23,5 @@ pub use history::{CETI_STREAM, CetiStream, NoiseConvention, generate, predicted_
 pub use model::{
     CetiKind, FirstOrderCeti, SecondOrderCeti, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients,
 };
+pub use options::{CetiModel, CetiOptions, Uh60Condition, ValidCeti};
 pub use turb_lti_sim::NoiseSource;

@@ -188,3 +188,40 @@ pub fn c2d_with_input_delay(sys: &StateSpace, dt: f64, delay_s: f64) -> Result<S
     let dd = Matrix::zeros(p, m);
     StateSpace::new_discrete(ad, bd, cd, dd, dt)
 }
+
+/// The options of a discretization as every front end gives them (`turb c2d` flattens
+/// them): the step, the method, and Tustin's prewarp frequency.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+pub struct C2dOptions {
+    /// Sample time in seconds
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub dt: f64,
+    /// Discretization method: zero-order hold, first-order (triangle) hold, or the bilinear
+    /// transform (see --prewarp)
+    #[cfg_attr(feature = "clap", arg(long, value_enum, default_value = "zoh"))]
+    pub method: Discretization,
+    /// Tustin prewarp frequency in rad/s
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub prewarp: Option<f64>,
+}
+
+impl C2dOptions {
+    /// The method with its prewarp frequency; a prewarp frequency is refused with any method
+    /// but Tustin. (The step and the frequency are checked by [`c2d`].)
+    pub fn discretization(&self) -> Result<Discretization> {
+        match self.method {
+            Discretization::Tustin { .. } => {
+                Ok(Discretization::Tustin { prewarp_rad_s: self.prewarp })
+            }
+            _ if self.prewarp.is_some() => {
+                Err(LtiError::InvalidParameter(turb_names::InvalidParameter::new(
+                    "prewarp",
+                    "given with method tustin only",
+                    self.prewarp.unwrap_or_default(),
+                )))
+            }
+            other => Ok(other),
+        }
+    }
+}

@@ -66,7 +66,7 @@ pub mod streams;
 pub mod transfer_function;
 
 pub use batch::BatchStepper;
-pub use c2d::{Discretization, c2d, c2d_with_input_delay, zoh_matrices};
+pub use c2d::{C2dOptions, Discretization, c2d, c2d_with_input_delay, zoh_matrices};
 pub use channel::{ChannelBatch, DiscreteChannel};
 pub use error::{LtiError, Result};
 pub use expm::expm;
@@ -80,7 +80,7 @@ pub use noise::{covariance_factor, discretize_noise};
 pub use schur::{RealSchur, real_schur};
 pub use state_space::{StateSpace, SystemNames};
 pub use stepper::DiscreteStepper;
-pub use streams::NoiseSource;
+pub use streams::{NoiseOptions, NoiseSource};
 pub use transfer_function::TransferFunction;
 pub use turb_signals::{SignalError, Signals};
 

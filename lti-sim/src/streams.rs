@@ -30,6 +30,30 @@ use std::hash::Hasher;
 /// The domain of the messages hashed into generator seeds (format version 1).
 const DOMAIN: &[u8] = b"turb-noise-v1";
 
+/// The noise options of everything that draws noise: the seed and, for a paired comparison
+/// with common random numbers, the stream to draw instead of one's own (`--seed`,
+/// `--common-noise` on the command line; `seed`, `common_noise` in Python).
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+pub struct NoiseOptions {
+    /// Seed of the noise streams
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = 0, allow_hyphen_values = true))]
+    pub seed: u64,
+    /// Draw the noise of this stream instead of the command's own: another command's tag
+    /// (gust, ceti, wind, hybrid) or a scenario source's sources.NAME, for a paired comparison
+    /// with common random numbers [default: the command's tag]
+    #[cfg_attr(feature = "clap", arg(long, value_name = "STREAM"))]
+    pub common_noise: Option<String>,
+}
+
+impl NoiseOptions {
+    /// The noise source: the seed and the stream `common_noise` names, or `own` (the tag of
+    /// the command or the name of the source that draws).
+    pub fn source(&self, own: &str) -> NoiseSource {
+        NoiseSource::new(self.seed, self.common_noise.as_deref().unwrap_or(own))
+    }
+}
+
 /// The identity of a noise source: the seed and the hash of the source's name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct NoiseSource {

@@ -1,8 +1,8 @@
 //! # turb-cli: the `turb` command line
 //!
 //! The binary `turb` is a thin layer over [`commands`]: clap parsing, reading and writing
-//! files, printing. Studies (`turb run`) are [`turb_study`]'s; files, limits and tables are
-//! [`turb_output`]'s.
+//! files, printing. Studies (`turb run`) are [`turb::study`]'s; files, limits and tables are
+//! [`turb::output`]'s.
 
 #![warn(missing_docs)]
 
@@ -10,4 +10,3 @@ pub mod commands;
 pub mod error;
 pub mod interrupt;
 pub mod model_io;
-pub mod output;

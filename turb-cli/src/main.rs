@@ -4,11 +4,11 @@
 //! file; bad input prints one line on stderr and exits with status 2, and an output file is
 //! written whole or not at all.
 
-use turb_cli::error::CliError;
+use turb::output::limits::Limits;
+use turb_cli::error::{CliError, with_flags};
 use turb_cli::{commands, model_io};
-use turb_output::limits::Limits;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 /// Turbulence for rotorcraft and UAM flight simulation: spectra, gusts, linear simulation.
 #[derive(Debug, Parser)]
@@ -105,15 +105,25 @@ fn clap_one_line(e: &clap::Error) -> String {
     if line.is_empty() { "invalid arguments".to_string() } else { line.to_string() }
 }
 
+/// The long flags of the subcommand `name` (and the global ones).
+fn command_flags(name: Option<&str>) -> Vec<String> {
+    let cli = Cli::command();
+    let global = cli.get_arguments().filter_map(|a| a.get_long()).map(String::from);
+    let sub = name.and_then(|n| cli.find_subcommand(n)).into_iter();
+    let local = sub.flat_map(|s| s.get_arguments().filter_map(|a| a.get_long()).map(String::from));
+    global.chain(local).collect()
+}
+
 fn main() {
-    let cli = match Cli::try_parse() {
+    let parsed = Cli::command().try_get_matches().and_then(|m| Ok((Cli::from_arg_matches(&m)?, m)));
+    let (cli, matches) = match parsed {
         Ok(c) => c,
         Err(e) => {
             use clap::error::ErrorKind;
             if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
                 // Through the checked writer: `turb help > /dev/full` is an error (exit 2),
                 // a closed pipe quiet (141).
-                match turb_cli::output::stdout_bytes(e.to_string().as_bytes()) {
+                match turb::output::stdout_bytes(e.to_string().as_bytes()).map_err(CliError::from) {
                     Ok(()) => std::process::exit(0),
                     Err(CliError::BrokenPipe) => std::process::exit(141),
                     Err(err) => {
@@ -160,7 +170,10 @@ fn main() {
             std::process::exit(turb_cli::interrupt::EXIT_INTERRUPTED);
         }
         Err(e) => {
-            eprintln!("turb: {}", model_io::one_line(&e.to_string()));
+            let message = model_io::one_line(&e.to_string());
+            let flags = command_flags(matches.subcommand_name());
+            let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
+            eprintln!("turb: {}", with_flags(&message, &flags));
             std::process::exit(2);
         }
     }

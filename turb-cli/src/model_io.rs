@@ -1,11 +1,10 @@
 //! Reading and writing model files (JSON or TOML by extension).
 
 use crate::error::{CliError, Result};
-use crate::output::extension;
-use crate::output::{Output, stdout_bytes};
-use turb_lti_sim::ModelFile;
-use turb_lti_sim::matrix::dense_work_bytes;
-use turb_output::limits::{Limits, MAX_SMALL_FILE_BYTES, read_text};
+use turb::lti::ModelFile;
+use turb::lti::matrix::dense_work_bytes;
+use turb::output::limits::{Limits, MAX_SMALL_FILE_BYTES, read_text};
+use turb::output::{Output, extension, stdout_bytes};
 
 /// Reads a model file; unknown fields, wrong shapes and non-finite entries are errors that
 /// name the file and the field. The text is read through the least of
@@ -39,10 +38,10 @@ pub const MODEL_EXTENSIONS: [&str; 2] = ["json", "toml"];
 /// Writes a model file to the checked `output` as JSON (or TOML for a `.toml` path; JSON on
 /// standard output). A model with a non-finite entry is an error and nothing is written.
 pub fn write_model(file: &ModelFile, output: &Output) -> Result<()> {
-    file.to_state_space().map_err(|e| CliError::NonFinite(format!("the model to write: {e}")))?;
+    file.to_state_space().map_err(|e| CliError::Usage(format!("the model to write: {e}")))?;
     let json = || serde_json::to_string_pretty(file).expect("a model serializes") + "\n";
     match output {
-        Output::Stdout => stdout_bytes(json().as_bytes()),
+        Output::Stdout => Ok(stdout_bytes(json().as_bytes())?),
         Output::File(target) => {
             let text = match target.extension() {
                 "toml" => toml::to_string(file).map_err(|e| CliError::Format {
@@ -51,7 +50,7 @@ pub fn write_model(file: &ModelFile, output: &Output) -> Result<()> {
                 })?,
                 _ => json(),
             };
-            Ok(turb_output::write_atomic(target, text.as_bytes())?)
+            Ok(turb::output::write_atomic(target, text.as_bytes())?)
         }
     }
 }

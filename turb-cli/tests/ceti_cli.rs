@@ -137,11 +137,11 @@ fn iris_and_hybrid_sources() {
     assert_fails(&h, "possible values: uh60, iris-plus");
 }
 
-/// `turb ceti` streams its rows: CSV, NPY and JSON all equal `turb_ceti::generate` exactly,
+/// `turb ceti` streams its rows: CSV, NPY and JSON all equal `turb::ceti::generate` exactly,
 /// over more samples than any buffer.
 #[test]
 fn streamed_ceti_equals_the_library_in_every_format() {
-    use turb_ceti::{NoiseConvention, Uh60Ceti, Uh60Coefficients, generate};
+    use turb::ceti::{NoiseConvention, Uh60Ceti, Uh60Coefficients, generate};
     let dir = tempfile::tempdir().unwrap();
     let tfs = Uh60Ceti::new(Uh60Coefficients::default(), 3.0, 15.0, 26.83)
         .unwrap()
@@ -149,7 +149,7 @@ fn streamed_ceti_equals_the_library_in_every_format() {
         .unwrap()
         .to_vec();
     let n = 100_001;
-    let noise = (turb_ceti::NoiseSource::new(9, turb_ceti::CETI_STREAM), 0);
+    let noise = (turb::ceti::NoiseSource::new(9, turb::ceti::CETI_STREAM), 0);
     let lib = generate(&tfs, 0.01, n, noise, NoiseConvention::UnitIntensity).unwrap();
     let base = ["ceti", "--sigma", "3", "--u0", "15", "--dt", "0.01", "--duration", "1000"];
     for ext in ["csv", "npy", "json"] {
@@ -199,11 +199,11 @@ fn ade_row_norm_weighting_is_the_library_mapping() {
     let d: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&diag).unwrap()).unwrap();
     assert_eq!(d["weighting"], "row-norm");
-    let v = turb_vehicles::presets::uh60().unwrap();
-    let lib = turb_ade::vehicle_mapping_weighted(
+    let v = turb::vehicles::presets::uh60().unwrap();
+    let lib = turb::ade::vehicle_mapping_weighted(
         &v,
-        turb_ade::BtVariant::Columns,
-        turb_ade::Weighting::RowNorm,
+        turb::ade::BtVariant::Columns,
+        turb::ade::Weighting::RowNorm,
         None,
     )
     .unwrap();

@@ -5,8 +5,8 @@
 mod common;
 use common::{assert_fails, parse_csv, turb};
 use std::path::Path;
-use turb_analysis::WelchParams;
-use turb_lti_sim::{Interpolation, ModelFile, lsim};
+use turb::analysis::WelchParams;
+use turb::lti::{Interpolation, ModelFile, lsim};
 
 fn signal_csv(dir: &Path) -> (String, Vec<f64>, Vec<f64>) {
     let n = 2000;
@@ -34,8 +34,8 @@ fn psd_equals_the_library_and_takes_fs_from_time() {
     assert_eq!(code, 0, "{err}");
     let (names, cols) = parse_csv(&out);
     assert_eq!(names, ["frequency_hz", "u", "w"]);
-    let p = WelchParams::new(100.0).nperseg(512).window(turb_analysis::Window::Hamming);
-    let fs_check = turb_analysis::welch(&x, &p).unwrap();
+    let p = WelchParams::new(100.0).nperseg(512).window(turb::analysis::Window::Hamming);
+    let fs_check = turb::analysis::welch(&x, &p).unwrap();
     // fs from the time column is 1 / 0.01 up to the rounding of 0.01 * k: compare frequencies
     // to 1e-9 and values to 1e-9 relative (fs enters the density scale).
     for (a, b) in cols[0].iter().zip(&fs_check.frequency_hz) {
@@ -44,13 +44,13 @@ fn psd_equals_the_library_and_takes_fs_from_time() {
     for (a, b) in cols[1].iter().zip(&fs_check.values) {
         assert!((a - b).abs() <= 1e-9 * b.abs().max(1e-12), "{a} vs {b}");
     }
-    let wy = turb_analysis::welch(&y, &p).unwrap();
+    let wy = turb::analysis::welch(&y, &p).unwrap();
     assert!((cols[2][10] - wy.values[10]).abs() <= 1e-9 * wy.values[10]);
     // with --fs given, exactly the library's numbers
     let (_, out, _) = turb(&["psd", "--input", &path, "--fs", "100", "--columns", "u"]);
     let (names, cols) = parse_csv(&out);
     assert_eq!(names, ["frequency_hz", "u"]);
-    let lib = turb_analysis::welch(&x, &WelchParams::new(100.0)).unwrap();
+    let lib = turb::analysis::welch(&x, &WelchParams::new(100.0)).unwrap();
     assert_eq!(cols[1], lib.values);
 }
 
@@ -77,7 +77,7 @@ fn coherence_and_output_formats() {
         assert_eq!(code, 0, "{err}");
         assert!(out.is_empty());
     }
-    let lib = turb_analysis::coherence(&x, &y, &WelchParams::new(100.0)).unwrap();
+    let lib = turb::analysis::coherence(&x, &y, &WelchParams::new(100.0)).unwrap();
     let bytes = std::fs::read(&npy).unwrap();
     let arr = npyz::NpyFile::new(&bytes[..]).unwrap();
     assert_eq!(arr.shape(), &[lib.values.len() as u64, 2]);
@@ -113,8 +113,7 @@ fn c2d_and_lsim_equal_the_library() {
     assert_eq!(d.dt, Some(0.05));
     let f: ModelFile = serde_json::from_str(&std::fs::read_to_string(&model).unwrap()).unwrap();
     let lib =
-        turb_lti_sim::c2d(&f.to_state_space().unwrap(), 0.05, turb_lti_sim::Discretization::Zoh)
-            .unwrap();
+        turb::lti::c2d(&f.to_state_space().unwrap(), 0.05, turb::lti::Discretization::Zoh).unwrap();
     assert_eq!(d.to_state_space().unwrap(), lib);
     assert_eq!(d.state_names, ["x", "v"]);
     // TOML output reads back to the same model
@@ -278,8 +277,8 @@ fn options_take_the_library_names_and_aliases() {
         [sources.gust]\nkind = \"theoretical\"\nmodel = \"von-karman\"\nmethod = \"exact\"\n\
         altitude_ft = 1500.0\nseverity = \"light\"\nairspeed_ft_s = 60.0\nspan_ft = 26.0\n\n\
         [analysis.welch]\nnperseg = 64\n";
-    let s = turb_study::parse(scenario, "s.toml").unwrap();
-    let r = turb_study::Plan::resolve(s, Path::new(".")).unwrap().execute(&mut |_| {}).unwrap();
-    let series = turb_study::series::table(&r.series["gust"]).to_csv();
+    let s = turb::study::parse(scenario, "s.toml").unwrap();
+    let r = turb::study::Plan::resolve(s, Path::new(".")).unwrap().execute(&mut |_| {}).unwrap();
+    let series = turb::study::series::table(&r.series["gust"]).to_csv();
     assert_eq!(series, vk, "turb gust and a scenario: one description, the same record");
 }

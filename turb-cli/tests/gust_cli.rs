@@ -2,8 +2,8 @@
 
 mod common;
 use common::{TABLE2, assert_fails, parse_csv, turb};
-use turb_filters::{GustConfig, Method};
-use turb_spectra::{Component, Model, Spectra};
+use turb::filters::{GustConfig, Method};
+use turb::spectra::{Component, Model, Spectra};
 
 #[test]
 fn gust_equals_the_library_for_every_method() {

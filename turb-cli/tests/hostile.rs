@@ -430,8 +430,9 @@ fn options_that_were_accepted_silently_are_one_line_errors() {
         (
             // The reproducer named `--ceti hybrid`, now the command `turb hybrid`: the Iris
             // ADE, which maps through its own vehicle, refuses --vehicle the same way.
+            // (The option is named below; here the value.)
             ceti(&["ade", "--ceti", "iris-plus", "--vehicle", "NaN"], &[]),
-            "--vehicle NaN",
+            "got NaN",
         ),
         (ceti(&["ade", "--ceti", "iris-plus", "--vehicle", "uh60"], &[]), "--vehicle"),
         (vec!["c2d", "--model", "model.json", "--dt", "1e-320"], "normal number"),

@@ -7,7 +7,7 @@
 mod common;
 
 use common::{parse_csv, turb, write_file};
-use turb_analysis::WelchParams;
+use turb::analysis::WelchParams;
 
 const TABLE2: [&str; 8] = ["--altitude", "20", "--w20", "15", "--airspeed", "15", "--span", "26"];
 

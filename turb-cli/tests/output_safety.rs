@@ -213,8 +213,8 @@ fn a_closed_pipe_ends_quietly_and_a_full_disk_is_an_error() {
 
 #[test]
 fn streamed_records_equal_the_librarys_in_csv_and_npy() {
-    use turb_filters::{GustConfig, Method};
-    use turb_spectra::Model;
+    use turb::filters::{GustConfig, Method};
+    use turb::spectra::Model;
     let tmp = tempfile::tempdir().unwrap();
     // 200001 samples: more than three streaming blocks, the last one partial.
     let (dt, n) = (0.01, 200_001);

@@ -2,8 +2,8 @@
 //! bytes spliced in, give a value or an error (property tests).
 
 use proptest::prelude::*;
-use turb_output::Table;
-use turb_output::limits::Limits;
+use turb::output::Table;
+use turb::output::limits::Limits;
 
 const SCENARIO: &str = include_str!("../../scenarios/thesis/nasa_quad.toml");
 const CSV: &str = "time,u,w\n0,1,2\n0.01,-1.5,3e-3\n0.02,2,4\n";
@@ -32,7 +32,7 @@ fn read_model_bytes(bytes: &[u8], ext: &str) {
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join(format!("m.{ext}"));
     std::fs::write(&p, bytes).unwrap();
-    let limits = turb_output::limits::Limits::default();
+    let limits = turb::output::limits::Limits::default();
     if let Ok(m) = turb_cli::model_io::read_model(&p.to_string_lossy(), &limits) {
         assert!(m.to_state_space().is_ok());
     }
@@ -68,7 +68,7 @@ proptest! {
 
     #[test]
     fn scenario_parser_never_panics(text in "\\PC{0,300}") {
-        let _ = turb_study::parse(&text, "x.toml");
+        let _ = turb::study::parse(&text, "x.toml");
     }
 
     #[test]
@@ -78,7 +78,7 @@ proptest! {
     ) {
         let damaged = splice(SCENARIO.as_bytes(), at, cut, insert.as_bytes());
         if let Ok(text) = String::from_utf8(damaged) {
-            let _ = turb_study::parse(&text, "x.toml");
+            let _ = turb::study::parse(&text, "x.toml");
         }
     }
 }

@@ -7,7 +7,7 @@ mod common;
 use common::{assert_fails, parse_csv, write_file as write};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use turb_analysis::{Average, Detrend, Scaling, WelchParams, Window};
+use turb::analysis::{Average, Detrend, Scaling, WelchParams, Window};
 
 fn thesis_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/thesis")
@@ -24,9 +24,9 @@ fn thesis_files() -> Vec<PathBuf> {
 }
 
 /// Resolves, executes and writes `s` into `dir`; its summary as JSON.
-fn run(s: &turb_study::Scenario, dir: &Path) -> turb_study::Result<serde_json::Value> {
-    let results = turb_study::Plan::resolve(s.clone(), &thesis_dir())?.execute(&mut |_| {})?;
-    results.write(&turb_output::Destination::plain(dir))?;
+fn run(s: &turb::study::Scenario, dir: &Path) -> turb::study::Result<serde_json::Value> {
+    let results = turb::study::Plan::resolve(s.clone(), &thesis_dir())?.execute(&mut |_| {})?;
+    results.write(&turb::output::Destination::plain(dir))?;
     Ok(serde_json::to_value(&results.summary).unwrap())
 }
 
@@ -34,7 +34,7 @@ fn run(s: &turb_study::Scenario, dir: &Path) -> turb_study::Result<serde_json::V
 fn run_all(root: &Path) -> BTreeMap<String, (PathBuf, serde_json::Value)> {
     let mut out = BTreeMap::new();
     for f in thesis_files() {
-        let s = turb_study::load(&f.to_string_lossy()).unwrap().quick(60.0);
+        let s = turb::study::load(&f.to_string_lossy()).unwrap().quick(60.0);
         let name = s.scenario.name.clone();
         let dir = root.join(&name);
         let summary = run(&s, &dir).unwrap();
@@ -285,12 +285,12 @@ fn malformed_scenarios_fail_with_one_line_naming_file_and_key() {
 /// A scenario changed in code is validated by `run` itself: an error, not a panic.
 #[test]
 fn run_validates_a_scenario_built_in_code() {
-    let mut s = turb_study::load(&thesis_dir().join("iris.toml").to_string_lossy()).unwrap();
+    let mut s = turb::study::load(&thesis_dir().join("iris.toml").to_string_lossy()).unwrap();
     s.vehicles.get_mut("iris_long").unwrap().preset = None;
     let tmp = tempfile::tempdir().unwrap();
     let e = run(&s, tmp.path()).unwrap_err();
     assert!(e.to_string().contains("vehicles.iris_long"), "{e}");
-    let mut s = turb_study::load(&thesis_dir().join("iris.toml").to_string_lossy()).unwrap();
+    let mut s = turb::study::load(&thesis_dir().join("iris.toml").to_string_lossy()).unwrap();
     s.scenario.dt_s = f64::NAN;
     let e = run(&s, tmp.path()).unwrap_err();
     assert!(e.to_string().contains("scenario.dt_s"), "{e}");

@@ -2,8 +2,8 @@
 
 mod common;
 use common::{assert_fails, turb};
-use turb_lti_sim::{Interpolation, lsim};
-use turb_vehicles::{LinearVehicle, presets, stabilize_mirror};
+use turb::lti::{Interpolation, lsim};
+use turb::vehicles::{LinearVehicle, presets, stabilize_mirror};
 
 #[test]
 fn vehicle_files_equal_the_presets() {
@@ -30,7 +30,7 @@ fn vehicle_files_equal_the_presets() {
 
 #[test]
 fn fidelity_levels_describe_and_reduce() {
-    use turb_vehicles::Fidelity;
+    use turb::vehicles::Fidelity;
     let dir = tempfile::tempdir().unwrap();
     for &level in Fidelity::VARIANTS {
         let lib = presets::preset_at("uh60", level).unwrap().unwrap();
@@ -53,7 +53,7 @@ fn fidelity_levels_describe_and_reduce() {
     let (code, out, err) = turb(&["vehicle", "--preset", "uh60", "--fidelity", "full", "--reduce"]);
     assert_eq!(code, 0, "{err}");
     let r = LinearVehicle::from_json(&out).unwrap();
-    let close = |x: &turb_lti_sim::Matrix, y: &turb_lti_sim::Matrix| {
+    let close = |x: &turb::lti::Matrix, y: &turb::lti::Matrix| {
         let m = y.norm_max();
         x.nrows() == y.nrows() && x.ncols() == y.ncols() && (x - y).norm_max() <= 1e-9 * m
     };

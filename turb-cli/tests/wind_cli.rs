@@ -189,8 +189,8 @@ fn bad_trajectories_and_options_fail_with_one_line_and_write_nothing() {
         (vec!["--discrete-gust", "w:3:-80:5"], "gusts[0].length_ft"),
         (vec!["--airspeed-floor", "0"], "airspeed_floor_ft_s"),
         (vec!["--method", "fft"], "method"),
-        (vec!["--shear", "power", "--shear-exponent", "-1"], "shear_exponent must be finite"),
-        (vec!["--shear-exponent", "nan"], "shear_exponent must be finite and > 0, got NaN"),
+        (vec!["--shear", "power", "--shear-exponent", "-1"], "--shear-exponent must be finite"),
+        (vec!["--shear-exponent", "nan"], "--shear-exponent must be finite and > 0, got NaN"),
     ] {
         let a = args(&path, &extra);
         assert_fails(&a.iter().map(String::as_str).collect::<Vec<_>>(), needle);

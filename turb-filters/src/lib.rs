@@ -44,11 +44,16 @@ pub mod error;
 pub mod fft;
 pub mod forming;
 pub mod generator;
+pub mod options;
 pub mod sinusoids;
 
 pub use batch::GustBatch;
 pub use error::{FilterError, Result};
 pub use forming::{NoiseChannel, RateSigns};
 pub use generator::{GUST_STREAM, GustConfig, GustGenerator, GustSeries, Method, ValidGustConfig};
+pub use options::{
+    GustOptions, RealizationOptions, SINUSOID_BYTES_PER_TERM, ValidGustOptions,
+    record_bytes_per_sample,
+};
 pub use sinusoids::{SinusoidOptions, Spacing};
 pub use turb_lti_sim::NoiseSource;

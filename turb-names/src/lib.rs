@@ -31,7 +31,7 @@
 
 mod parameter;
 
-pub use parameter::{InvalidParameter, at_least, finite, non_negative, positive};
+pub use parameter::{InvalidParameter, Params, at_least, finite, non_negative, positive};
 
 /// A name that is not one of an enum's names.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]

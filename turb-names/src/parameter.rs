@@ -15,6 +15,19 @@
 use std::borrow::Cow;
 use std::fmt::Display;
 
+/// Options checked once into the form the fast path takes (linfa's `ParamGuard`):
+/// `Options -> check() -> Valid*`. Every front end (the command line's flattened options,
+/// Python's keywords, a scenario's keys) builds the same options type and calls the same
+/// `check`, so a value is validated in one place, and the validated form cannot fail on it.
+pub trait Params {
+    /// The validated form.
+    type Valid;
+    /// The error, naming the parameter and its value.
+    type Error;
+    /// Checks every option; the validated form or the first error.
+    fn check(&self) -> Result<Self::Valid, Self::Error>;
+}
+
 /// A parameter outside its valid range: `{name} must be {requirement}, got {value}`.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{name} must be {requirement}, got {value}")]

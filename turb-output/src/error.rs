@@ -31,6 +31,10 @@ pub enum OutputError {
         /// The lock file.
         lock: PathBuf,
     },
+    /// Standard output was closed by its reader (`turb gust | head`): a command line ends
+    /// quietly on it.
+    #[error("standard output closed")]
+    BrokenPipe,
     /// A resource limit refused the request (a sample count, the memory cap, a file bound).
     #[error("{0}")]
     Limit(String),
@@ -40,6 +44,10 @@ pub enum OutputError {
     /// An option or size is invalid (a memory cap that is not a size, a step that is not > 0).
     #[error("{0}")]
     Invalid(String),
+    /// A parameter outside its valid range (a step that is not > 0, a record longer than a
+    /// time grid can count).
+    #[error(transparent)]
+    InvalidParameter(#[from] turb_names::InvalidParameter),
     /// An input file's content is malformed (not UTF-8, a CSV cell that is not a number).
     #[error("{path}: {message}")]
     Format {

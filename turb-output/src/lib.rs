@@ -36,14 +36,21 @@
 mod error;
 mod file;
 mod folder;
+pub mod grid;
 pub mod limits;
 mod lock;
 pub mod number;
+pub mod output;
 mod path;
 pub mod table;
 
 pub use error::{OutputError, Result};
 pub use file::{FileTarget, Staged, TempFile, free_space_bytes, write_atomic};
 pub use folder::{Destination, MARKER, Marker, OutputDir, PARTIAL_MARKER};
+pub use grid::RecordOptions;
+pub use output::{
+    Output, RecordWriter, STREAM_BUFFER_BYTES, TABLE_EXTENSIONS, check_streamed, extension,
+    npy_header, stdout_bytes, stdout_error,
+};
 pub use path::normalize;
 pub use table::{Format, Table, write_file};

@@ -20,6 +20,7 @@
 
 use crate::error::{OutputError, Result};
 use crate::number::number;
+use turb_names::InvalidParameter;
 
 /// Share of physical memory a command may use by default.
 pub const DEFAULT_FRACTION: f64 = 0.5;
@@ -372,21 +373,28 @@ pub fn sample_count(
     duration_name: &str,
     dt_name: &str,
 ) -> Result<usize> {
-    for (name, v) in [(dt_name, dt_s), (duration_name, duration_s)] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(OutputError::Invalid(format!(
-                "{name} must be finite and > 0, got {}",
-                number(v)
-            )));
-        }
-    }
+    Ok(grid_samples(duration_s, dt_s, (duration_name, dt_name))?)
+}
+
+/// [`sample_count`] with the parameter error itself: what [`RecordOptions`](crate::RecordOptions)
+/// gives every front end.
+pub fn grid_samples(
+    duration_s: f64,
+    dt_s: f64,
+    (duration_name, dt_name): (&str, &str),
+) -> std::result::Result<usize, InvalidParameter> {
+    turb_names::positive(dt_name.to_string(), dt_s)?;
+    turb_names::positive(duration_name.to_string(), duration_s)?;
     let steps = (duration_s / dt_s).round();
     if !(steps.is_finite() && steps < MAX_SAMPLES && steps < usize::MAX as f64) {
-        return Err(OutputError::Limit(format!(
-            "{duration_name} {} s at {dt_name} {} s is {steps:.3e} samples, more than a time grid can count (2^53)",
+        return Err(InvalidParameter::new(
+            duration_name.to_string(),
+            format!(
+                "at most 2^53 samples at {dt_name} {} s (a time grid's count; it gives {steps:.3e})",
+                number(dt_s)
+            ),
             number(duration_s),
-            number(dt_s)
-        )));
+        ));
     }
     Ok(steps as usize + 1)
 }
@@ -411,7 +419,8 @@ mod tests {
         assert_eq!(sample_count(600.0, 0.01, "--duration", "--dt").unwrap(), 60_001);
         assert_eq!(sample_count(0.004, 0.01, "--duration", "--dt").unwrap(), 1);
         let e = sample_count(1e308, 0.01, "--duration", "--dt").unwrap_err().to_string();
-        assert!(e.contains("--duration 1e308") && e.contains("2^53"), "{e}");
+        assert!(e.contains("--duration must be") && e.contains("got 1e308"), "{e}");
+        assert!(e.contains("2^53") && e.contains("--dt 0.01 s"), "{e}");
         assert!(sample_count(1e9, 1e-9, "d", "t").is_err(), "1e18 samples");
         let e = sample_count(f64::NAN, 0.01, "--duration", "--dt").unwrap_err().to_string();
         assert!(e.contains("--duration must be finite"), "{e}");

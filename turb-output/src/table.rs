@@ -29,6 +29,15 @@ pub struct Table {
 }
 
 impl Table {
+    /// A series as the table it is written as: `time` (s), then the channels.
+    pub fn from_signals(s: &turb_signals::Signals) -> Self {
+        let mut names = vec!["time".to_string()];
+        names.extend(s.names().iter().cloned());
+        let mut cols = vec![s.time_s()];
+        cols.extend(s.iter().map(|(_, _, c)| c.to_vec()));
+        Table::new(names, cols)
+    }
+
     /// A table from (name, column) pairs; all columns must have the same length.
     pub fn new(names: Vec<String>, columns: Vec<Vec<f64>>) -> Self {
         debug_assert_eq!(names.len(), columns.len());

@@ -16,9 +16,15 @@ fn is_file_error(e: &OutputError) -> bool {
     matches!(e, OutputError::Io { .. } | OutputError::Refused { .. } | OutputError::Locked { .. })
 }
 
+/// A model file the file system refused (missing, unreadable, not a regular file).
+fn is_vehicle_file_error(e: &turb::vehicles::VehicleError) -> bool {
+    matches!(e, turb::vehicles::VehicleError::File { io: true, .. })
+}
+
 fn is_study_file_error(e: &StudyError) -> bool {
     match e {
         StudyError::Output(o) => is_file_error(o),
+        StudyError::Vehicle(v) => is_vehicle_file_error(v),
         StudyError::Context { source, .. } => is_study_file_error(source),
         _ => false,
     }
@@ -31,6 +37,7 @@ pub fn to_py(e: impl Into<turb::Error>) -> PyErr {
     let file = match &e {
         turb::Error::Output(o) => is_file_error(o),
         turb::Error::Study(s) => is_study_file_error(s),
+        turb::Error::Vehicle(v) => is_vehicle_file_error(v),
         _ => false,
     };
     if file { PyOSError::new_err(message) } else { PyValueError::new_err(message) }

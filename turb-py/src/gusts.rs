@@ -10,23 +10,21 @@ use numpy::PyReadonlyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use turb::filters::{
-    GustConfig as Config, Method, NoiseSource, RateSigns, SinusoidOptions, ValidGustConfig,
+    GUST_STREAM, Method, RateSigns, RealizationOptions, SINUSOID_BYTES_PER_TERM, ValidGustConfig,
 };
+use turb::lti::NoiseOptions;
+use turb::names::Params;
 use turb::spectra::{
-    Component, Exceedance, LengthUnit, Model, Severity, Specification, Spectra, TurbulenceParams,
-    TurbulenceSpec,
+    Component, Exceedance, IntensityOptions, LengthUnit, Model, Severity, Specification, Spectra,
+    TurbulenceOptions, TurbulenceParams, ValidTurbulence,
 };
 
-/// Bytes held per sample by a whole record: six components and the time column (56 B),
-/// and for `fft` its two half-length complex spectra and real buffer (24 B), as `turb gust`
-/// estimates them.
+/// Bytes held per sample by a whole record: the library's record
+/// ([`turb::filters::record_bytes_per_sample`]) and the arrays returned (time and six
+/// components, 56 B).
 fn record_bytes_per_sample(method: Method) -> f64 {
-    if method == Method::Fft { 56.0 + 24.0 } else { 56.0 }
+    turb::filters::record_bytes_per_sample(method) + 56.0
 }
-
-/// Bytes of the sinusoid bank per term (as `turb gust --terms`): four channels of rotor,
-/// coefficient and phasor (16 B each), two of them with a rate coefficient.
-const SINUSOID_BYTES_PER_TERM: f64 = 4.0 * 48.0 + 2.0 * 16.0;
 
 /// A turbulence description: the spectrum model with its intensities and scale lengths
 /// (low altitude from `altitude` and `w20` or `severity`, the exceedance table above 2000
@@ -59,20 +57,23 @@ impl Turbulence {
         length: Option<f64>,
         units: &str,
     ) -> PyResult<Self> {
-        let model: Model = parse(model)?;
-        let description = TurbulenceSpec {
-            spec: parse::<Specification>(spec)?,
+        let options = TurbulenceOptions {
+            model: parse::<Model>(model)?,
+            intensity: IntensityOptions {
+                spec: parse::<Specification>(spec)?,
+                w20,
+                severity: parse_opt::<Severity>(severity)?,
+                exceedance: parse_opt::<Exceedance>(exceedance)?,
+                span,
+                units: parse::<LengthUnit>(units)?,
+            },
             altitude,
-            w20,
-            severity: parse_opt::<Severity>(severity)?,
-            exceedance: parse_opt::<Exceedance>(exceedance)?,
             sigma,
             length,
-            span,
-            units: parse::<LengthUnit>(units)?,
+            airspeed,
         };
-        let params = description.params(model).py()?;
-        Ok(Self { model, params, airspeed })
+        let t = options.check().py()?;
+        Ok(Self { model: t.model, params: t.params, airspeed: t.airspeed })
     }
 
     /// Intensities `[sigma_u, sigma_v, sigma_w]` (length unit per s).
@@ -146,25 +147,23 @@ impl Turbulence {
         terms: usize,
         common_noise: Option<&str>,
     ) -> PyResult<GustConfig> {
-        let method = match parse::<Method>(method)? {
-            Method::Sinusoids(_) => {
-                crate::limits::limits()
-                    .check(
-                        &format!("terms {terms}"),
-                        terms as f64 * SINUSOID_BYTES_PER_TERM,
-                        &format!("{SINUSOID_BYTES_PER_TERM} B per term"),
-                    )
-                    .py()?;
-                Method::Sinusoids(SinusoidOptions { n_terms: terms, ..Default::default() })
-            }
-            other => other,
+        let options = RealizationOptions {
+            method: parse::<Method>(method)?,
+            noise: NoiseOptions { seed, common_noise: common_noise.map(String::from) },
+            signs: parse::<RateSigns>(signs)?,
+            terms,
         };
-        let cfg = Config::new(self.model, self.params, self.airspeed, dt)
-            .method(method)
-            .signs(parse::<RateSigns>(signs)?)
-            .noise(NoiseSource::new(seed, common_noise.unwrap_or(turb::filters::GUST_STREAM)))
-            .check()
+        let bank = options.setup_bytes();
+        crate::limits::limits()
+            .check(
+                &format!("terms {terms}"),
+                bank,
+                &format!("{SINUSOID_BYTES_PER_TERM} B per term"),
+            )
             .py()?;
+        let turbulence =
+            ValidTurbulence { model: self.model, params: self.params, airspeed: self.airspeed };
+        let cfg = options.config(&turbulence, dt, GUST_STREAM).py()?;
         Ok(GustConfig { cfg })
     }
 

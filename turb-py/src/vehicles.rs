@@ -11,10 +11,11 @@ use pyo3::prelude::*;
 use pyo3::types::{PyComplex, PyDict};
 use turb::ade::{BtVariant, Weighting, vehicle_mapping_weighted};
 use turb::ceti::{
-    CETI_STREAM, CetiKind, CetiStream, FirstOrderCeti, NoiseConvention, NoiseSource, UH60_CHANNELS,
-    Uh60Ceti, Uh60Coefficients,
+    CETI_STREAM, CetiKind, CetiOptions, FirstOrderCeti, NoiseConvention, Uh60Condition,
 };
-use turb::vehicles::{Fidelity, LinearVehicle, Stabilization, modes};
+use turb::lti::NoiseOptions;
+use turb::output::RecordOptions;
+use turb::vehicles::{Fidelity, LinearVehicle, Stabilization, VehicleChoice, modes};
 
 /// A linear vehicle model `x' = A x + B delta + Bt x_t`, `y = C x + D delta`: states,
 /// controls and outputs named with their units (ft, ft/s, rad, rad/s, in, ...), the gust
@@ -148,31 +149,9 @@ impl Vehicle {
 pub fn vehicle(py: Python<'_>, spec: &str, fidelity: Option<&str>) -> PyResult<Vehicle> {
     let fidelity = fidelity.map(parse::<Fidelity>).transpose()?;
     let spec = spec.to_string();
-    let inner = py.detach(|| turb::study::vehicles::load(&spec, fidelity)).py()?;
+    let choice = VehicleChoice::parse(&spec, fidelity).py()?;
+    let inner = py.detach(|| choice.load()).py()?;
     Ok(Vehicle { inner })
-}
-
-/// The control histories of a CETI model, sample `k` at `k dt` s.
-fn ceti_stream(
-    model: CetiKind,
-    uh60: Option<Uh60Ceti>,
-    dt: f64,
-    source: NoiseSource,
-    noise: NoiseConvention,
-) -> PyResult<(CetiStream, Vec<String>)> {
-    let (tfs, names) = match (model, uh60) {
-        (CetiKind::Uh60, Some(m)) => {
-            (m.transfer_functions().py()?.to_vec(), UH60_CHANNELS.map(String::from).to_vec())
-        }
-        (CetiKind::Uh60, None) => {
-            return Err(value_error("the uh60 CETI model needs sigma and u0"));
-        }
-        (CetiKind::IrisPlus, _) => (
-            vec![FirstOrderCeti::iris_plus_derived().transfer_function().py()?],
-            vec!["lon".into()],
-        ),
-    };
-    Ok((CetiStream::new(&tfs, dt, (source, 0), noise).py()?, names))
 }
 
 /// `(time, controls, names)`: a CETI control history as `turb ceti` writes it: the UH-60
@@ -199,18 +178,21 @@ pub fn ceti<'py>(
     common_noise: Option<&str>,
 ) -> PyResult<Record<'py>> {
     let model: CetiKind = parse(model)?;
-    let noise: NoiseConvention = parse(noise)?;
-    let coefficients =
-        if alternative { Uh60Coefficients::alternative() } else { Uh60Coefficients::default() };
-    let uh60 = match (sigma, u0) {
-        (Some(s), Some(u)) => Some(Uh60Ceti::new(coefficients, s, u, length).py()?),
-        (None, None) => None,
-        _ => return Err(value_error("give both sigma and u0 (ft/s)")),
+    let options = CetiOptions {
+        condition: Uh60Condition { sigma, u0, length },
+        alternative,
+        record: RecordOptions::new(dt, duration),
+        noise: NoiseOptions { seed, common_noise: common_noise.map(String::from) },
+        convention: parse::<NoiseConvention>(noise)?,
     };
-    let source = NoiseSource::new(seed, common_noise.unwrap_or(CETI_STREAM));
-    let (mut stream, names) = ceti_stream(model, uh60, dt, source, noise)?;
+    if sigma.is_some() != u0.is_some() {
+        return Err(value_error("give both sigma and u0 (ft/s)"));
+    }
+    let ceti = options.check(model, CETI_STREAM).py()?;
+    let names: Vec<String> = ceti.channels().iter().map(|(n, _)| n.to_string()).collect();
     let m = names.len();
     let n = crate::limits::record_samples(duration, dt, 8.0 * (m + 1) as f64)?;
+    let mut stream = ceti.stream(0).py()?;
     let mut values = vec![0.0; n * m];
     py.detach(|| values.chunks_exact_mut(m).for_each(|row| stream.step(row)));
     let time = (0..n).map(|k| k as f64 * dt).collect();
@@ -257,7 +239,7 @@ pub fn ade<'py>(
         Ok(())
     })
     .py()?;
-    let record = turb::study::sources::ade_record(&map, v, variant);
+    let record = turb::ade::records::AdeRecord::new(&map, v, variant);
     let text = serde_json::to_string(&record).map_err(|e| value_error(e.to_string()))?;
     let dict = py.import("json")?.call_method1("loads", (text,))?.cast_into::<PyDict>()?;
     Ok((matrix_array(py, n, 6, gusts)?, dict))
@@ -281,7 +263,7 @@ pub fn iris_ade<'py>(
     if !(dt.is_finite() && dt > 0.0) {
         return Err(value_error(format!("dt must be finite and > 0, got {dt}")));
     }
-    let iris = turb::study::vehicles::load("iris-plus-longitudinal", None).py()?;
+    let iris = turb::vehicles::Preset::IrisPlusLongitudinal.build().py()?;
     let ade = turb::ade::hybrid::IrisAde::new(&iris).py()?;
     let ceti = FirstOrderCeti::iris_plus_derived();
     let g = py.detach(|| ade.map_record(lon, dt, &ceti)).py()?;
@@ -292,7 +274,7 @@ pub fn iris_ade<'py>(
             rows[k * 6 + c] = *v;
         }
     }
-    let record = turb::study::sources::iris_ade_record(&ade);
+    let record = turb::ade::records::IrisAdeRecord::new(&ade);
     let text = serde_json::to_string(&record).map_err(|e| value_error(e.to_string()))?;
     let dict = py.import("json")?.call_method1("loads", (text,))?.cast_into::<PyDict>()?;
     Ok((matrix_array(py, n, 6, rows)?, dict))

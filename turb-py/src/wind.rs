@@ -9,10 +9,11 @@ use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use turb::filters::{Method, RateSigns};
-use turb::spectra::{Exceedance, LengthUnit, Model, Severity, Specification, TurbulenceSpec};
+use turb::lti::NoiseOptions;
+use turb::spectra::{Exceedance, IntensityOptions, LengthUnit, Model, Severity, Specification};
 use turb::wind::{
-    AngleUnit, Axis, FlightPhase, FlightState, GustStart, OneMinusCosine, Shear, ShearLaw,
-    Trajectory, ValidWindConfig, WindConfig as Config, WindSample,
+    AngleUnit, Axis, DiscreteGust, FlightPhase, FlightState, ShearLaw, Trajectory, ValidWindConfig,
+    WindOptions, WindSample,
 };
 
 /// Bytes a record holds per step: the library's sample (about 200 B) and the arrays.
@@ -63,40 +64,38 @@ impl WindConfig {
         common_noise: Option<&str>,
     ) -> PyResult<Self> {
         let units: LengthUnit = parse(units)?;
-        let ft = units.to_feet(1.0);
-        let turbulence = TurbulenceSpec {
+        let intensity = IntensityOptions {
             spec: parse::<Specification>(spec)?,
-            w20: w20.map(|v| v * ft),
+            w20,
             severity: severity.map(parse::<Severity>).transpose()?,
             exceedance: exceedance.map(parse::<Exceedance>).transpose()?,
-            span: span * ft,
-            units: LengthUnit::Feet,
-            ..Default::default()
+            span,
+            units,
         };
-        let mut cfg = Config::new(parse::<Model>(model)?, turbulence, dt);
-        cfg.method = parse::<Method>(method)?;
-        cfg.noise =
-            turb::wind::NoiseSource::new(seed, common_noise.unwrap_or(turb::wind::WIND_STREAM));
-        cfg.signs = parse::<RateSigns>(signs)?;
-        cfg.wind_from_deg = wind_from_deg;
-        cfg.mean_wind_20ft_ft_s = mean_wind.map(|v| v * ft);
-        let law: ShearLaw = parse(shear)?;
-        cfg.shear =
-            Shear::from_law(law, parse::<FlightPhase>(flight_phase)?, shear_exponent).py()?;
-        if let Some(f) = airspeed_floor {
-            cfg.airspeed_floor_ft_s = f * ft;
-        }
-        cfg.gusts = discrete_gusts
-            .iter()
-            .map(|(axis, amplitude, length, start)| {
-                Ok(OneMinusCosine {
-                    axis: parse::<Axis>(axis)?,
-                    amplitude_ft_s: amplitude * ft,
-                    length_ft: length * ft,
-                    start: GustStart::TimeS(*start),
+        let options = WindOptions {
+            mean_wind,
+            wind_direction: wind_from_deg,
+            shear: parse::<ShearLaw>(shear)?,
+            flight_phase: parse::<FlightPhase>(flight_phase)?,
+            shear_exponent,
+            discrete_gust: discrete_gusts
+                .iter()
+                .map(|(axis, amplitude, length, start)| {
+                    Ok(DiscreteGust {
+                        axis: parse::<Axis>(axis)?,
+                        amplitude: *amplitude,
+                        length: *length,
+                        start_s: *start,
+                    })
                 })
-            })
-            .collect::<PyResult<_>>()?;
+                .collect::<PyResult<_>>()?,
+            airspeed_floor,
+            method: parse::<Method>(method)?,
+            noise: NoiseOptions { seed, common_noise: common_noise.map(String::from) },
+            signs: parse::<RateSigns>(signs)?,
+            ..WindOptions::new(parse::<Model>(model)?, intensity)
+        };
+        let cfg = options.config(dt, turb::wind::WIND_STREAM).py()?;
         Ok(Self { inner: cfg.check().py()?, units })
     }
 

@@ -26,7 +26,10 @@ def test_turbulence_errors_carry_the_cli_message(turb_cli, key, value):
     with pytest.raises(ValueError) as e:
         turb.gust("dryden", **kw)
     args = ["gust", "--model", "dryden"] + [x for k, v in kw.items() for x in ("--" + k, v)]
-    assert str(e.value) == cli_message(turb_cli, *args)
+    # The same message, the parameter named as each front end spells it: the keyword in
+    # Python, the flag on the command line.
+    assert str(e.value).startswith(f"{key} must be")
+    assert cli_message(turb_cli, *args) == "--" + str(e.value)
 
 
 def test_names_are_checked_with_the_librarys_message():

@@ -32,6 +32,7 @@ pub mod altitude;
 pub mod description;
 pub mod error;
 pub mod model;
+pub mod options;
 pub mod params;
 pub mod psd;
 pub mod units;
@@ -40,6 +41,9 @@ pub use altitude::{Exceedance, Severity};
 pub use description::TurbulenceSpec;
 pub use error::{Result, SpectraError};
 pub use model::{Component, Model, Specification};
+pub use options::{
+    IntensityOptions, SpectrumOptions, TurbulenceOptions, ValidSpectrum, ValidTurbulence,
+};
 pub use params::TurbulenceParams;
 pub use psd::{Spectra, VON_KARMAN_A_EXACT, VON_KARMAN_A_SPEC, VonKarmanConstant};
 pub use units::LengthUnit;

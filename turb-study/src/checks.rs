@@ -219,11 +219,12 @@ pub fn input_files(s: &Scenario, base: &Path) -> std::result::Result<Vec<PathBuf
     }
     for (k, v) in &s.vehicles {
         if let Some(p) = &v.preset
-            && turb_vehicles::presets::preset(p).is_none()
+            && p.parse::<turb_vehicles::Preset>().is_err()
         {
             return Err(format!(
-                "key 'vehicles.{k}.preset': unknown preset '{}' (uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal)",
-                turb_output::limits::quoted(p)
+                "key 'vehicles.{k}.preset': unknown preset '{}' ({})",
+                turb_output::limits::quoted(p),
+                turb_vehicles::Preset::NAMES.join(", ")
             ));
         }
         if let Some(f) = &v.file {

@@ -7,10 +7,12 @@ use crate::schema::{CetiSource, TheoreticalSource, WelchSpec};
 use crate::series::Signals;
 use serde::Serialize;
 use std::f64::consts::PI;
-use turb_analysis::{Average, Scaling, WelchParams};
-use turb_ceti::{Uh60Ceti, Uh60Coefficients};
-use turb_filters::{GustConfig, Method, NoiseSource, ValidGustConfig};
-use turb_spectra::{Component, LengthUnit, Spectra, TurbulenceParams};
+use turb_analysis::{Average, Scaling, WelchOptions, WelchParams};
+use turb_ceti::{CetiOptions, Uh60Condition, ValidCeti};
+use turb_filters::{Method, NoiseSource, RealizationOptions, ValidGustConfig};
+use turb_lti_sim::NoiseOptions;
+use turb_output::RecordOptions;
+use turb_spectra::{Component, LengthUnit, Spectra, TurbulenceParams, ValidTurbulence};
 
 fn invalid(message: String) -> StudyError {
     StudyError::Invalid(message)
@@ -32,19 +34,34 @@ pub fn airspeed_ft_s(t: &TheoreticalSource) -> Result<f64> {
     t.airspeed_ft_s().map_err(invalid)
 }
 
+/// The checked turbulence of a theoretical source: its model, its parameters and its
+/// airspeed, in feet.
+pub fn turbulence(t: &TheoreticalSource) -> Result<ValidTurbulence> {
+    let params = TurbulenceParams::try_from(t)?;
+    Ok(ValidTurbulence { model: t.model, params, airspeed: airspeed_ft_s(t)? })
+}
+
 /// The analytic spectra of a theoretical source.
 pub fn spectra(t: &TheoreticalSource) -> Result<Spectra> {
     Ok(Spectra::new(t.model, TurbulenceParams::try_from(t)?))
 }
 
-/// The UH-60 CETI model of a CETI source.
-pub fn uh60_ceti(c: &CetiSource) -> Result<Uh60Ceti> {
-    let (Some(s), Some(u0)) = (c.sigma_ft_s, c.u0_ft_s) else {
-        return Err(invalid("the uh60 CETI needs sigma_ft_s and u0_ft_s".into()));
-    };
-    let coeffs =
-        if c.alternative { Uh60Coefficients::alternative() } else { Uh60Coefficients::default() };
-    Uh60Ceti::new(coeffs, s, u0, c.length_ft).context(|| "uh60 CETI".into())
+/// The CETI options of a CETI source on the scenario's grid (`dt_s`, `duration_s`); its
+/// noise is drawn from the source's stream ([`ceti`]).
+pub fn ceti_options(c: &CetiSource, (dt_s, duration_s): (f64, f64)) -> CetiOptions {
+    CetiOptions {
+        condition: Uh60Condition { sigma: c.sigma_ft_s, u0: c.u0_ft_s, length: c.length_ft },
+        alternative: c.alternative,
+        record: RecordOptions::new(dt_s, duration_s),
+        noise: NoiseOptions::default(),
+        convention: c.noise,
+    }
+}
+
+/// The checked CETI model, grid and noise of a CETI source drawing from `noise` (the
+/// source's, [`Scenario::noise_of`](crate::Scenario::noise_of)).
+pub fn ceti(c: &CetiSource, grid: (f64, f64), noise: NoiseSource) -> Result<ValidCeti> {
+    ceti_options(c, grid).check_drawing(c.model, noise).context(|| format!("{} CETI", c.model))
 }
 
 /// The checked generator configuration of a theoretical source with a given method and step,
@@ -55,11 +72,8 @@ pub fn gust_config(
     dt_s: f64,
     noise: NoiseSource,
 ) -> Result<ValidGustConfig> {
-    Ok(GustConfig::new(t.model, TurbulenceParams::try_from(t)?, airspeed_ft_s(t)?, dt_s)
-        .method(method)
-        .signs(t.signs)
-        .noise(noise)
-        .check()?)
+    let options = RealizationOptions { method, signs: t.signs, ..RealizationOptions::default() };
+    Ok(options.config_drawing(&turbulence(t)?, dt_s, noise)?)
 }
 
 /// Gust signals (`n` samples of `u v w p q r`, ft/s and rad/s) of a theoretical source:
@@ -85,15 +99,17 @@ pub fn analytic_psd_hz(t: &TheoreticalSource, c: Component, f_hz: &[f64]) -> Res
 
 /// Welch parameters of the scenario's options at `fs_hz` (density scaling, mean average).
 pub fn welch_params(w: &WelchSpec, fs_hz: f64) -> WelchParams {
-    let mut p = WelchParams::new(fs_hz).nperseg(w.nperseg);
-    if let Some(o) = w.noverlap {
-        p = p.noverlap(o);
-    }
-    if let Some(n) = w.nfft {
-        p = p.nfft(n);
-    }
-    p = p.window(w.window).detrend(w.detrend);
-    p.scaling(Scaling::Density).average(Average::Mean)
+    let options = WelchOptions {
+        fs: None,
+        nperseg: w.nperseg,
+        noverlap: w.noverlap,
+        nfft: w.nfft,
+        window: w.window,
+        detrend: w.detrend,
+        scaling: Scaling::Density,
+        average: Average::Mean,
+    };
+    options.params_at(fs_hz)
 }
 
 /// The Welch options as recorded beside each PSD file (`<series>_psd.json`).

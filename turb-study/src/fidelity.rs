@@ -125,8 +125,8 @@ pub fn ceti_ade_fidelity(
     let dt = s.scenario.dt_s;
     let n = crate::checks::samples(s).map_err(StudyError::Invalid)?;
     let wp = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?;
-    let channels: Vec<String> =
-        crate::sources::ceti_channels(c).iter().map(|(name, _)| name.to_string()).collect();
+    let ceti = crate::convert::ceti(c, (dt, s.scenario.duration_s), noise)?;
+    let channels: Vec<String> = ceti.channels().iter().map(|(name, _)| name.to_string()).collect();
     let models: Vec<LevelModel> = f
         .levels
         .iter()
@@ -140,7 +140,7 @@ pub fn ceti_ade_fidelity(
         .par_iter()
         .map(|&(i, r)| {
             stop.check()?;
-            run_one(&models[i], c, (dt, n), (noise, r as u64), &wp)
+            run_one(&models[i], (c, &ceti), r as u64, &wp)
                 .context(|| format!("{} at {}, realization {r}", f.preset, models[i].level))
         })
         .collect::<Result<_>>()?;
@@ -230,12 +230,11 @@ fn max_pq_column_entry(v: &LinearVehicle) -> f64 {
 /// One realization at one level.
 fn run_one(
     m: &LevelModel,
-    c: &CetiSource,
-    (dt, n): (f64, usize),
-    noise: (turb_lti_sim::NoiseSource, u64),
+    (c, valid): (&CetiSource, &turb_ceti::ValidCeti),
+    realization: u64,
     wp: &ValidWelch,
 ) -> Result<Run> {
-    let (ceti, _) = crate::sources::ceti(c, (dt, n), noise)?;
+    let (ceti, _) = crate::sources::ceti(c, valid, realization)?;
     let ceti_resp = m.closed.control_response(&all_inputs(m, &ceti)?)?;
     let mut ceti_rms = [0.0; 6];
     let mut ceti_psd = Vec::new();

@@ -224,7 +224,8 @@ impl Plan {
                         (ser.wind, record)
                     })
                 }
-                Source::Ceti(c) => sources::ceti(c, (dt, n), (noise, 0)),
+                Source::Ceti(c) => crate::convert::ceti(c, (dt, s.scenario.duration_s), noise)
+                    .and_then(|valid| sources::ceti(c, &valid, 0)),
                 Source::Hybrid(h) => {
                     let target = h.calibrate_to.as_deref().map(|t| match &s.sources[t] {
                         Source::Theoretical(th) => (t, th),

@@ -25,9 +25,5 @@ pub fn shared_channels(a: &Signals, b: &Signals) -> Vec<String> {
 
 /// A series as the table it is written as: `time` (s), then the channels.
 pub fn table(s: &Signals) -> Table {
-    let mut names = vec!["time".to_string()];
-    names.extend(s.names().iter().cloned());
-    let mut cols = vec![s.time_s()];
-    cols.extend(s.iter().map(|(_, _, c)| c.to_vec()));
-    Table::new(names, cols)
+    Table::from_signals(s)
 }

@@ -2,25 +2,26 @@
 //! histories (UH-60, Iris+), the Hybrid model, and the ADE mappings of CETI histories through
 //! a vehicle. Each returns its series and its record in `summary.json`.
 
-use crate::convert::{gust_config, spectra, uh60_ceti};
+use crate::convert::{gust_config, spectra};
 use crate::error::{Context, Result, Stop, StudyError};
 use crate::schema::{AdeSource, CetiSource, FitUnits, HybridSource, TheoreticalSource, WindSource};
 use crate::series::{Signals, gusts};
 use crate::summary::{
-    AdeRecord, CetiRecord, EnsembleComponent, EnsembleRecord, HybridRecord, IrisAdeRecord,
-    MappingDiagnostics, NormalizedEnsemble, SourceRecord, TheoreticalRecord, WindRecord,
+    CetiRecord, EnsembleComponent, EnsembleRecord, HybridRecord, NormalizedEnsemble, SourceRecord,
+    TheoreticalRecord, WindRecord,
 };
 use std::path::Path;
-use turb_ceti::{CetiKind, FirstOrderCeti, UH60_CHANNELS, Uh60Ceti, Uh60Coefficients};
+use turb_ade::records::{AdeRecord, IrisAdeRecord};
+use turb_ceti::{CetiModel, FirstOrderCeti, Uh60Ceti, Uh60Coefficients, ValidCeti};
 use turb_ensemble::EnsembleConfig;
 use turb_filters::{NoiseSource, ValidGustConfig};
 use turb_output::Table;
 use turb_output::limits::Limits;
-use turb_spectra::{Component, LengthUnit, TurbulenceParams, TurbulenceSpec};
+use turb_spectra::{Component, IntensityOptions, LengthUnit, TurbulenceParams};
 use turb_vehicles::LinearVehicle;
 use turb_wind::{
-    FlightState, GustStart, OneMinusCosine, Shear, TRAJECTORY_COLUMNS, Trajectory, ValidWindConfig,
-    WindConfig, WindSample,
+    DiscreteGust, FlightState, TRAJECTORY_COLUMNS, Trajectory, ValidWindConfig, WindConfig,
+    WindOptions, WindSample,
 };
 
 /// A theoretical source: `n` samples at `dt_s` of its method, with the analytic standard
@@ -91,56 +92,37 @@ fn ensemble(
     Ok(EnsembleRecord { realizations, samples: n, components })
 }
 
-/// The channels of a CETI source with their units: `lat lon ped col` in inches (UH-60), or
-/// `lon` in rad/s (Iris+).
-pub fn ceti_channels(c: &CetiSource) -> Vec<(&'static str, &'static str)> {
-    match c.model {
-        CetiKind::Uh60 => UH60_CHANNELS.map(|c| (c, "in")).to_vec(),
-        CetiKind::IrisPlus => vec![("lon", "rad/s")],
-    }
-}
-
 /// A CETI source: the control histories of the UH-60 (four channels, in) or the Iris+
-/// (`lon`, rad/s) CETI model driven by white noise of the source's convention.
-/// The CETI source's record is realization `realization` of `noise` (0 for the scenario's
-/// series; the fidelity study draws the others).
+/// (`lon`, rad/s) CETI model driven by white noise of the source's convention, as `valid`
+/// ([`crate::convert::ceti`]) checked them. The record is realization `realization` of the
+/// source's noise (0 for the scenario's series; the fidelity study draws the others).
 pub fn ceti(
     c: &CetiSource,
-    (dt_s, n): (f64, usize),
-    (noise, realization): (NoiseSource, u64),
+    valid: &ValidCeti,
+    realization: u64,
 ) -> Result<(Signals, SourceRecord)> {
     let convention = c.noise.name().to_string();
-    let (tfs, channels, info) = if c.model == CetiKind::Uh60 {
-        let m = uh60_ceti(c)?;
-        let tfs = m.transfer_functions().context(|| "uh60 CETI".into())?.to_vec();
-        let info = CetiRecord::Uh60 {
+    let predicted_rms = || -> Result<f64> { Ok(valid.predicted_variance()?[0].sqrt()) };
+    let info = match &valid.model {
+        CetiModel::Uh60(m) => CetiRecord::Uh60 {
             model: "uh60".into(),
             sigma_ft_s: c.sigma_ft_s,
             u0_ft_s: c.u0_ft_s,
             length_ft: c.length_ft,
             cyclic_rms_closed_form_in: m.cyclic_rms_closed_form(),
-            cyclic_rms_predicted_in: turb_ceti::predicted_variance(&tfs[..1], dt_s, c.noise)?[0]
-                .sqrt(),
+            cyclic_rms_predicted_in: predicted_rms()?,
             noise: convention,
-        };
-        (tfs, ceti_channels(c), info)
-    } else {
-        let m = FirstOrderCeti::iris_plus_derived();
-        let tf = m.transfer_function().context(|| "iris-plus CETI".into())?;
-        let info = CetiRecord::IrisPlus {
+        },
+        CetiModel::IrisPlus(m) => CetiRecord::IrisPlus {
             model: "iris-plus".into(),
             gain: m.gain,
             break_rad_s: m.break_rad_s,
             rms_closed_form: m.gain / (2.0 * m.break_rad_s).sqrt(),
-            rms_predicted: turb_ceti::predicted_variance(std::slice::from_ref(&tf), dt_s, c.noise)?
-                [0]
-            .sqrt(),
+            rms_predicted: predicted_rms()?,
             noise: convention,
-        };
-        (vec![tf], ceti_channels(c), info)
+        },
     };
-    let h = turb_ceti::record(&tfs, &channels, dt_s, n, (noise, realization), c.noise)
-        .context(|| "CETI".into())?;
+    let h = valid.record(realization).context(|| "CETI".into())?;
     Ok((h, SourceRecord::Ceti(info)))
 }
 
@@ -153,13 +135,9 @@ pub fn hybrid(
     calibrate: Option<(&str, &TheoreticalSource)>,
     (dt_s, n, noise): (f64, usize, NoiseSource),
 ) -> Result<(Signals, SourceRecord)> {
-    let iris = crate::vehicles::load("iris-plus-longitudinal", None)?;
-    let uh60 = crate::vehicles::load("uh60", None)?;
     let c = Uh60Ceti::new(Uh60Coefficients::default(), h.sigma_ft_s, h.u0_ft_s, h.length_ft)
         .context(|| k.into())?;
-    let m =
-        turb_ade::hybrid::HybridModel::new(&iris, FirstOrderCeti::iris_plus_derived(), &uh60, c)
-            .context(|| k.into())?;
+    let m = turb_ade::hybrid::HybridModel::thesis(c).context(|| k.into())?;
     let (scale, basis) = match (h.lateral_scale, calibrate) {
         (Some(x), _) => (x, "given".to_string()),
         (None, Some((name, t))) => {
@@ -181,30 +159,6 @@ pub fn hybrid(
         iris_break_rad_s: m.iris.break_rad_s,
     });
     Ok((g, info))
-}
-
-/// The diagnostics of an ADE mapping `x_g = M delta` (`<source>_diagnostics.json`, and
-/// `turb ade --diagnostics`): singular values of the weighted gust matrix, rank, tolerance,
-/// condition number, relative residual, weights, `M` by rows, and warnings.
-pub fn mapping_diagnostics(
-    map: &turb_ade::AdeMapping,
-    rows: &[&str],
-    cols: &[&str],
-) -> MappingDiagnostics {
-    let names = |list: &[&str]| list.iter().map(|s| s.to_string()).collect();
-    MappingDiagnostics {
-        singular_values: map.pinv.singular_values.clone(),
-        rank: map.pinv.rank,
-        tolerance: map.pinv.tolerance,
-        condition_number: map.condition_number,
-        residual: map.residual,
-        weighting: map.weighting.name().into(),
-        row_weights: map.weights.clone(),
-        mapping: turb_lti_sim::matrix::to_rows(&map.mapping),
-        mapping_rows: names(rows),
-        mapping_columns: names(cols),
-        warnings: map.warnings.clone(),
-    }
 }
 
 /// An ADE source: the CETI series `ceti` mapped to gusts through vehicle `v`'s gust matrix;
@@ -240,24 +194,8 @@ pub fn ade(
         }
     }
     let g = map.map_signals(ceti, v.gust_units()).context(|| k.into())?;
-    let info = ade_record(&map, v, a.bt);
+    let info = AdeRecord::new(&map, v, a.bt);
     Ok((g, info, map.pinv.singular_values.clone()))
-}
-
-/// The record of the ADE mapping `map` of vehicle `v` through the gust matrix `bt`: its
-/// diagnostics (rows `u_t .. r_t`, columns the vehicle's controls), the variant and the
-/// vehicle; the same in a study's summary, `turb ade --diagnostics` and Python's `turb.ade`.
-pub fn ade_record(
-    map: &turb_ade::AdeMapping,
-    v: &LinearVehicle,
-    bt: turb_ade::BtVariant,
-) -> AdeRecord {
-    let cols = v.input_names();
-    AdeRecord {
-        diagnostics: mapping_diagnostics(map, &["u_t", "v_t", "w_t", "p_t", "q_t", "r_t"], &cols),
-        bt,
-        vehicle: v.name().into(),
-    }
 }
 
 /// The Iris ADE of an `iris-plus` CETI source's record ([`turb_ade::hybrid::IrisAde`], the
@@ -274,21 +212,7 @@ pub fn iris_ade(
     let ade = turb_ade::hybrid::IrisAde::new(v).context(|| k.into())?;
     let g =
         ade.map_record(lon, c.dt_s(), &FirstOrderCeti::iris_plus_derived()).context(|| k.into())?;
-    Ok((g, SourceRecord::IrisAde(iris_ade_record(&ade))))
-}
-
-/// The record of an Iris ADE: its gains, lag and the mapping's diagnostics; the same in a
-/// scenario's summary, `turb ade --ceti iris-plus --diagnostics` and Python's `turb.iris_ade`.
-pub fn iris_ade_record(ade: &turb_ade::hybrid::IrisAde) -> IrisAdeRecord {
-    IrisAdeRecord {
-        u_per_delta: ade.u_per_delta,
-        q_per_delta: ade.q_per_delta,
-        lag_per_s: ade.lag_per_s,
-        singular_values: ade.map.pinv.singular_values.clone(),
-        rank: ade.map.pinv.rank,
-        residual: ade.map.residual,
-        warnings: ade.map.warnings.clone(),
-    }
+    Ok((g, SourceRecord::IrisAde(IrisAdeRecord::new(&ade))))
 }
 
 /// The two series of a wind source: the body-axis wind `u v w p q r` (ft/s, rad/s) and
@@ -382,42 +306,42 @@ fn trajectory(w: &WindSource, base: &Path) -> Result<Trajectory> {
         .map_err(|e| StudyError::Invalid(format!("{shown}: {e}")))
 }
 
-/// The environment's configuration of a wind source.
+/// The environment's configuration of a wind source ([`WindOptions`], every key in ft).
 pub(crate) fn wind_config(
     w: &WindSource,
     dt_s: f64,
     noise: NoiseSource,
 ) -> std::result::Result<WindConfig, turb_wind::WindError> {
-    let turbulence = TurbulenceSpec {
+    let intensity = IntensityOptions {
         spec: w.spec,
         w20: w.w20_ft_s,
         severity: w.severity,
         exceedance: w.exceedance,
         span: w.span_ft,
         units: LengthUnit::Feet,
-        ..Default::default()
     };
-    let mut cfg = WindConfig::new(w.model, turbulence, dt_s);
-    cfg.method = w.method;
-    cfg.noise = noise;
-    cfg.signs = w.signs;
-    cfg.wind_from_deg = w.wind_from_deg;
-    cfg.mean_wind_20ft_ft_s = w.mean_wind_ft_s;
-    cfg.shear = Shear::from_law(w.shear, w.flight_phase, w.shear_exponent)?;
-    if let Some(floor) = w.airspeed_floor_ft_s {
-        cfg.airspeed_floor_ft_s = floor;
-    }
-    cfg.gusts = w
-        .discrete_gusts
-        .iter()
-        .map(|g| OneMinusCosine {
-            axis: g.axis,
-            amplitude_ft_s: g.amplitude_ft_s,
-            length_ft: g.length_ft,
-            start: GustStart::TimeS(g.start_s),
-        })
-        .collect();
-    Ok(cfg)
+    let options = WindOptions {
+        mean_wind: w.mean_wind_ft_s,
+        wind_direction: w.wind_from_deg,
+        shear: w.shear,
+        flight_phase: w.flight_phase,
+        shear_exponent: w.shear_exponent,
+        discrete_gust: w
+            .discrete_gusts
+            .iter()
+            .map(|g| DiscreteGust {
+                axis: g.axis,
+                amplitude: g.amplitude_ft_s,
+                length: g.length_ft,
+                start_s: g.start_s,
+            })
+            .collect(),
+        airspeed_floor: w.airspeed_floor_ft_s,
+        method: w.method,
+        signs: w.signs,
+        ..WindOptions::new(w.model, intensity)
+    };
+    options.config_drawing(dt_s, noise)
 }
 
 /// What the environment did along the path.

@@ -335,64 +335,7 @@ pub struct HybridRecord {
     pub iris_break_rad_s: f64,
 }
 
-/// The diagnostics of an ADE mapping `x_g = M delta` (`<source>_diagnostics.json`, `turb
-/// ade --diagnostics`).
-#[derive(Debug, Clone, Serialize, PartialEq)]
-pub struct MappingDiagnostics {
-    /// Singular values of the (weighted) gust matrix.
-    pub singular_values: Vec<f64>,
-    /// Numerical rank.
-    pub rank: usize,
-    /// Rank tolerance on the singular values.
-    pub tolerance: f64,
-    /// Largest over smallest kept singular value.
-    pub condition_number: f64,
-    /// Relative residual `||Bt M - B|| / ||B||` (of the weighted fit).
-    pub residual: f64,
-    /// Row weighting.
-    pub weighting: String,
-    /// The row weights (1 without weighting).
-    pub row_weights: Vec<f64>,
-    /// `M` by rows.
-    pub mapping: Vec<Vec<f64>>,
-    /// Names of the rows of `M` (gusts).
-    pub mapping_rows: Vec<String>,
-    /// Names of the columns of `M` (controls).
-    pub mapping_columns: Vec<String>,
-    /// Warnings (rank deficiency, a large residual).
-    pub warnings: Vec<String>,
-}
-
-/// An ADE source: the mapping's diagnostics, the gust-matrix variant and the vehicle.
-#[derive(Debug, Clone, Serialize, PartialEq)]
-pub struct AdeRecord {
-    /// The mapping's diagnostics.
-    #[serde(flatten)]
-    pub diagnostics: MappingDiagnostics,
-    /// The gust-matrix variant.
-    pub bt: turb_ade::BtVariant,
-    /// Vehicle model name.
-    pub vehicle: String,
-}
-
-/// The Iris longitudinal ADE of a CETI source.
-#[derive(Debug, Clone, Serialize, PartialEq)]
-pub struct IrisAdeRecord {
-    /// `u_t` per lagged input.
-    pub u_per_delta: f64,
-    /// `q_t` per lagged input.
-    pub q_per_delta: f64,
-    /// Actuator lag, 1/s.
-    pub lag_per_s: f64,
-    /// Singular values of the gust matrix.
-    pub singular_values: Vec<f64>,
-    /// Numerical rank.
-    pub rank: usize,
-    /// Relative residual.
-    pub residual: f64,
-    /// Warnings.
-    pub warnings: Vec<String>,
-}
+pub use turb_ade::records::{AdeRecord, IrisAdeRecord, MappingDiagnostics};
 
 /// A study's record in `summary.json` (one shape per study kind, untagged).
 #[derive(Debug, Clone, Serialize, PartialEq)]

@@ -2,7 +2,7 @@
 //! names that exist, known options, file names that do not collide.
 
 use crate::checks;
-use crate::convert::{gust_config, uh60_ceti, welch_params};
+use crate::convert::{ceti_options, gust_config, welch_params};
 use crate::schema::{self, FigureKind, Scenario};
 use turb_ceti::CetiKind;
 use turb_spectra::TurbulenceParams;
@@ -186,9 +186,15 @@ fn sources(s: &Scenario, r: &Refs) -> Check {
                 }
             }
             schema::Source::Ceti(c) => {
-                if c.model == CetiKind::Uh60 {
-                    uh60_ceti(c).map_err(|e| format!("key 'sources.{k}': {e}"))?;
+                if c.model == CetiKind::Uh60 && (c.sigma_ft_s.is_none() || c.u0_ft_s.is_none()) {
+                    return Err(format!(
+                        "key 'sources.{k}': the uh60 CETI needs sigma_ft_s and u0_ft_s"
+                    ));
                 }
+                let grid = (s.scenario.dt_s, s.scenario.duration_s);
+                ceti_options(c, grid)
+                    .model(c.model)
+                    .map_err(|e| format!("key 'sources.{k}': {} CETI: {e}", c.model))?;
             }
             schema::Source::Ade(a) => {
                 r.source(format!("sources.{k}.ceti"), &a.ceti)?;
@@ -336,11 +342,11 @@ fn fidelity_study(k: &str, f: &schema::FidelityStudy, s: &Scenario) -> Check {
         Some(schema::Source::Ceti(_)) => {}
         _ => return Err(format!("key 'studies.{k}.ceti': '{}' is not a CETI source", f.ceti)),
     }
-    if !crate::vehicles::PRESET_NAMES.split(", ").any(|p| p == f.preset) {
+    if f.preset.parse::<turb_vehicles::Preset>().is_err() {
         return Err(format!(
             "key 'studies.{k}.preset': '{}' is not a preset ({})",
-            f.preset,
-            crate::vehicles::PRESET_NAMES
+            turb_output::limits::quoted(&f.preset),
+            turb_vehicles::Preset::NAMES.join(", ")
         ));
     }
     let listed = |key: &str, n: usize| {

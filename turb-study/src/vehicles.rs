@@ -6,37 +6,17 @@ use crate::schema::VehicleSpec;
 use crate::summary::{Eigenvalue, VehicleSummary};
 use std::path::Path;
 use turb_lti_sim::matrix::to_rows;
-use turb_output::limits::{MAX_SMALL_FILE_BYTES, read_text};
-use turb_vehicles::{Fidelity, LinearVehicle, modes, presets};
-
-/// The preset names, for messages.
-pub const PRESET_NAMES: &str = "uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal";
+use turb_vehicles::{Fidelity, LinearVehicle, VehicleChoice, modes};
 
 /// A vehicle from a preset name at a fidelity level (default quasi-static) or from a `.json`
 /// or `.toml` model file (no level: a file is the model it holds), read through
-/// [`MAX_SMALL_FILE_BYTES`].
+/// [`turb_output::limits::MAX_SMALL_FILE_BYTES`] ([`VehicleChoice`]).
 pub fn load(spec: &str, fidelity: Option<Fidelity>) -> Result<LinearVehicle> {
-    let level = fidelity.unwrap_or_default();
-    if let Some(v) = presets::preset_at(spec, level) {
-        return v.context(|| format!("preset {spec}"));
+    let choice = VehicleChoice::parse(spec, fidelity)?;
+    match choice {
+        VehicleChoice::Preset(..) => choice.load().context(|| format!("preset {spec}")),
+        VehicleChoice::File(_) => Ok(choice.load()?),
     }
-    if fidelity.is_some() {
-        return Err(StudyError::Invalid(format!(
-            "{spec}: a fidelity level applies to presets (uh60, nasa-quad, nasa-quad-rpm, iris-plus), not to model files"
-        )));
-    }
-    let ext = Path::new(spec).extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
-    if !matches!(ext.as_deref(), Some("toml" | "json")) {
-        return Err(StudyError::Invalid(format!(
-            "{spec}: not a preset ({PRESET_NAMES}) nor a .json or .toml file"
-        )));
-    }
-    let text = read_text(spec, MAX_SMALL_FILE_BYTES, "the bound of a vehicle file")?;
-    let parsed = match ext.as_deref() {
-        Some("toml") => LinearVehicle::from_toml(&text),
-        _ => LinearVehicle::from_json(&text),
-    };
-    parsed.map_err(|e| StudyError::Format { path: spec.into(), message: e.to_string() })
 }
 
 /// A vehicle of a study, open and closed loop.

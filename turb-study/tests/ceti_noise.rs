@@ -14,7 +14,9 @@ fn unit_variance_samples_scale_the_ceti_by_the_root_of_the_step() {
     let s = turb_study::parse(text, "s.toml").unwrap();
     let results = Plan::resolve(s.clone(), Path::new(".")).unwrap().execute(&mut |_| {}).unwrap();
     let turb_study::schema::Source::Ceti(c) = &s.sources["b"] else { panic!() };
-    let tfs = turb_study::convert::uh60_ceti(c).unwrap().transfer_functions().unwrap();
+    let grid = (s.scenario.dt_s, s.scenario.duration_s);
+    let options = turb_study::convert::ceti_options(c, grid);
+    let tfs = options.model(c.model).unwrap().transfer_functions().unwrap();
     let n = results.summary.samples;
     let channels = turb_ceti::UH60_CHANNELS.map(|c| (c, "in"));
     let oracle = turb_ceti::record(

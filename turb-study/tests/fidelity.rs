@@ -190,7 +190,9 @@ fn expected_mean_square(text: &str, duration_s: f64) -> Vec<(String, f64)> {
     use turb_lti_sim::{Matrix, StateSpace, solve_continuous_lyapunov};
     let s = turb_study::parse(text, "s.toml").unwrap();
     let turb_study::schema::Source::Ceti(c) = &s.sources["ceti"] else { panic!() };
-    let tfs = turb_study::convert::uh60_ceti(c).unwrap().transfer_functions().unwrap();
+    let grid = (s.scenario.dt_s, s.scenario.duration_s);
+    let options = turb_study::convert::ceti_options(c, grid);
+    let tfs = options.model(c.model).unwrap().transfer_functions().unwrap();
     let parts: Vec<StateSpace> = tfs.iter().map(|tf| tf.to_state_space().unwrap()).collect();
     let nc: usize = parts.iter().map(|p| p.n_states()).sum();
     let (mut a, mut b, mut cm) =

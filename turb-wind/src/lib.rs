@@ -30,6 +30,7 @@ pub mod environment;
 pub mod error;
 pub mod frames;
 pub mod gust;
+pub mod options;
 pub mod shear;
 pub mod trajectory;
 
@@ -39,6 +40,7 @@ pub use environment::{
 };
 pub use error::{Result, WindError};
 pub use gust::{Axis, GustStart, OneMinusCosine, TimedGust, one_minus_cosine};
+pub use options::{DiscreteGust, WindOptions};
 pub use shear::{DEFAULT_POWER_EXPONENT, FlightPhase, SHEAR_BAND_FT, Shear, ShearLaw};
 pub use trajectory::{AngleUnit, TRAJECTORY_COLUMNS, Trajectory};
 pub use turb_names::ParseNameError;

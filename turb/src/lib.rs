@@ -64,6 +64,7 @@ pub mod prelude {
     pub use turb_ceti::{FirstOrderCeti, NoiseConvention, Uh60Ceti, Uh60Coefficients};
     pub use turb_filters::{GustConfig, Method, RateSigns};
     pub use turb_lti_sim::{Interpolation, StateSpace, TransferFunction, lsim_signals};
+    pub use turb_names::Params;
     pub use turb_signals::Signals;
     pub use turb_spectra::{
         Component, Exceedance, LengthUnit, Model, Severity, Specification, Spectra,
@@ -83,6 +84,9 @@ pub enum Error {
     /// A name that is not one of an option's names.
     #[error(transparent)]
     Name(#[from] turb_names::ParseNameError),
+    /// A parameter outside its valid range (raised where no crate's error wraps it).
+    #[error(transparent)]
+    Parameter(#[from] turb_names::InvalidParameter),
     /// A turbulence parameter or description.
     #[error(transparent)]
     Spectra(#[from] turb_spectra::SpectraError),

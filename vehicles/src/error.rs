@@ -17,6 +17,15 @@ pub enum VehicleError {
     /// The file could not be parsed (unknown field, syntax).
     #[error("{0}")]
     Parse(String),
+    /// A model file could not be read (`io`: the file system refused it) or parsed.
+    #[error("{message}")]
+    File {
+        /// What went wrong, naming the file.
+        message: String,
+        /// Whether the file system refused it (missing, unreadable, not a regular file),
+        /// rather than its content.
+        io: bool,
+    },
     /// An error from the linear-systems layer.
     #[error(transparent)]
     Lti(#[from] turb_lti_sim::LtiError),

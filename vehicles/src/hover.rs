@@ -24,6 +24,24 @@ use crate::vehicle_file::VehicleFile;
 use std::collections::BTreeMap;
 use turb_lti_sim::Matrix;
 
+/// What a model's provenance says before its fidelity level (`Fidelity: full (..`), which
+/// [`LinearVehicle::recorded_fidelity`] reads back (a model file keeps its provenance).
+pub const FIDELITY_MARK: &str = "Fidelity: ";
+
+/// The fidelity a model records.
+impl LinearVehicle {
+    /// The fidelity level its provenance records (a preset built at a level writes
+    /// [`FIDELITY_MARK`]` <level> (`; a model file keeps the
+    /// provenance it was written with), or `None` (a file without it).
+    pub fn recorded_fidelity(&self) -> Option<Fidelity> {
+        self.provenance()
+            .split(FIDELITY_MARK)
+            .nth(1)
+            .and_then(|rest| rest.split([' ', '(']).next())
+            .and_then(|l| l.parse().ok())
+    }
+}
+
 /// Mass properties (weight in lb, inertias in slug ft^2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -154,7 +172,7 @@ impl HoverParts {
     ) -> Result<LinearVehicle> {
         let n = kept.len();
         let rows = |m: &Matrix| turb_lti_sim::matrix::to_rows(m);
-        let mut provenance = format!("{} Fidelity: {level} ({n} states", self.provenance);
+        let mut provenance = format!("{} {FIDELITY_MARK}{level} ({n} states", self.provenance);
         for r in &self.rotors {
             provenance.push_str(&format!(
                 "; {}: {}",

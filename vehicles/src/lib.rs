@@ -14,6 +14,7 @@
 
 #![warn(missing_docs)]
 
+pub mod choice;
 pub mod descriptor;
 pub mod dynamics;
 pub mod error;
@@ -24,10 +25,12 @@ pub mod rotor;
 pub mod stabilize;
 pub mod vehicle_file;
 
+pub use choice::{VehicleChoice, VehicleModelOptions};
 pub use dynamics::{Actuation, Fidelity, StateKind};
 pub use error::{Result, VehicleError};
 pub use hover::{Airframe, Gearing, Helicopter, HoverParts, Multirotor, RotorControl};
 pub use model::{BODY_STATE_UNITS, BODY_STATES, GUST_NAMES, GUST_SIGNALS, LinearVehicle};
+pub use presets::Preset;
 pub use rotor::{RotorParams, Spin};
 pub use stabilize::{Mode, Stabilization, modes, stabilize_mirror};
 pub use vehicle_file::VehicleFile;

@@ -197,48 +197,88 @@ pub fn nasa_quad_rpm() -> Result<LinearVehicle> {
     nasa_quad_params(RotorControl::Rpm).linearize()
 }
 
-/// A preset by name: `uh60`, `nasa-quad`, `nasa-quad-rpm`, `iris-plus`, and
-/// `iris-plus-longitudinal` (the thesis's 4-state model from `iris-plus`, M_q = 0, lag
-/// 20 1/s, delay 0.02 s: assumed values, the identified ones are not available).
-pub fn preset(name: &str) -> Option<Result<LinearVehicle>> {
-    Some(match name {
-        "uh60" => uh60(),
-        "nasa-quad" => nasa_quad(),
-        "nasa-quad-rpm" => nasa_quad_rpm(),
-        "iris-plus" => iris_plus(),
-        "iris-plus-longitudinal" => {
-            iris_plus().and_then(|h| iris_longitudinal(&h, Some(0.0), 20.0, 0.02))
+/// The preset vehicles: hover models from rotor physics (`docs/vehicles.md`), each with its
+/// provenance. Their names are written once, here ([`Preset::NAMES`]): the command line, the
+/// scenario schema and Python take these.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Preset {
+    /// The UH-60 class single-main-rotor helicopter with tail rotor.
+    Uh60,
+    /// The NASA quadrotor, collective-pitch control.
+    NasaQuad,
+    /// The NASA quadrotor, RPM control.
+    NasaQuadRpm,
+    /// An Iris+ class small quadrotor, RPM control.
+    IrisPlus,
+    /// The thesis's 4-state longitudinal Iris+ model from `iris-plus` (M_q = 0, lag 20 1/s,
+    /// delay 0.02 s: assumed values, the identified ones are not available).
+    IrisPlusLongitudinal,
+}
+
+turb_names::names!(Preset, "preset", {
+    Uh60 => "uh60",
+    NasaQuad => "nasa-quad",
+    NasaQuadRpm => "nasa-quad-rpm",
+    IrisPlus => "iris-plus",
+    IrisPlusLongitudinal => "iris-plus-longitudinal",
+});
+
+impl Preset {
+    /// The quasi-static hover model.
+    pub fn build(self) -> Result<LinearVehicle> {
+        match self {
+            Preset::Uh60 => uh60(),
+            Preset::NasaQuad => nasa_quad(),
+            Preset::NasaQuadRpm => nasa_quad_rpm(),
+            Preset::IrisPlus => iris_plus(),
+            Preset::IrisPlusLongitudinal => {
+                iris_plus().and_then(|h| iris_longitudinal(&h, Some(0.0), 20.0, 0.02))
+            }
         }
-        _ => return None,
-    })
+    }
+
+    /// The rotor model every fidelity level is derived from; `None` for
+    /// `iris-plus-longitudinal`, which has none.
+    pub fn parts(self) -> Option<Result<HoverParts>> {
+        Some(match self {
+            Preset::Uh60 => uh60_params().parts(),
+            Preset::NasaQuad => nasa_quad_params(RotorControl::Collective).parts(),
+            Preset::NasaQuadRpm => nasa_quad_params(RotorControl::Rpm).parts(),
+            Preset::IrisPlus => iris_plus_params().parts(),
+            Preset::IrisPlusLongitudinal => return None,
+        })
+    }
+
+    /// The model at a fidelity level; `iris-plus-longitudinal` exists at `quasi-static` only.
+    pub fn at(self, level: Fidelity) -> Result<LinearVehicle> {
+        if level == Fidelity::QuasiStatic {
+            return self.build();
+        }
+        match self.parts() {
+            Some(parts) => parts.and_then(|p| p.at(level)),
+            None => Err(VehicleError::Field {
+                field: "fidelity",
+                problem: format!(
+                    "{self} is the thesis's 4-state model: quasi-static only, not {level}"
+                ),
+            }),
+        }
+    }
 }
 
-/// The rotor model of a physical preset (`uh60`, `nasa-quad`, `nasa-quad-rpm`,
-/// `iris-plus`), from which every fidelity level is derived.
+/// A preset by name ([`Preset`]'s names), quasi-static; `None` for another name.
+pub fn preset(name: &str) -> Option<Result<LinearVehicle>> {
+    name.parse::<Preset>().ok().map(Preset::build)
+}
+
+/// The rotor model of a physical preset by name ([`Preset::parts`]).
 pub fn preset_parts(name: &str) -> Option<Result<HoverParts>> {
-    Some(match name {
-        "uh60" => uh60_params().parts(),
-        "nasa-quad" => nasa_quad_params(RotorControl::Collective).parts(),
-        "nasa-quad-rpm" => nasa_quad_params(RotorControl::Rpm).parts(),
-        "iris-plus" => iris_plus_params().parts(),
-        _ => return None,
-    })
+    name.parse::<Preset>().ok().and_then(Preset::parts)
 }
 
-/// A preset at a fidelity level; `iris-plus-longitudinal` exists at `quasi-static` only.
+/// A preset by name at a fidelity level ([`Preset::at`]); `None` for another name.
 pub fn preset_at(name: &str, level: Fidelity) -> Option<Result<LinearVehicle>> {
-    if name == "iris-plus-longitudinal" && level != Fidelity::QuasiStatic {
-        return Some(Err(VehicleError::Field {
-            field: "fidelity",
-            problem: format!(
-                "iris-plus-longitudinal is the thesis's 4-state model: quasi-static only, not {level}"
-            ),
-        }));
-    }
-    if level == Fidelity::QuasiStatic {
-        return preset(name);
-    }
-    preset_parts(name).map(|p| p.and_then(|p| p.at(level)))
+    name.parse::<Preset>().ok().map(|p| p.at(level))
 }
 
 /// An Iris+ class small quadrotor, RPM-controlled. Retail specifications: about 1.28 kg,

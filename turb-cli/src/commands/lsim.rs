@@ -2,13 +2,10 @@
 
 use crate::error::{CliError, Result};
 use crate::model_io::read_model;
-use crate::output::TableOutput;
-use crate::output::{Output, RecordWriter, TABLE_EXTENSIONS};
 use clap::Args;
-use turb_lti_sim::{Interpolation, LsimStepper, StateSpace, lsim};
-use turb_output::Format;
-use turb_output::Table;
-use turb_output::limits::Limits;
+use turb::lti::{Interpolation, LsimStepper, StateSpace, lsim};
+use turb::output::limits::Limits;
+use turb::output::{Format, Output, RecordWriter, TABLE_EXTENSIONS, Table};
 
 /// Options of `turb lsim`.
 #[derive(Debug, Args)]
@@ -108,7 +105,7 @@ impl Simulation<'_> {
             let r = lsim(self.sys, &u, self.time, self.x0, self.interp)?;
             let mut cols = vec![self.time.to_vec()];
             cols.extend((0..p).map(|j| r.output_column(j)));
-            return Table::new(names.to_vec(), cols).write(output);
+            return Ok(Table::new(names.to_vec(), cols).write(output)?);
         }
         output.check_space(rows, p + 1)?;
         let input_row = |k: usize, u: &mut [f64]| {
@@ -118,7 +115,7 @@ impl Simulation<'_> {
         };
         let (mut u, mut row) = (vec![0.0; m], vec![0.0; p + 1]);
         input_row(0, &mut u);
-        let dt = turb_lti_sim::lsim::uniform_step(self.time)?;
+        let dt = turb::lti::lsim::uniform_step(self.time)?;
         let mut sim = LsimStepper::new(self.sys, dt, self.x0, &u, self.interp)?;
         let header: Vec<&str> = names.iter().map(String::as_str).collect();
         let mut w = RecordWriter::new(output, &header, rows)?;
@@ -130,11 +127,11 @@ impl Simulation<'_> {
             row[0] = t;
             sim.step(&u, &mut row[1..]);
             if row[1..].iter().any(|y| !y.is_finite()) {
-                return Err(turb_lti_sim::diverged(self.sys, t).into());
+                return Err(turb::lti::diverged(self.sys, t).into());
             }
             w.row(&row)?;
         }
-        w.finish()
+        Ok(w.finish()?)
     }
 }
 

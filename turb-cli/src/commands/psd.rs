@@ -1,13 +1,12 @@
 //! `turb psd`: Welch PSD of columns of a CSV file.
 
-use super::welch_args::{WelchArgs, check_welch_memory, column};
+use super::welch_args::{check_welch_memory, column, params};
 use crate::error::CliError;
 use crate::error::Result;
-use crate::output::TableOutput;
-use crate::output::{Output, TABLE_EXTENSIONS};
 use clap::Args;
-use turb_output::Table;
-use turb_output::limits::Limits;
+use turb::analysis::WelchOptions;
+use turb::output::limits::Limits;
+use turb::output::{Output, TABLE_EXTENSIONS, Table};
 
 /// Options of `turb psd`.
 #[derive(Debug, Args)]
@@ -20,7 +19,7 @@ pub struct PsdArgs {
     pub columns: Option<Vec<String>>,
     #[allow(missing_docs)] // flattened: documented on its own type
     #[command(flatten)]
-    pub welch: WelchArgs,
+    pub welch: WelchOptions,
     /// Output file (.csv, .npy, .json); CSV on stdout if absent
     #[arg(short = 'o', long)]
     pub output: Option<String>,
@@ -31,7 +30,7 @@ pub fn run(args: &PsdArgs, limits: &Limits) -> Result<()> {
     let output = Output::check(args.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
     let names = column_names(args)?;
     let table = Table::read_csv(&args.input, limits)?;
-    let params = args.welch.params(&table, &args.input)?;
+    let params = params(&args.welch, &table, &args.input)?;
     let names = match names {
         Some(n) => n,
         None => table.names.iter().filter(|n| *n != "time").cloned().collect(),
@@ -47,7 +46,7 @@ pub fn run(args: &PsdArgs, limits: &Limits) -> Result<()> {
         out_cols.push(valid.psd(x)?.values);
         out_names.push(name.clone());
     }
-    Table::new(out_names, out_cols).write(&output)
+    Ok(Table::new(out_names, out_cols).write(&output)?)
 }
 
 /// The columns asked for, each once (`--columns u,w --columns u` names `u` twice: an
@@ -57,7 +56,7 @@ fn column_names(args: &PsdArgs) -> Result<Option<Vec<String>>> {
     if let Some((i, n)) = c.iter().enumerate().find(|(i, n)| c[..*i].contains(n)) {
         return Err(CliError::Usage(format!(
             "--columns: '{}' is named twice (item {})",
-            turb_output::limits::quoted(n),
+            turb::output::limits::quoted(n),
             i + 1
         )));
     }

@@ -4,7 +4,7 @@ use crate::error::{CliError, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::path::{Path, PathBuf};
-use turb_output::limits::Limits;
+use turb::output::limits::Limits;
 
 /// Options of `turb run`.
 #[derive(Debug, Args)]
@@ -21,7 +21,7 @@ pub struct RunArgs {
 
 /// Runs `turb run`: writes series, spectra, models, figures and `summary.json` to the output
 /// folder, which is checked and locked before any work and replaced whole, atomically, once
-/// the whole study has run (see [`turb_study::run_to_folder`]); a spinner names the stage on
+/// the whole study has run (see [`turb::study::run_to_folder`]); a spinner names the stage on
 /// a terminal, nothing is printed otherwise.
 pub fn run(args: &RunArgs, limits: &Limits) -> Result<()> {
     if let Some(q) = args.quick
@@ -29,7 +29,7 @@ pub fn run(args: &RunArgs, limits: &Limits) -> Result<()> {
     {
         return Err(CliError::Usage(format!("--quick must be finite and > 0, got {q}")));
     }
-    let plan = turb_study::plan_file(&args.scenario, args.quick, limits)?;
+    let plan = turb::study::plan_file(&args.scenario, args.quick, limits)?;
     let file = Path::new(&args.scenario);
     let name = plan.scenario().scenario.name.clone();
     let out = args.out.as_ref().map_or_else(|| PathBuf::from("results").join(&name), PathBuf::from);
@@ -38,8 +38,8 @@ pub fn run(args: &RunArgs, limits: &Limits) -> Result<()> {
         ProgressStyle::with_template("{spinner} {prefix}: {msg} [{elapsed}]").expect("template"),
     );
     bar.set_prefix(name);
-    let stop = turb_study::Stop(&crate::interrupt::requested);
-    let report = turb_study::run_to_folder_until(
+    let stop = turb::study::Stop(&crate::interrupt::requested);
+    let report = turb::study::run_to_folder_until(
         &plan,
         file,
         &out,

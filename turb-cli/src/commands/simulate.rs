@@ -4,17 +4,16 @@ use super::lsim::Simulation;
 use super::vehicle::prepared;
 use super::welch_args::column;
 use crate::error::{CliError, Result};
-use crate::output::{Output, TABLE_EXTENSIONS};
 use clap::Args;
-use turb_lti_sim::Interpolation;
-use turb_output::Table;
-use turb_output::limits::Limits;
-use turb_vehicles::Stabilization;
+use turb::lti::Interpolation;
+use turb::output::limits::Limits;
+use turb::output::{Output, TABLE_EXTENSIONS, Table};
+use turb::vehicles::Stabilization;
 
 /// Options of `turb simulate`.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
-    /// Vehicle: a preset (uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal) or a .json/.toml file
+    /// Vehicle: a preset (turb vehicle --preset lists them) or a .json/.toml file
     #[arg(long)]
     pub vehicle: String,
     /// Gust CSV with columns time,u,v,w,p,q,r (ft/s, rad/s), e.g. from `turb gust`

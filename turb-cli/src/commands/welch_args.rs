@@ -1,69 +1,25 @@
-//! Welch options shared by `turb psd` and `turb coherence` (defaults: scipy.signal.welch).
+//! What `turb psd` and `turb coherence` share: the sampling frequency from a table's `time`
+//! column, the memory check of a Welch estimate, and column lookup. Their Welch options are
+//! [`turb::analysis::WelchOptions`].
 
 use crate::error::{CliError, Result};
-use clap::Args;
-use turb_analysis::{Average, Detrend, Scaling, WelchParams, WelchSizes, Window};
-use turb_output::Table;
-use turb_output::limits::{Limits, quoted};
+use turb::analysis::{WelchOptions, WelchParams, WelchSizes};
+use turb::output::Table;
+use turb::output::limits::{Limits, quoted};
 
-/// Welch options.
-#[derive(Debug, Clone, Args)]
-pub struct WelchArgs {
-    /// Sampling frequency in Hz [default: 1 / (time step) of the `time` column]
-    #[arg(long, allow_hyphen_values = true)]
-    pub fs: Option<f64>,
-    /// Samples per segment
-    #[arg(long, default_value_t = 256, allow_hyphen_values = true)]
-    pub nperseg: usize,
-    /// Overlap in samples [default: nperseg / 2]
-    #[arg(long, allow_hyphen_values = true)]
-    pub noverlap: Option<usize>,
-    /// FFT length (zero padding) [default: nperseg]
-    #[arg(long, allow_hyphen_values = true)]
-    pub nfft: Option<usize>,
-    /// Window (periodic Hann, Hamming, Blackman; rectangular boxcar)
-    #[arg(long, value_enum, default_value = "hann")]
-    pub window: Window,
-    /// Detrend per segment: the segment's mean, its least-squares line, or none
-    #[arg(long, value_enum, default_value = "constant")]
-    pub detrend: Detrend,
-    /// Scaling: density (units^2/Hz) or spectrum (units^2)
-    #[arg(long, value_enum, default_value = "density")]
-    pub scaling: Scaling,
-    /// Averaging of segments: mean, or the bias-corrected median
-    #[arg(long, value_enum, default_value = "mean")]
-    pub average: Average,
-}
-
-impl WelchArgs {
-    /// Welch parameters; `fs` from the option or from the table's `time` column.
-    pub fn params(&self, table: &Table, path: &str) -> Result<WelchParams> {
-        let fs = match self.fs {
-            Some(fs) => fs,
-            None => {
-                let t = table.column("time").ok_or_else(|| {
-                    CliError::Usage(format!("{path}: no 'time' column; give --fs"))
-                })?;
-                let dt = turb_lti_sim::lsim::uniform_step(t)
-                    .map_err(|e| CliError::Format { path: path.into(), message: e.to_string() })?;
-                if dt == 0.0 {
-                    return Err(CliError::Usage(format!("{path}: one sample; give --fs")));
-                }
-                1.0 / dt
-            }
-        };
-        Ok(WelchParams {
-            fs_hz: fs,
-            window: self.window,
-            nperseg: self.nperseg,
-            noverlap: self.noverlap,
-            nfft: self.nfft,
-            detrend: self.detrend,
-            scaling: self.scaling,
-            average: self.average,
-            onesided: true,
-        })
-    }
+/// Welch parameters of `options`; `fs` from the option or from the table's `time` column.
+pub fn params(options: &WelchOptions, table: &Table, path: &str) -> Result<WelchParams> {
+    options.params(|| {
+        let t = table
+            .column("time")
+            .ok_or_else(|| CliError::Usage(format!("{path}: no 'time' column; give --fs")))?;
+        let dt = turb::lti::lsim::uniform_step(t)
+            .map_err(|e| CliError::Format { path: path.into(), message: e.to_string() })?;
+        if dt == 0.0 {
+            return Err(CliError::Usage(format!("{path}: one sample; give --fs")));
+        }
+        Ok(1.0 / dt)
+    })
 }
 
 /// Refuses a Welch estimate of `sizes` whose buffers ([`WelchSizes::memory_bytes`]) and

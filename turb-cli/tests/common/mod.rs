@@ -21,8 +21,8 @@ pub const TABLE2: [&str; 10] = [
 
 /// The turbulence parameters of [`TABLE2`] as the library takes them (MIL-F-8785C low
 /// altitude, h = 20 ft, W20 = 15 ft/s, b = 26 ft).
-pub fn table2_params() -> turb_spectra::TurbulenceParams {
-    use turb_spectra::{LengthUnit, Specification, TurbulenceParams};
+pub fn table2_params() -> turb::spectra::TurbulenceParams {
+    use turb::spectra::{LengthUnit, Specification, TurbulenceParams};
     TurbulenceParams::low_altitude(Specification::MilF8785C, 20.0, 15.0, 26.0, LengthUnit::Feet)
         .unwrap()
 }

@@ -1,39 +1,35 @@
 //! Where a command's result goes: standard output or an output file checked before any work
-//! (extension, folder, file type: [`turb_output::FileTarget`]), and records streamed to it
-//! row by row so that a long record needs no memory of its length.
+//! (extension, folder, file type: [`FileTarget`]), tables written whole to it, and records
+//! streamed to it row by row ([`RecordWriter`]) so that a long record needs no memory of its
+//! length.
 //!
 //! Standard output is written through [`stdout_bytes`]: a closed pipe (`turb gust | head`)
-//! ends the command quietly, as Unix tools do; any other write error (`> /dev/full`) is an
-//! error with exit status 2.
+//! is [`OutputError::BrokenPipe`], which a command line ends on quietly, as Unix tools do;
+//! any other write error (`> /dev/full`) is an error.
 
-use crate::error::{CliError, Result};
+use crate::error::{OutputError, Result};
+use crate::file::{FileTarget, Staged, TempFile};
+use crate::limits::{Limits, TYPICAL_TEXT_BYTES_PER_VALUE, human};
+use crate::number::push_number;
+use crate::table::{Format, Table};
 use std::io::Write;
 use std::path::Path;
-use turb_output::limits::{Limits, TYPICAL_TEXT_BYTES_PER_VALUE, human};
-use turb_output::number::push_number;
-use turb_output::{FileTarget, Staged, TempFile};
-use turb_output::{Format, Table};
+
+impl Table {
+    /// Writes the table to the checked `output` in its format (CSV on standard output),
+    /// whole or not at all; a non-finite value is an error and nothing is written.
+    pub fn write(&self, output: &Output) -> Result<()> {
+        let bytes = self.encode(output.format())?;
+        match output {
+            Output::Stdout => stdout_bytes(&bytes),
+            Output::File(target) => crate::file::write_atomic(target, &bytes),
+        }
+    }
+}
 
 /// Lower-case extension of a path.
 pub fn extension(path: &str) -> Option<String> {
     Path::new(path).extension().map(|e| e.to_string_lossy().to_ascii_lowercase())
-}
-
-/// Writing a table to a command's destination.
-pub trait TableOutput {
-    /// Writes to the checked `output` in its format (CSV on standard output), whole or
-    /// not at all; a non-finite value is an error and nothing is written.
-    fn write(&self, output: &Output) -> Result<()>;
-}
-
-impl TableOutput for Table {
-    fn write(&self, output: &Output) -> Result<()> {
-        let bytes = self.encode(output.format())?;
-        match output {
-            Output::Stdout => stdout_bytes(&bytes),
-            Output::File(target) => Ok(turb_output::write_atomic(target, &bytes)?),
-        }
-    }
 }
 
 /// The extensions of table outputs.
@@ -56,7 +52,7 @@ impl Output {
             None => Ok(Output::Stdout),
             Some(p) => FileTarget::check(Path::new(p), allowed)
                 .map(Output::File)
-                .map_err(|e| CliError::Usage(format!("{option} {e}"))),
+                .map_err(|e| OutputError::Invalid(format!("{option} {e}"))),
         }
     }
 
@@ -83,7 +79,7 @@ impl Output {
         };
         let bytes = rows as f64 * columns as f64 * per_value as f64;
         if bytes > free as f64 {
-            return Err(CliError::Limit(format!(
+            return Err(OutputError::Limit(format!(
                 "-o: the file would take about {} ({rows} rows x {columns} columns), more than the {} free in its folder",
                 human(bytes),
                 human(free as f64)
@@ -98,25 +94,26 @@ impl Output {
             Output::Stdout => None,
             Output::File(f) => {
                 let folder = f.path().parent().filter(|p| !p.as_os_str().is_empty());
-                turb_output::free_space_bytes(folder.unwrap_or(Path::new(".")))
+                crate::file::free_space_bytes(folder.unwrap_or(Path::new(".")))
             }
         }
     }
 }
 
-/// Writes `bytes` to standard output and flushes: a closed pipe is [`CliError::BrokenPipe`]
-/// (ended quietly by `main`), other failures an I/O error on `<stdout>`.
+/// Writes `bytes` to standard output and flushes: a closed pipe is
+/// [`OutputError::BrokenPipe`] (a command line ends quietly on it), other failures an I/O
+/// error on `<stdout>`.
 pub fn stdout_bytes(bytes: &[u8]) -> Result<()> {
     let mut out = std::io::stdout().lock();
     out.write_all(bytes).and_then(|()| out.flush()).map_err(stdout_error)
 }
 
 /// The error of a failed write to standard output.
-pub fn stdout_error(source: std::io::Error) -> CliError {
+pub fn stdout_error(source: std::io::Error) -> OutputError {
     if source.kind() == std::io::ErrorKind::BrokenPipe {
-        CliError::BrokenPipe
+        OutputError::BrokenPipe
     } else {
-        CliError::Io { path: "<stdout>".into(), source }
+        OutputError::Io { path: "<stdout>".into(), source }
     }
 }
 
@@ -146,7 +143,7 @@ pub const STREAM_BUFFER_BYTES: f64 = 2.0 * (1 << 20) as f64;
 pub fn check_streamed(limits: &Limits, what: &str, block_bytes: f64) -> Result<()> {
     let bytes = block_bytes + STREAM_BUFFER_BYTES;
     let detail = format!("{} of blocks and 2 MiB of write buffers", human(block_bytes));
-    Ok(limits.check(what, bytes, &detail)?)
+    limits.check(what, bytes, &detail)
 }
 
 /// Where streamed rows go.
@@ -195,7 +192,9 @@ impl RecordWriter {
             }
             Format::Npy => w.write(&npy_header(rows, names.len()))?,
             Format::Json => {
-                return Err(CliError::Usage("JSON tables are written whole, not streamed".into()));
+                return Err(OutputError::Invalid(
+                    "JSON tables are written whole, not streamed".into(),
+                ));
             }
         }
         Ok(w)
@@ -206,7 +205,7 @@ impl RecordWriter {
             Sink::Stdout(w) => w.write_all(bytes).map_err(stdout_error),
             Sink::File(f) => {
                 let r = f.writer().write_all(bytes);
-                r.map_err(|e| f.error(e).into())
+                r.map_err(|e| f.error(e))
             }
         }
     }
@@ -216,7 +215,7 @@ impl RecordWriter {
     pub fn row(&mut self, values: &[f64]) -> Result<()> {
         debug_assert_eq!(values.len(), self.names.len());
         if let Some(c) = values.iter().position(|v| !v.is_finite()) {
-            return Err(CliError::NonFinite(format!(
+            return Err(OutputError::NonFinite(format!(
                 "column '{}' row {} is {}",
                 self.names[c], self.written, values[c]
             )));
