@@ -29,6 +29,8 @@ use pyo3::prelude::*;
 #[pymodule]
 fn _turb(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("PRESETS", turb::vehicles::Preset::NAMES.to_vec())?;
+    m.add("CETI_MODELS", turb::ceti::CetiKind::NAMES.to_vec())?;
     m.add_class::<gusts::Turbulence>()?;
     m.add_class::<gusts::GustConfig>()?;
     m.add_class::<gusts::GustGenerator>()?;

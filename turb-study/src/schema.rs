@@ -517,7 +517,7 @@ pub struct HybridSource {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VehicleSpec {
-    /// Preset name: uh60, nasa-quad, nasa-quad-rpm, iris-plus, iris-plus-longitudinal.
+    /// Preset name (one of [`turb_vehicles::Preset::NAMES`]).
     pub preset: Option<String>,
     /// Or a model file (.json, .toml), relative to the scenario file.
     pub file: Option<String>,
@@ -696,8 +696,8 @@ pub struct IrisFrequencyStudy {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FidelityStudy {
-    /// The CETI source (its model, parameters and seed; realization `r` uses seed + r, so
-    /// realization 0 is the source's own record).
+    /// The CETI source (its model, parameters and noise; realization `r` is realization `r`
+    /// of the source's streams, so realization 0 is the source's own record).
     pub ceti: String,
     /// The vehicle preset (the CETI channels must be among its inputs; the others are held
     /// at zero), stabilized by pole mirroring at every level.

@@ -1,18 +1,46 @@
 """Type stubs of the compiled core ``turb._turb`` (see the Rust docs of turb-py for the
 maths). Units: ``units="ft"`` gives ft and ft/s, ``"m"`` m and m/s; rates rad/s; times s."""
 
-from typing import Any, Optional, Sequence
+from typing import Any, Optional, final
 
 import numpy as np
 import numpy.typing as npt
+from typing_extensions import Self
 
 __version__: str
+__all__ = [
+    "CETI_MODELS",
+    "GustBatch",
+    "GustConfig",
+    "GustGenerator",
+    "PRESETS",
+    "Turbulence",
+    "Vehicle",
+    "WindConfig",
+    "WindEnvironment",
+    "__version__",
+    "ade",
+    "c2d",
+    "ceti",
+    "coherence",
+    "csd",
+    "iris_ade",
+    "lsim",
+    "run_scenario",
+    "set_max_memory",
+    "vehicle",
+    "welch",
+    "welch_complex",
+]
+PRESETS: list[str]
+CETI_MODELS: list[str]
 
-F64 = npt.NDArray[np.float64]
+_F64 = npt.NDArray[np.float64]
 
+@final
 class Turbulence:
-    def __init__(
-        self,
+    def __new__(
+        cls,
         model: str,
         *,
         airspeed: float,
@@ -25,7 +53,7 @@ class Turbulence:
         sigma: Optional[float] = None,
         length: Optional[float] = None,
         units: str = "ft",
-    ) -> None: ...
+    ) -> Self: ...
     @property
     def sigma(self) -> list[float]:
         """[sigma_u, sigma_v, sigma_w], length unit / s."""
@@ -38,20 +66,21 @@ class Turbulence:
     def airspeed(self) -> float: ...
     @property
     def units(self) -> str: ...
-    def spectrum(self, component: str, omega_rad_s: F64) -> F64:
+    def spectrum(self, component: str, omega_rad_s: _F64) -> _F64:
         """One-sided temporal PSD at omega (rad/s): integral over 0..inf = sigma^2."""
     def config(
         self, *, dt: float, method: str = "zoh", seed: int = 0, signs: str = "+q-r", terms: int = 2048,
         common_noise: Optional[str] = None,
     ) -> GustConfig: ...
 
+@final
 class GustConfig:
     @property
     def dt(self) -> float: ...
-    def record(self, duration: float, realization: int = 0) -> tuple[F64, F64, list[str]]:
+    def record(self, duration: float, realization: int = 0) -> tuple[_F64, _F64, list[str]]:
         """(time s, (n, 6) gusts, names)."""
     def generator(self, realization: int = 0) -> GustGenerator: ...
-    def predicted_variance(self, n_steps: Optional[int] = None) -> F64: ...
+    def predicted_variance(self, n_steps: Optional[int] = None) -> _F64: ...
     def statistics(self, duration: float, realization: int = 0) -> dict[str, Any]: ...
     def batch(self, lanes: int, first_realization: int = 0) -> GustBatch:
         """Realizations first .. first + lanes stepped together (state-space methods)."""
@@ -61,23 +90,26 @@ class GustConfig:
         welch: Any = None, threads: Optional[int] = None,
     ) -> dict[str, Any]: ...
 
+@final
 class GustBatch:
     @property
     def lanes(self) -> int: ...
-    def step(self) -> F64:
+    def step(self) -> _F64:
         """(6, lanes): u v w p q r of every lane."""
     def fill(
         self, n: int, out: npt.NDArray[np.float64] | None = None
     ) -> npt.NDArray[np.float64]:
         """(n, 6, lanes); into `out` (C-contiguous float64 of that shape) when given."""
 
+@final
 class GustGenerator:
-    def step(self) -> F64: ...
-    def fill(self, n: int) -> F64: ...
+    def step(self) -> _F64: ...
+    def fill(self, n: int) -> _F64: ...
 
+@final
 class WindConfig:
-    def __init__(
-        self,
+    def __new__(
+        cls,
         model: str,
         *,
         span: float,
@@ -98,21 +130,21 @@ class WindConfig:
         discrete_gusts: list[tuple[str, float, float, float]] = ...,
         units: str = "ft",
         common_noise: str | None = None,
-    ) -> None: ...
+    ) -> Self: ...
     dt: float
     units: str
     mean_wind_20ft: float
     def record(
         self,
-        height: F64,
-        airspeed: F64,
-        phi: F64,
-        theta: F64,
-        psi: F64,
+        height: _F64,
+        airspeed: _F64,
+        phi: _F64,
+        theta: _F64,
+        psi: _F64,
         *,
         realization: int = 0,
         angles: str = "rad",
-    ) -> dict[str, F64]: ...
+    ) -> dict[str, _F64]: ...
     def environment(
         self,
         height: float,
@@ -124,20 +156,22 @@ class WindConfig:
         realization: int = 0,
     ) -> WindEnvironment: ...
 
+@final
 class WindEnvironment:
     steps: int
     def step(
         self, height: float, airspeed: float, phi: float = 0.0, theta: float = 0.0, psi: float = 0.0
-    ) -> dict[str, F64 | float | bool]: ...
+    ) -> dict[str, _F64 | float | bool]: ...
 
+@final
 class Vehicle:
     name: str
     provenance: str
-    A: F64
-    B: F64
-    C: F64
-    D: F64
-    Bt: F64
+    A: _F64
+    B: _F64
+    C: _F64
+    D: _F64
+    Bt: _F64
     state_names: list[str]
     state_units: list[str]
     input_names: list[str]
@@ -148,18 +182,18 @@ class Vehicle:
     trim: dict[str, float]
     def modes(self) -> list[tuple[str, complex]]:
         """[(mode name, eigenvalue rad/s)]."""
-    def stabilize_mirror(self) -> tuple[Vehicle, F64]:
+    def stabilize_mirror(self) -> tuple[Vehicle, _F64]:
         """(closed loop, gain K (m, n)), delta = -K x."""
     def to_json(self) -> str: ...
 
-def welch(x: F64, options: Any) -> tuple[F64, F64]: ...
-def csd(x: F64, y: F64, options: Any) -> tuple[F64, npt.NDArray[np.complex128]]: ...
-def coherence(x: F64, y: F64, options: Any) -> tuple[F64, F64]: ...
-def welch_complex(kind: str, x: npt.NDArray[np.complex128], y: npt.NDArray[np.complex128], options: Any) -> tuple[F64, npt.NDArray[np.complex128]]: ...
-def c2d(a: F64, b: F64, c: F64, d: F64, dt: float, method: str = "zoh") -> tuple[F64, F64, F64, F64, float]: ...
+def welch(x: _F64, options: Any) -> tuple[_F64, _F64]: ...
+def csd(x: _F64, y: _F64, options: Any) -> tuple[_F64, npt.NDArray[np.complex128]]: ...
+def coherence(x: _F64, y: _F64, options: Any) -> tuple[_F64, _F64]: ...
+def welch_complex(kind: str, x: npt.NDArray[np.complex128], y: npt.NDArray[np.complex128], options: Any) -> tuple[_F64, npt.NDArray[np.complex128]]: ...
+def c2d(a: _F64, b: _F64, c: _F64, d: _F64, dt: float, method: str = "zoh") -> tuple[_F64, _F64, _F64, _F64, float]: ...
 def lsim(
-    a: F64, b: F64, c: F64, d: F64, u: F64, t: F64, x0: Optional[F64] = None, interp: str = "foh"
-) -> tuple[F64, F64]: ...
+    a: _F64, b: _F64, c: _F64, d: _F64, u: _F64, t: _F64, x0: Optional[_F64] = None, interp: str = "foh"
+) -> tuple[_F64, _F64]: ...
 def vehicle(spec: str, fidelity: Optional[str] = None) -> Vehicle: ...
 def ceti(
     model: str = "uh60",
@@ -173,8 +207,8 @@ def ceti(
     seed: int = 0,
     noise: str = "unit-intensity",
     common_noise: Optional[str] = None,
-) -> tuple[F64, F64, list[str]]: ...
-def ade(controls: F64, vehicle: Vehicle, *, bt: str = "columns", weighting: str = "none") -> tuple[F64, dict[str, Any]]: ...
-def iris_ade(lon: F64, dt: float) -> tuple[F64, dict[str, Any]]: ...
+) -> tuple[_F64, _F64, list[str]]: ...
+def ade(controls: _F64, vehicle: Vehicle, *, bt: str = "columns", weighting: str = "none") -> tuple[_F64, dict[str, Any]]: ...
+def iris_ade(lon: _F64, dt: float) -> tuple[_F64, dict[str, Any]]: ...
 def run_scenario(path: Any, out: Any, quick: Optional[float] = None) -> dict[str, Any]: ...
 def set_max_memory(size: Optional[str] = None) -> int: ...

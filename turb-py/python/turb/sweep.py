@@ -18,14 +18,16 @@ ran.
 
 from __future__ import annotations
 
+import inspect
 import itertools
+from typing import Any
 
-from . import gust_config
+from ._gusts import TURBULENCE_KEYS, gust, gust_config
 
 _POINT_KEYS = ("seed", "realization")
 
 
-def realization_statistics(config, seed, realization):
+def realization_statistics(config: dict[str, Any], seed: int, realization: int) -> dict[str, Any]:
     """Statistics of one realization: ``config`` holds :func:`turb.gust`'s keyword
     arguments (``model``, ``airspeed``, ``span``, ``dt``, ``duration``, the turbulence
     description, ``method``, ...), without ``seed`` and ``realization``. Returns a dict with
@@ -41,17 +43,21 @@ def realization_statistics(config, seed, realization):
     return {"config": dict(config), "seed": int(seed), "realization": int(realization), **stats}
 
 
-def run_point(point):
+def run_point(point: dict[str, Any]) -> dict[str, Any]:
     """:func:`realization_statistics` of one point of :func:`grid`."""
     return realization_statistics(point["config"], point["seed"], point["realization"])
 
 
-def grid(base, *, seed, realization, **axes):
+def grid(base: dict[str, Any], *, seed: Any, realization: Any, **axes: Any) -> list[dict[str, Any]]:
     """The points of the sweep over the product of ``axes`` (config keys mapped to value
     lists, e.g. ``altitude=[...]``, ``airspeed=[...]``), the seeds and the realizations, in
     a fixed order (axes in the order given, then seed, then realization); each point is a
     dict ``{"config", "seed", "realization"}`` with ``config`` = ``base`` updated by the
     axes' values."""
+    options = set(inspect.signature(gust).parameters) | set(TURBULENCE_KEYS)
+    for name in axes:
+        if name not in options:
+            raise TypeError(f"grid() got an unexpected keyword argument '{name}' (not an option of turb.gust)")
     names = list(axes)
     points = []
     for values in itertools.product(*(axes[k] for k in names)):
