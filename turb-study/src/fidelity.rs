@@ -117,15 +117,13 @@ pub fn memory_bytes(f: &FidelityStudy, n: f64, nperseg: usize, threads: f64) -> 
 pub fn ceti_ade_fidelity(
     k: &str,
     f: &FidelityStudy,
-    s: &Scenario,
+    (s, ceti): (&Scenario, &turb_ceti::ValidCeti),
     stop: Stop,
 ) -> Result<StudyResult> {
     let Source::Ceti(c) = &s.sources[&f.ceti] else { unreachable!("validated") };
-    let noise = s.noise_of(&f.ceti);
-    let dt = s.scenario.dt_s;
-    let n = crate::checks::samples(s).map_err(StudyError::Invalid)?;
+    let noise = ceti.noise;
+    let (dt, n) = (ceti.dt_s, ceti.samples);
     let wp = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?;
-    let ceti = crate::convert::ceti(c, (dt, s.scenario.duration_s), noise)?;
     let channels: Vec<String> = ceti.channels().iter().map(|(name, _)| name.to_string()).collect();
     let models: Vec<LevelModel> = f
         .levels
@@ -140,7 +138,7 @@ pub fn ceti_ade_fidelity(
         .par_iter()
         .map(|&(i, r)| {
             stop.check()?;
-            run_one(&models[i], (c, &ceti), r as u64, &wp)
+            run_one(&models[i], (c, ceti), r as u64, &wp)
                 .context(|| format!("{} at {}, realization {r}", f.preset, models[i].level))
         })
         .collect::<Result<_>>()?;

@@ -14,10 +14,12 @@
 //! - [`parse`] / [`load`]: the schema ([`schema`]; every table rejects unknown keys, and an
 //!   error names the file, the line, the key and the problem in one line) and its checks.
 //! - [`Plan::resolve`]: every check that needs no run (names, options, sizes in checked
-//!   arithmetic, file names that do not collide, the files it will read);
-//!   [`Plan::check_memory`] the memory estimate against a cap.
+//!   arithmetic, file names that do not collide, the files it will read), once, keeping the
+//!   checked library values of the sources (generator, wind and CETI configurations) and the
+//!   vehicles as loaded; [`Plan::check_memory`] the memory estimate against a cap.
 //! - [`Plan::execute`]: series ([`Signals`]), spectra, studies, figures ([`turb_plot`]) and a
-//!   typed [`Summary`], in memory: a library user needs no file.
+//!   typed [`Summary`], in memory, from the resolved values (nothing converted or built
+//!   twice): a library user needs no file.
 //! - [`Results::write`]: the files (see [`results`]); [`run_to_folder`] writes them through
 //!   [`turb_output::OutputDir`], so a failed run leaves the output folder as it was and
 //!   nothing the tool did not write is ever deleted.
@@ -65,6 +67,14 @@ fn line_of(text: &str, offset: usize) -> usize {
 
 /// Parses a scenario from TOML text and checks it ([`validate`]); `path` names it in errors.
 pub fn parse(text: &str, path: &str) -> Result<Scenario> {
+    let s = parse_schema(text, path)?;
+    validate(&s).map_err(|message| StudyError::Format { path: path.into(), message })?;
+    Ok(s)
+}
+
+/// Parses a scenario from TOML text against the schema only (every table's keys and types);
+/// the checks that need more are [`validate`]'s.
+fn parse_schema(text: &str, path: &str) -> Result<Scenario> {
     let fmt = |message: String| StudyError::Format { path: path.into(), message };
     let de = toml::Deserializer::parse(text).map_err(|e| {
         let line =
@@ -85,7 +95,6 @@ pub fn parse(text: &str, path: &str) -> Result<Scenario> {
         };
         fmt(format!("{line}{key}{message}"))
     })?;
-    validate(&s).map_err(fmt)?;
     Ok(s)
 }
 
@@ -115,17 +124,30 @@ pub fn load(path: &str) -> Result<Scenario> {
 /// checked again, resolved relative to the file's folder, and its memory estimate checked
 /// against `limits`. What `turb run`, the reproduction and Python's `run_scenario` execute;
 /// errors name the file.
+///
+/// The scenario is checked once ([`Plan::resolve`]); with `quick`, the scenario as written is
+/// checked first, so that an error not of the capped durations' making names no cap.
 pub fn plan_file(path: &str, quick: Option<f64>, limits: &Limits) -> Result<Plan> {
-    let mut s = load(path)?;
-    if let Some(q) = quick {
-        s = s.quick(q);
-        validate(&s).map_err(|m| StudyError::Format {
+    let text = read_text(path, MAX_SMALL_FILE_BYTES, "the bound of a scenario file")?;
+    let mut s = parse_schema(&text, path)?;
+    let fmt = |prefix: String| {
+        move |m: String| StudyError::Format {
             path: path.to_string(),
-            message: format!("with durations capped at {q} s: {m}"),
-        })?;
+            message: format!("{prefix}{m}"),
+        }
+    };
+    let mut prefix = String::new();
+    if let Some(q) = quick {
+        validate(&s).map_err(fmt(String::new()))?;
+        s = s.quick(q);
+        prefix = format!("with durations capped at {q} s: ");
     }
     let base = Path::new(path).parent().unwrap_or(Path::new("."));
-    let plan = Plan::resolve(s, base).context(|| path.to_string())?;
+    // The checks' errors name the file themselves (`fmt`); the others get it as context.
+    let plan = Plan::resolve_with(s, base, &fmt(prefix)).map_err(|e| match e {
+        StudyError::Format { .. } => e,
+        other => StudyError::Context { context: path.to_string(), source: Box::new(other) },
+    })?;
     plan.check_memory(limits).context(|| path.to_string())?;
     Ok(plan)
 }

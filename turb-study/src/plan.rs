@@ -13,6 +13,7 @@ use crate::series::Signals;
 use crate::spectra::{self, PairCoherence};
 use crate::summary::{AdeRecord, SourceRecord};
 use crate::summary::{FigureFiles, Summary};
+use crate::validate::Resolved;
 use crate::vehicles::StudyVehicle;
 use crate::{simulate, sources, studies, vehicles};
 use std::collections::BTreeMap;
@@ -20,8 +21,11 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 use turb_analysis::{WelchParams, WelchSizes};
 use turb_output::limits::Limits;
+use turb_vehicles::LinearVehicle;
 
-/// A checked scenario, ready to run: its record length, Welch options and input files.
+/// A checked scenario, ready to run: its record length, Welch options and input files, the
+/// checked configurations of its sources and its vehicles as loaded. A run converts and
+/// checks nothing again, and builds each vehicle once.
 #[derive(Debug, Clone)]
 pub struct Plan {
     scenario: Scenario,
@@ -30,6 +34,8 @@ pub struct Plan {
     welch: WelchParams,
     welch_sizes: WelchSizes,
     inputs: Vec<PathBuf>,
+    resolved: Resolved,
+    open_loop: BTreeMap<String, LinearVehicle>,
 }
 
 /// Stage timings of a run.
@@ -48,17 +54,35 @@ impl Stages {
 
 impl Plan {
     /// Checks `scenario` as [`crate::parse`] does (a scenario built in code has not been
-    /// through it) and the files it names, relative to `base` (the scenario file's folder).
-    /// No file is read.
+    /// through it) and the files it names, relative to `base` (the scenario file's folder),
+    /// keeping the checked configurations of its sources; loads its vehicles (presets at
+    /// their levels, model files read through their bound), open loop.
     pub fn resolve(scenario: Scenario, base: &Path) -> Result<Self> {
-        let invalid =
-            |m: String| StudyError::Invalid(format!("scenario '{}': {m}", scenario.scenario.name));
-        crate::validate::validate(&scenario).map_err(invalid)?;
+        let name = scenario.scenario.name.clone();
+        Self::resolve_with(scenario, base, &|m| {
+            StudyError::Invalid(format!("scenario '{name}': {m}"))
+        })
+    }
+
+    /// [`Plan::resolve`] with the scenario's check failures made errors by `invalid` (a
+    /// scenario file's own form, naming the file).
+    pub(crate) fn resolve_with(
+        scenario: Scenario,
+        base: &Path,
+        invalid: &dyn Fn(String) -> StudyError,
+    ) -> Result<Self> {
+        let resolved = crate::validate::resolve(&scenario).map_err(invalid)?;
         let inputs = input_files(&scenario, base).map_err(invalid)?;
         let samples = crate::checks::samples(&scenario).map_err(invalid)?;
         let welch = welch_params(&scenario.analysis.welch, 1.0 / scenario.scenario.dt_s);
         let welch_sizes = welch.sizes(samples)?;
-        Ok(Plan { scenario, base: base.to_path_buf(), samples, welch, welch_sizes, inputs })
+        let mut open_loop = BTreeMap::new();
+        for (k, spec) in &scenario.vehicles {
+            let v = vehicles::load_spec(spec, base).context(|| format!("key 'vehicles.{k}'"))?;
+            open_loop.insert(k.clone(), v);
+        }
+        let base = base.to_path_buf();
+        Ok(Plan { scenario, base, samples, welch, welch_sizes, inputs, resolved, open_loop })
     }
 
     /// The scenario.
@@ -75,17 +99,7 @@ impl Plan {
     pub fn check_memory(&self, limits: &Limits) -> Result<()> {
         // Each vehicle as it will run: a preset at its fidelity level (a `full` UH-60 has 33
         // states, not the quasi-static 9), a file as it is.
-        let states = |name: &str| -> usize {
-            let Some(v) = self.scenario.vehicles.get(name) else { return 0 };
-            let loaded = match (&v.preset, &v.file) {
-                (Some(p), _) => vehicles::load(p, v.fidelity).ok(),
-                (None, Some(f)) => crate::checks::scenario_file(&self.base, f, "file")
-                    .ok()
-                    .and_then(|p| vehicles::load(&p.to_string_lossy(), None).ok()),
-                _ => None,
-            };
-            loaded.map_or(0, |v| v.n_states())
-        };
+        let states = |name: &str| self.open_loop.get(name).map_or(0, |v| v.n_states());
         let (bytes, detail) = memory_estimate(&self.scenario, &states);
         let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
         let bytes = bytes + self.welch_sizes.memory_bytes(threads);
@@ -124,7 +138,7 @@ impl Plan {
             let mut out = BTreeMap::new();
             for (k, study) in &s.studies {
                 stop.check()?;
-                let r = studies::run_study(k, study, s, &open, stop)
+                let r = studies::run_study(k, study, (s, &self.resolved), &open, stop)
                     .context(|| format!("key 'studies.{k}'"))?;
                 out.insert(k.clone(), r);
             }
@@ -195,8 +209,8 @@ impl Plan {
         let mut out = BTreeMap::new();
         for (k, spec) in &self.scenario.vehicles {
             stop.check()?;
-            let v =
-                vehicles::prepare(spec, &self.base).context(|| format!("key 'vehicles.{k}'"))?;
+            let open = self.open_loop[k].clone();
+            let v = vehicles::prepare(spec, open).context(|| format!("key 'vehicles.{k}'"))?;
             out.insert(k.clone(), v);
         }
         Ok(out)
@@ -216,16 +230,17 @@ impl Plan {
         for (k, src) in &s.sources {
             stop.check()?;
             let noise = s.noise_of(k);
+            let resolved = &self.resolved;
             let made = match src {
-                Source::Theoretical(t) => sources::theoretical(t, (dt, n), noise, stop),
+                Source::Theoretical(t) => sources::theoretical(t, &resolved.gusts[k], n, stop),
                 Source::Wind(w) => {
-                    sources::wind(w, &self.base, (dt, n, noise), stop).map(|(ser, record)| {
+                    let cfg = &resolved.winds[k];
+                    sources::wind(w, cfg, &self.base, n, stop).map(|(ser, record)| {
                         conditions.insert(format!("{k}_conditions"), ser.conditions);
                         (ser.wind, record)
                     })
                 }
-                Source::Ceti(c) => crate::convert::ceti(c, (dt, s.scenario.duration_s), noise)
-                    .and_then(|valid| sources::ceti(c, &valid, 0)),
+                Source::Ceti(c) => sources::ceti(c, &resolved.cetis[k], 0),
                 Source::Hybrid(h) => {
                     let target = h.calibrate_to.as_deref().map(|t| match &s.sources[t] {
                         Source::Theoretical(th) => (t, th),

@@ -2,7 +2,7 @@
 //! histories (UH-60, Iris+), the Hybrid model, and the ADE mappings of CETI histories through
 //! a vehicle. Each returns its series and its record in `summary.json`.
 
-use crate::convert::{gust_config, spectra};
+use crate::convert::spectra;
 use crate::error::{Context, Result, Stop, StudyError};
 use crate::schema::{AdeSource, CetiSource, FitUnits, HybridSource, TheoreticalSource, WindSource};
 use crate::series::{Signals, gusts};
@@ -24,15 +24,16 @@ use turb_wind::{
     WindOptions, WindSample,
 };
 
-/// A theoretical source: `n` samples at `dt_s` of its method, with the analytic standard
-/// deviations and the sampling error of a realized sigma over the record.
+/// A theoretical source: `n` samples of its checked configuration `cfg`
+/// ([`crate::convert::gust_config`]), with the analytic standard deviations and the sampling
+/// error of a realized sigma over the record.
 pub fn theoretical(
     t: &TheoreticalSource,
-    (dt_s, n): (f64, usize),
-    noise: NoiseSource,
+    cfg: &ValidGustConfig,
+    n: usize,
     stop: Stop,
 ) -> Result<(Signals, SourceRecord)> {
-    let cfg = gust_config(t, t.method, dt_s, noise)?;
+    let dt_s = cfg.config().dt;
     let g = cfg.record(n, 0)?;
     let p = TurbulenceParams::try_from(t)?;
     let sp = spectra(t)?;
@@ -44,7 +45,7 @@ pub fn theoretical(
     let airspeed_ft_s = crate::convert::airspeed_ft_s(t)?;
     let tau: Vec<f64> = p.length().iter().map(|l| l / airspeed_ft_s).collect();
     let sampling: Vec<f64> = tau.iter().map(|x| (x / (2.0 * record_s)).sqrt()).collect();
-    let ensemble = t.realizations.map(|r| ensemble(&cfg, n, r, stop)).transpose()?;
+    let ensemble = t.realizations.map(|r| ensemble(cfg, n, r, stop)).transpose()?;
     let info = SourceRecord::Theoretical(TheoreticalRecord {
         model: t.model.name().into(),
         spec: t.spec.name().into(),
@@ -250,13 +251,14 @@ pub const WIND_CONDITIONS: [(&str, &str); 16] = [
 /// interpolated onto `n` samples at `dt_s`.
 pub fn wind(
     w: &WindSource,
+    cfg: &ValidWindConfig,
     base: &Path,
-    (dt_s, n, noise): (f64, usize, NoiseSource),
+    n: usize,
     stop: Stop,
 ) -> Result<(WindSeries, SourceRecord)> {
+    let dt_s = cfg.config().dt_s;
     let path = trajectory(w, base)?;
     let states = path.resample(dt_s, n)?;
-    let cfg = wind_config(w, dt_s, noise)?.check()?;
     let samples = cfg.record(0, &states)?;
     let rows: Vec<[f64; 6]> = samples
         .iter()
@@ -280,9 +282,9 @@ pub fn wind(
     let units = WIND_CONDITIONS.map(|(_, u)| u.to_string()).to_vec();
     let conditions = Signals::from_frames(dt_s, names, units, &conditions)
         .map_err(turb_lti_sim::LtiError::from)?;
-    let mut record = wind_record(w, &cfg, path.states().len(), &samples, &states);
+    let mut record = wind_record(w, cfg, path.states().len(), &samples, &states);
     record.normalized_ensemble =
-        w.realizations.map(|r| normalized_ensemble(&cfg, &states, r, stop)).transpose()?;
+        w.realizations.map(|r| normalized_ensemble(cfg, &states, r, stop)).transpose()?;
     Ok((WindSeries { wind: gusts(dt_s, &rows)?, conditions }, SourceRecord::Wind(record)))
 }
 

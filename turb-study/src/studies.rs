@@ -40,7 +40,7 @@ fn source<'a>(s: &'a Scenario, name: &str) -> &'a TheoreticalSource {
 pub fn run_study(
     k: &str,
     study: &Study,
-    s: &Scenario,
+    (s, resolved): (&Scenario, &crate::validate::Resolved),
     vehicles: &BTreeMap<String, LinearVehicle>,
     stop: Stop,
 ) -> Result<StudyResult> {
@@ -49,7 +49,9 @@ pub fn run_study(
         Study::MethodPsd(m) => method_psd(m, s),
         Study::CetiFit(c) => ceti_fit(c, s, vehicles),
         Study::IrisFrequencyResponse(f) => iris_frequency(f, vehicles),
-        Study::CetiAdeFidelity(f) => crate::fidelity::ceti_ade_fidelity(k, f, s, stop),
+        Study::CetiAdeFidelity(f) => {
+            crate::fidelity::ceti_ade_fidelity(k, f, (s, &resolved.cetis[&f.ceti]), stop)
+        }
     }
 }
 

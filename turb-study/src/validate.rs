@@ -4,8 +4,11 @@
 use crate::checks;
 use crate::convert::{ceti_options, gust_config, welch_params};
 use crate::schema::{self, FigureKind, Scenario};
-use turb_ceti::CetiKind;
+use std::collections::BTreeMap;
+use turb_ceti::{CetiKind, ValidCeti};
+use turb_filters::ValidGustConfig;
 use turb_spectra::TurbulenceParams;
+use turb_wind::ValidWindConfig;
 
 /// A check's failure: the key and the problem, in one line.
 type Check = std::result::Result<(), String>;
@@ -20,15 +23,33 @@ fn finite_positive(key: &str, v: f64) -> Check {
 
 /// Checks what serde cannot: positive times, names that exist, known options.
 pub fn validate(s: &Scenario) -> Check {
+    resolve(s).map(|_| ())
+}
+
+/// The sources a check validated, as the library's checked values: what a run draws from,
+/// so that a run converts and checks nothing twice.
+#[derive(Debug, Clone, Default)]
+pub struct Resolved {
+    /// The generator configuration of each theoretical source (its noise: the source's).
+    pub gusts: BTreeMap<String, ValidGustConfig>,
+    /// The wind environment's configuration of each wind source.
+    pub winds: BTreeMap<String, ValidWindConfig>,
+    /// The model, grid and noise of each CETI source.
+    pub cetis: BTreeMap<String, ValidCeti>,
+}
+
+/// [`validate`], keeping the checked values of the sources ([`Resolved`]).
+pub fn resolve(s: &Scenario) -> std::result::Result<Resolved, String> {
     header(s)?;
     names(s)?;
     let r = Refs::new(s);
-    sources(s, &r)?;
+    let resolved = sources(s, &r)?;
     vehicles(s)?;
     simulations(s, &r)?;
     analysis(s, &r)?;
     studies(s, &r)?;
-    figures(s, &r)
+    figures(s, &r)?;
+    Ok(resolved)
 }
 
 /// The names a scenario item may refer to.
@@ -162,7 +183,8 @@ fn common_noise(s: &Scenario, k: &str, src: &schema::Source) -> Check {
     }
 }
 
-fn sources(s: &Scenario, r: &Refs) -> Check {
+fn sources(s: &Scenario, r: &Refs) -> std::result::Result<Resolved, String> {
+    let mut resolved = Resolved::default();
     for (k, src) in &s.sources {
         common_noise(s, k, src)?;
         match src {
@@ -171,11 +193,13 @@ fn sources(s: &Scenario, r: &Refs) -> Check {
                 let cfg = gust_config(t, t.method, s.scenario.dt_s, s.noise_of(k))
                     .map_err(|e| format!("key 'sources.{k}': {e}"))?;
                 realizations(k, t, &cfg)?;
+                resolved.gusts.insert(k.clone(), cfg);
             }
             schema::Source::Wind(w) => {
-                crate::sources::wind_config(w, s.scenario.dt_s, s.noise_of(k))
+                let cfg = crate::sources::wind_config(w, s.scenario.dt_s, s.noise_of(k))
                     .and_then(|c| c.check())
                     .map_err(|e| format!("key 'sources.{k}': {e}"))?;
+                resolved.winds.insert(k.clone(), cfg);
                 if let Some(r) = w.realizations
                     && !(2..=crate::checks::MAX_REALIZATIONS).contains(&r)
                 {
@@ -192,9 +216,10 @@ fn sources(s: &Scenario, r: &Refs) -> Check {
                     ));
                 }
                 let grid = (s.scenario.dt_s, s.scenario.duration_s);
-                ceti_options(c, grid)
-                    .model(c.model)
+                let valid = ceti_options(c, grid)
+                    .check_drawing(c.model, s.noise_of(k))
                     .map_err(|e| format!("key 'sources.{k}': {} CETI: {e}", c.model))?;
+                resolved.cetis.insert(k.clone(), valid);
             }
             schema::Source::Ade(a) => {
                 r.source(format!("sources.{k}.ceti"), &a.ceti)?;
@@ -225,7 +250,7 @@ fn sources(s: &Scenario, r: &Refs) -> Check {
             }
         }
     }
-    Ok(())
+    Ok(resolved)
 }
 
 /// `realizations`: at least 2, at most [`crate::checks::MAX_REALIZATIONS`], and a method

@@ -30,19 +30,22 @@ pub struct StudyVehicle {
     pub summary: VehicleSummary,
 }
 
-/// Loads the vehicle `spec` (files relative to `base`) and closes its loop if asked.
-pub fn prepare(spec: &VehicleSpec, base: &Path) -> Result<StudyVehicle> {
-    let open = match (&spec.preset, &spec.file) {
-        (Some(p), _) => load(p, spec.fidelity)?,
+/// The vehicle `spec` open loop: a preset at its level, or its model file (relative to
+/// `base`, the scenario's folder).
+pub fn load_spec(spec: &VehicleSpec, base: &Path) -> Result<LinearVehicle> {
+    match (&spec.preset, &spec.file) {
+        (Some(p), _) => load(p, spec.fidelity),
         (None, Some(f)) => {
             let path =
                 crate::checks::scenario_file(base, f, "file").map_err(StudyError::Invalid)?;
-            load(&path.to_string_lossy(), None)?
+            load(&path.to_string_lossy(), None)
         }
-        (None, None) => {
-            return Err(StudyError::Invalid("give exactly one of preset and file".into()));
-        }
-    };
+        (None, None) => Err(StudyError::Invalid("give exactly one of preset and file".into())),
+    }
+}
+
+/// The vehicle `spec` as loaded (`open`, [`load_spec`]) and its loop closed if asked.
+pub fn prepare(spec: &VehicleSpec, open: LinearVehicle) -> Result<StudyVehicle> {
     let (closed, gain) = spec.stabilize.apply(&open).context(|| "stabilize".into())?;
     let gain = gain.map(|k| to_rows(&k));
     let summary = VehicleSummary {
