@@ -179,11 +179,7 @@ impl HybridModel {
     /// The lateral scale that makes the `u_t` and `v_t` RMS equal `sigma_ft_s` (finite and
     /// > 0): `sigma / (|u_per_delta| sqrt(var))`, [`Self::u_rms_closed_form`] at scale 1.
     pub fn calibrated_scale(&self, sigma_ft_s: f64) -> Result<f64> {
-        if !(sigma_ft_s.is_finite() && sigma_ft_s > 0.0) {
-            return Err(AdeError::Mismatch(format!(
-                "the sigma to calibrate the Hybrid scale to must be finite and > 0, got {sigma_ft_s}"
-            )));
-        }
+        turb_names::positive("the sigma to calibrate the Hybrid scale to (ft/s)", sigma_ft_s)?;
         let unit = Self { lateral_scale: 1.0, ..self.clone() }.u_rms_closed_form();
         if !(unit.is_finite() && unit > 0.0) {
             return Err(AdeError::Mismatch(format!(
@@ -195,11 +191,7 @@ impl HybridModel {
 
     /// The same model with `u_t` and `v_t` scaled by `scale` (finite and > 0).
     pub fn with_lateral_scale(self, scale: f64) -> Result<Self> {
-        if !(scale.is_finite() && scale > 0.0) {
-            return Err(AdeError::Mismatch(format!(
-                "the Hybrid lateral scale must be finite and > 0, got {scale}"
-            )));
-        }
+        turb_names::positive("lateral_scale", scale)?;
         Ok(Self { lateral_scale: scale, ..self })
     }
 

@@ -278,8 +278,8 @@ impl AdeMapping {
         }
         let names = turb_vehicles::GUST_SIGNALS.map(String::from).to_vec();
         let units = gust_units.map(String::from).to_vec();
-        Signals::from_frames(controls.dt_s(), names, units, &frames)
-            .map_err(|e| AdeError::Mismatch(e.to_string()))
+        Ok(Signals::from_frames(controls.dt_s(), names, units, &frames)
+            .map_err(turb_lti_sim::LtiError::from)?)
     }
 
     /// The gust equivalent `x_t = M delta` of one control sample (the same sums as
@@ -381,8 +381,8 @@ pub fn ceti_equivalent(vehicle: &LinearVehicle, gusts: &Signals) -> Result<Signa
         })
         .collect();
     let (names, units): (Vec<String>, Vec<String>) = vehicle.inputs().iter().cloned().unzip();
-    Signals::from_channels(gusts.dt_s(), names, units, controls)
-        .map_err(|e| AdeError::Mismatch(e.to_string()))
+    Ok(Signals::from_channels(gusts.dt_s(), names, units, controls)
+        .map_err(turb_lti_sim::LtiError::from)?)
 }
 
 /// The ADE mapping of a vehicle whose controls are the CETI channels (`B_CETI = B`, as in
@@ -437,8 +437,7 @@ pub fn control_matrix_at_actuator_outputs(vehicle: &LinearVehicle) -> Result<Mat
     let m = b.ncols();
     let a_aa = Matrix::from_fn(fast.len(), fast.len(), |i, j| a[(fast[i], fast[j])]);
     let b_a = Matrix::from_fn(fast.len(), m, |i, j| b[(fast[i], j)]);
-    let steady = turb_lti_sim::matrix::solve(&a_aa, &b_a, "the actuator block A_aa")
-        .map_err(|e| AdeError::Mismatch(e.to_string()))?;
+    let steady = turb_lti_sim::matrix::solve(&a_aa, &b_a, "the actuator block A_aa")?;
     Ok(Matrix::from_fn(b.nrows(), m, |i, j| {
         if fast.contains(&i) {
             return 0.0;

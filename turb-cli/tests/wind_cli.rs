@@ -187,8 +187,10 @@ fn bad_trajectories_and_options_fail_with_one_line_and_write_nothing() {
         (vec!["--discrete-gust", "x:3:80:5"], "gust axis 'x' is not one of u, v, w"),
         (vec!["--discrete-gust", "w:3:80"], "four fields"),
         (vec!["--discrete-gust", "w:3:-80:5"], "gusts[0].length_ft"),
-        (vec!["--airspeed-floor", "0"], "airspeed_floor_ft_s"),
-        (vec!["--method", "fft"], "method"),
+        (vec!["--airspeed-floor", "0"], "--airspeed-floor must be finite and > 0, got 0"),
+        (vec!["--method", "fft"], "--method must be a state-space method"),
+        // the method given, not a NaN (the issue-27 reproducer)
+        (vec!["--method", "sinusoids"], "got sinusoids"),
         (vec!["--shear", "power", "--shear-exponent", "-1"], "--shear-exponent must be finite"),
         (vec!["--shear-exponent", "nan"], "--shear-exponent must be finite and > 0, got NaN"),
     ] {

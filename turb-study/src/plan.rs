@@ -132,18 +132,7 @@ impl Plan {
         progress("spectra");
         let spectra = stages.time("spectra", || self.spectra(&series, stop))?;
         progress("studies");
-        let open: BTreeMap<String, turb_vehicles::LinearVehicle> =
-            vehicles.iter().map(|(k, v)| (k.clone(), v.open.clone())).collect();
-        let studies = stages.time("studies", || {
-            let mut out = BTreeMap::new();
-            for (k, study) in &s.studies {
-                stop.check()?;
-                let r = studies::run_study(k, study, (s, &self.resolved), &open, stop)
-                    .context(|| format!("key 'studies.{k}'"))?;
-                out.insert(k.clone(), r);
-            }
-            Ok(out)
-        })?;
+        let studies = stages.time("studies", || self.studies(&vehicles, stop))?;
         progress("figures");
         let data = FigureData {
             scenario: s,
@@ -154,15 +143,64 @@ impl Plan {
             coherences: &spectra.coherences,
             singular_values: &ade.singular_values,
         };
-        let figures = stages.time("figures", || {
-            let mut out = BTreeMap::new();
-            for (k, f) in &s.figures {
-                let fig = figures::build(k, f, &data).context(|| format!("key 'figures.{k}'"))?;
-                out.insert(k.clone(), fig);
-            }
-            Ok(out)
-        })?;
-        let summary = Summary {
+        let figures = stages.time("figures", || self.figures(&data))?;
+        let summary = self.summary(&vehicles, source_info, &spectra, &studies);
+        Ok(Results {
+            summary,
+            timings: stages.timings,
+            series,
+            conditions,
+            psds: spectra.psds,
+            psd_records: spectra.records,
+            vehicles,
+            ade_diagnostics: ade.diagnostics,
+            coherences: spectra.coherences,
+            studies,
+            figures,
+        })
+    }
+
+    /// Every study, on the vehicles' open loops.
+    fn studies(
+        &self,
+        vehicles: &BTreeMap<String, StudyVehicle>,
+        stop: Stop,
+    ) -> Result<BTreeMap<String, crate::results::StudyResult>> {
+        let s = &self.scenario;
+        let open: BTreeMap<String, LinearVehicle> =
+            vehicles.iter().map(|(k, v)| (k.clone(), v.open.clone())).collect();
+        let mut out = BTreeMap::new();
+        for (k, study) in &s.studies {
+            stop.check()?;
+            let r = studies::run_study(k, study, (s, &self.resolved), &open, stop)
+                .context(|| format!("key 'studies.{k}'"))?;
+            out.insert(k.clone(), r);
+        }
+        Ok(out)
+    }
+
+    /// Every figure, from the run's typed results.
+    fn figures(&self, data: &FigureData) -> Result<BTreeMap<String, turb_plot::Figure>> {
+        let mut out = BTreeMap::new();
+        for (k, f) in &self.scenario.figures {
+            let fig = figures::build(k, f, data).context(|| format!("key 'figures.{k}'"))?;
+            out.insert(k.clone(), fig);
+        }
+        Ok(out)
+    }
+
+    /// `summary.json` of a run: the scenario's header, the vehicles, the sources' records,
+    /// the spectra's RMS, means, errors, comparisons and coherences, the studies' records and
+    /// the figures' files.
+    fn summary(
+        &self,
+        vehicles: &BTreeMap<String, StudyVehicle>,
+        source_info: BTreeMap<String, SourceRecord>,
+        spectra: &SpectraOutputs,
+        studies: &BTreeMap<String, crate::results::StudyResult>,
+    ) -> Summary {
+        let s = &self.scenario;
+        Summary {
             name: s.scenario.name.clone(),
             title: s.scenario.title.clone(),
             dt_s: s.scenario.dt_s,
@@ -171,10 +209,10 @@ impl Plan {
             seed: s.scenario.seed,
             vehicles: vehicles.iter().map(|(k, v)| (k.clone(), v.summary.clone())).collect(),
             sources: source_info,
-            rms: spectra.rms,
-            mean: spectra.mean,
-            rms_standard_error: spectra.rms_standard_error,
-            compare: spectra.compare,
+            rms: spectra.rms.clone(),
+            mean: spectra.mean.clone(),
+            rms_standard_error: spectra.rms_standard_error.clone(),
+            compare: spectra.compare.clone(),
             coherence: spectra.coherences.iter().map(|p| (p.key(), p.band.clone())).collect(),
             studies: studies.iter().map(|(k, r)| (k.clone(), r.summary.clone())).collect(),
             figures: s
@@ -189,20 +227,7 @@ impl Plan {
                     (k.clone(), files)
                 })
                 .collect(),
-        };
-        Ok(Results {
-            summary,
-            timings: stages.timings,
-            series,
-            conditions,
-            psds: spectra.psds,
-            psd_records: spectra.records,
-            vehicles,
-            ade_diagnostics: ade.diagnostics,
-            coherences: spectra.coherences,
-            studies,
-            figures,
-        })
+        }
     }
 
     fn vehicles(&self, stop: Stop) -> Result<BTreeMap<String, StudyVehicle>> {

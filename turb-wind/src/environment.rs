@@ -160,11 +160,11 @@ impl WindConfig {
             }
         }
         if matches!(self.method, Method::Sinusoids(_) | Method::Fft) {
-            return Err(invalid(
+            return Err(WindError::InvalidParameter(turb_names::InvalidParameter::new(
                 "method",
                 "a state-space method (zoh, tustin, recursive, exact)",
-                f64::NAN,
-            ));
+                self.method,
+            )));
         }
         let psi_w = frames::toward_heading(self.wind_from_deg);
         let c_nt = frames::ned_from_turbulence(psi_w);

@@ -150,7 +150,7 @@ impl WindOptions {
         cfg.mean_wind_20ft_ft_s = scaled(self.mean_wind);
         cfg.shear = Shear::from_law(self.shear, self.flight_phase, self.shear_exponent)?;
         if let Some(floor) = self.airspeed_floor {
-            cfg.airspeed_floor_ft_s = floor * ft;
+            cfg.airspeed_floor_ft_s = crate::error::positive("airspeed_floor", floor)? * ft;
         }
         cfg.gusts = self
             .discrete_gust
