@@ -2,8 +2,8 @@
 //! The one parser of a vehicle spec (`--vehicle`, `--preset`/`--from`, a scenario's
 //! `preset`/`file`, Python's `turb.vehicle(spec, fidelity)`), and its loading.
 
-use crate::dynamics::Fidelity;
 use crate::error::{Result, VehicleError};
+use crate::fidelity::Fidelity;
 use crate::model::LinearVehicle;
 use crate::presets::Preset;
 use std::path::{Path, PathBuf};

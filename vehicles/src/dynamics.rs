@@ -48,95 +48,8 @@
 
 use crate::descriptor::{Descriptor, Form, Vec3, apply, apply_transpose, const_cross, cross_const};
 use crate::error::{Result, VehicleError, positive};
+use crate::fidelity::{Fidelity, StateKind};
 use crate::rotor::{ApparentMass, G_FT_S2, Inflow, M22, RotorInput, RotorTrim};
-
-/// Model fidelity levels, from the 9-state quasi-static model up.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
-pub enum Fidelity {
-    /// 9 body states; rotors, inflow and actuators quasi-steady (closed form).
-    #[default]
-    QuasiStatic,
-    /// Plus first-order tip-path-plane cyclic flapping per rotor.
-    Tpp,
-    /// Plus second-order flapping in multi-blade coordinates (coning, cyclic, differential).
-    Flapping,
-    /// Plus dynamic inflow (Pitt-Peters or uniform).
-    FlappingInflow,
-    /// Plus servos, motors and input delays.
-    Full,
-}
-
-impl Fidelity {
-    /// Whether states of `kind` stay dynamic at this level.
-    pub fn keeps(self, kind: StateKind) -> bool {
-        use StateKind::*;
-        match kind {
-            Body => true,
-            Cyclic => self >= Fidelity::Tpp,
-            Coning | Differential => self >= Fidelity::Flapping,
-            Inflow => self >= Fidelity::FlappingInflow,
-            Servo | Motor | Delay => self == Fidelity::Full,
-        }
-    }
-}
-
-turb_names::names!(Fidelity, "fidelity", {
-    QuasiStatic => "quasi-static",
-    Tpp => "tpp",
-    Flapping => "flapping",
-    FlappingInflow => "flapping-inflow",
-    Full => "full",
-});
-
-/// What a state describes (for residualization and mode naming).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
-pub enum StateKind {
-    /// Rigid-body velocity, rate or attitude.
-    Body,
-    /// Blade coning and its rate.
-    Coning,
-    /// Cyclic (tip-path-plane) flapping and rates.
-    Cyclic,
-    /// Differential coning (even blade counts).
-    Differential,
-    /// Inflow.
-    Inflow,
-    /// Control servo.
-    Servo,
-    /// Rotor speed (motor).
-    Motor,
-    /// Pade input-delay state.
-    Delay,
-}
-
-impl StateKind {
-    /// The kind of a state from its name as the builder writes it (`main.beta1c_dot`,
-    /// `tail.lambda0`, `servo.lat`, `rotor2.omega`, `delay.col.x1`).
-    pub fn of(name: &str) -> StateKind {
-        let leaf = name.rsplit('.').next().unwrap_or(name);
-        if name.starts_with("servo.") {
-            StateKind::Servo
-        } else if name.starts_with("delay.") {
-            StateKind::Delay
-        } else if leaf == "omega" {
-            StateKind::Motor
-        } else if leaf.starts_with("beta0") {
-            StateKind::Coning
-        } else if leaf.starts_with("beta1") {
-            StateKind::Cyclic
-        } else if leaf.starts_with("betad") {
-            StateKind::Differential
-        } else if leaf.starts_with("lambda") {
-            StateKind::Inflow
-        } else {
-            StateKind::Body
-        }
-    }
-}
 
 /// Servo, motor and delay data with provenance (all optional: absent means ideal).
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -217,18 +130,20 @@ struct Flap {
 struct Layout {
     names: Vec<String>,
     units: Vec<String>,
+    kinds: Vec<StateKind>,
 }
 
 impl Layout {
-    fn add(&mut self, name: String, unit: &str) -> usize {
+    fn add(&mut self, kind: StateKind, name: String, unit: &str) -> usize {
         self.names.push(name);
         self.units.push(unit.into());
+        self.kinds.push(kind);
         self.names.len() - 1
     }
-    fn pair(&mut self, prefix: &str, mode: &str) -> (usize, usize) {
+    fn pair(&mut self, kind: StateKind, prefix: &str, mode: &str) -> (usize, usize) {
         (
-            self.add(format!("{prefix}.{mode}"), "rad"),
-            self.add(format!("{prefix}.{mode}_dot"), "rad/s"),
+            self.add(kind, format!("{prefix}.{mode}"), "rad"),
+            self.add(kind, format!("{prefix}.{mode}_dot"), "rad/s"),
         )
     }
 }
@@ -238,6 +153,8 @@ pub(crate) struct FullModel {
     pub descriptor: Descriptor,
     pub names: Vec<String>,
     pub units: Vec<String>,
+    /// What each state describes, as the layout recorded it.
+    pub kinds: Vec<StateKind>,
 }
 
 /// Inputs to [`assemble_full`].
@@ -256,7 +173,7 @@ pub(crate) fn assemble_full(spec: &VehicleSpec) -> Result<FullModel> {
     spec.actuation.validate()?;
     let mut lay = Layout::default();
     for (name, unit) in crate::model::BODY_STATE_UNITS {
-        lay.add(name.into(), unit);
+        lay.add(StateKind::Body, name.into(), unit);
     }
     let rotor_states: Vec<RotorStates> =
         spec.rotors.iter().map(|r| rotor_layout(&mut lay, r, spec)).collect::<Result<_>>()?;
@@ -282,6 +199,7 @@ pub(crate) fn assemble_full(spec: &VehicleSpec) -> Result<FullModel> {
         descriptor: Descriptor::from_rows(n, m, &rows),
         names: lay.names,
         units: lay.units,
+        kinds: lay.kinds,
     })
 }
 
@@ -289,18 +207,22 @@ fn rotor_layout(lay: &mut Layout, r: &RotorSpec, spec: &VehicleSpec) -> Result<R
     let p = &r.trim.params;
     let pre = &r.label;
     let flap = if p.blades >= 3 {
-        let coning = lay.pair(pre, "beta0");
+        let coning = lay.pair(StateKind::Coning, pre, "beta0");
         let (cyclic, cyclic_rates) = if spec.second_order {
-            let c = lay.pair(pre, "beta1c");
-            let s = lay.pair(pre, "beta1s");
+            let c = lay.pair(StateKind::Cyclic, pre, "beta1c");
+            let s = lay.pair(StateKind::Cyclic, pre, "beta1s");
             ((c.0, s.0), Some((c.1, s.1)))
         } else {
             (
-                (lay.add(format!("{pre}.beta1c"), "rad"), lay.add(format!("{pre}.beta1s"), "rad")),
+                (
+                    lay.add(StateKind::Cyclic, format!("{pre}.beta1c"), "rad"),
+                    lay.add(StateKind::Cyclic, format!("{pre}.beta1s"), "rad"),
+                ),
                 None,
             )
         };
-        let differential = p.blades.is_multiple_of(2).then(|| lay.pair(pre, "betad"));
+        let differential =
+            p.blades.is_multiple_of(2).then(|| lay.pair(StateKind::Differential, pre, "betad"));
         Some(Flap { coning, differential, cyclic, cyclic_rates })
     } else {
         if p.inflow == Inflow::PittPeters {
@@ -311,12 +233,15 @@ fn rotor_layout(lay: &mut Layout, r: &RotorSpec, spec: &VehicleSpec) -> Result<R
         }
         None
     };
-    let lambda0 = lay.add(format!("{pre}.lambda0"), "-");
+    let lambda0 = lay.add(StateKind::Inflow, format!("{pre}.lambda0"), "-");
     let lambda1 = (p.inflow == Inflow::PittPeters).then(|| {
-        (lay.add(format!("{pre}.lambda1s"), "-"), lay.add(format!("{pre}.lambda1c"), "-"))
+        (
+            lay.add(StateKind::Inflow, format!("{pre}.lambda1s"), "-"),
+            lay.add(StateKind::Inflow, format!("{pre}.lambda1c"), "-"),
+        )
     });
     let motor = (r.rpm && spec.actuation.motor_time_constant_s.is_some())
-        .then(|| lay.add(format!("{pre}.omega"), "rad/s"));
+        .then(|| lay.add(StateKind::Motor, format!("{pre}.omega"), "rad/s"));
     Ok(RotorStates { flap, lambda0, lambda1, motor })
 }
 
@@ -333,12 +258,14 @@ fn channel_layout(lay: &mut Layout, spec: &VehicleSpec) -> Vec<Channel> {
     spec.inputs
         .iter()
         .map(|(name, unit)| {
-            let delay = (1..=order).map(|k| lay.add(format!("delay.{name}.x{k}"), unit)).collect();
+            let delay = (1..=order)
+                .map(|k| lay.add(StateKind::Delay, format!("delay.{name}.x{k}"), unit))
+                .collect();
             let servo = a.servo_time_constant_s.map(|_| {
-                let position = lay.add(format!("servo.{name}"), unit);
-                let rate = a
-                    .servo_damping_ratio
-                    .map(|_| lay.add(format!("servo.{name}_rate"), &format!("{unit}/s")));
+                let position = lay.add(StateKind::Servo, format!("servo.{name}"), unit);
+                let rate = a.servo_damping_ratio.map(|_| {
+                    lay.add(StateKind::Servo, format!("servo.{name}_rate"), &format!("{unit}/s"))
+                });
                 (position, rate)
             });
             Channel { delay, servo }
@@ -793,7 +720,7 @@ pub(crate) fn at_level(
     full: &FullModel,
     level: Fidelity,
 ) -> Result<(turb_lti_sim::Matrix, turb_lti_sim::Matrix, turb_lti_sim::Matrix, Vec<usize>)> {
-    let fast: Vec<bool> = full.names.iter().map(|s| !level.keeps(StateKind::of(s))).collect();
+    let fast: Vec<bool> = full.kinds.iter().map(|&k| !level.keeps(k)).collect();
     let kept: Vec<usize> = (0..fast.len()).filter(|&i| !fast[i]).collect();
     let reduced = full.descriptor.residualize(&fast, false)?;
     let (a, b, g) = reduced.explicit()?;

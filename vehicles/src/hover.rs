@@ -16,31 +16,14 @@
 //! columns of A with and without the kinematic rows) are `turb_ade::crude_bt`'s.
 
 use crate::descriptor::Descriptor;
-use crate::dynamics::{Actuation, Fidelity, FullModel, RotorSpec, VehicleSpec};
+use crate::dynamics::{Actuation, FullModel, RotorSpec, VehicleSpec};
 use crate::error::{Result, VehicleError, positive};
+use crate::fidelity::{FIDELITY_MARK, Fidelity, StateKind};
 use crate::model::{BODY_STATE_UNITS as STATES, LinearVehicle};
 use crate::rotor::{G_FT_S2, Part, RotorInput, RotorParams};
 use crate::vehicle_file::VehicleFile;
 use std::collections::BTreeMap;
 use turb_lti_sim::Matrix;
-
-/// What a model's provenance says before its fidelity level (`Fidelity: full (..`), which
-/// [`LinearVehicle::recorded_fidelity`] reads back (a model file keeps its provenance).
-pub const FIDELITY_MARK: &str = "Fidelity: ";
-
-/// The fidelity a model records.
-impl LinearVehicle {
-    /// The fidelity level its provenance records (a preset built at a level writes
-    /// [`FIDELITY_MARK`]` <level> (`; a model file keeps the
-    /// provenance it was written with), or `None` (a file without it).
-    pub fn recorded_fidelity(&self) -> Option<Fidelity> {
-        self.provenance()
-            .split(FIDELITY_MARK)
-            .nth(1)
-            .and_then(|rest| rest.split([' ', '(']).next())
-            .and_then(|l| l.parse().ok())
-    }
-}
 
 /// Mass properties (weight in lb, inertias in slug ft^2).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -121,14 +104,14 @@ impl HoverParts {
     /// (`docs/rotor-dynamics.md` section 4): it must equal `at(Fidelity::QuasiStatic)`.
     pub fn residualized(&self, from: Fidelity) -> Result<LinearVehicle> {
         let full = self.full(from != Fidelity::Tpp)?;
-        let fast: Vec<bool> =
-            full.names.iter().map(|s| !from.keeps(crate::dynamics::StateKind::of(s))).collect();
+        let fast: Vec<bool> = full.kinds.iter().map(|&k| !from.keeps(k)).collect();
         let at = full.descriptor.residualize(&fast, false)?;
-        let names: Vec<String> =
-            full.names.iter().zip(&fast).filter(|(_, f)| !**f).map(|(s, _)| s.clone()).collect();
-        let body: Vec<bool> = names
+        let body: Vec<bool> = full
+            .kinds
             .iter()
-            .map(|s| crate::dynamics::StateKind::of(s) != crate::dynamics::StateKind::Body)
+            .zip(&fast)
+            .filter(|(_, f)| !**f)
+            .map(|(&k, _)| k != StateKind::Body)
             .collect();
         let (a, b, g) = at.residualize(&body, false)?.explicit()?;
         let kept: Vec<usize> = (0..9).collect();
@@ -140,8 +123,7 @@ impl HoverParts {
     /// equations. `QuasiStatic` gives the full model reduced to the body states.
     pub fn descriptor(&self, level: Fidelity) -> Result<(Descriptor, Vec<String>, Vec<String>)> {
         let full = self.full(level != Fidelity::Tpp)?;
-        let fast: Vec<bool> =
-            full.names.iter().map(|s| !level.keeps(crate::dynamics::StateKind::of(s))).collect();
+        let fast: Vec<bool> = full.kinds.iter().map(|&k| !level.keeps(k)).collect();
         let pick = |v: &[String]| -> Vec<String> {
             v.iter().zip(&fast).filter(|(_, f)| !**f).map(|(s, _)| s.clone()).collect()
         };
@@ -201,7 +183,7 @@ impl HoverParts {
             trim: self.trim.clone(),
             provenance,
         };
-        file.try_into()
+        Ok(LinearVehicle::try_from(file)?.with_fidelity(level))
     }
 }
 
@@ -288,9 +270,13 @@ fn assemble(parts: &HoverParts) -> Result<LinearVehicle> {
         output_names: STATES[..6].iter().map(|s| s.0.to_string()).collect(),
         output_units: STATES[..6].iter().map(|s| s.1.to_string()).collect(),
         trim: parts.trim.clone(),
-        provenance: format!("{} Fidelity: quasi-static (9 states).", parts.provenance),
+        provenance: format!(
+            "{} {FIDELITY_MARK}{} (9 states).",
+            parts.provenance,
+            Fidelity::QuasiStatic
+        ),
     };
-    file.try_into()
+    Ok(LinearVehicle::try_from(file)?.with_fidelity(Fidelity::QuasiStatic))
 }
 
 /// How multirotor rotors are controlled.

@@ -18,6 +18,7 @@ pub mod choice;
 pub mod descriptor;
 pub mod dynamics;
 pub mod error;
+pub mod fidelity;
 pub mod hover;
 pub mod model;
 pub mod presets;
@@ -26,8 +27,9 @@ pub mod stabilize;
 pub mod vehicle_file;
 
 pub use choice::{VehicleChoice, VehicleModelOptions};
-pub use dynamics::{Actuation, Fidelity, StateKind};
+pub use dynamics::Actuation;
 pub use error::{Result, VehicleError};
+pub use fidelity::{Fidelity, StateKind};
 pub use hover::{Airframe, Gearing, Helicopter, HoverParts, Multirotor, RotorControl};
 pub use model::{BODY_STATE_UNITS, BODY_STATES, GUST_NAMES, GUST_SIGNALS, LinearVehicle};
 pub use presets::Preset;

@@ -6,6 +6,7 @@
 //! [`VehicleFile`](crate::VehicleFile); every matrix is checked for size and finiteness on load.
 
 use crate::error::{Result, VehicleError};
+use crate::fidelity::Fidelity;
 use std::collections::BTreeMap;
 use turb_lti_sim::{Interpolation, Matrix, Signals, StateSpace, SystemNames, lsim_signals};
 
@@ -51,6 +52,7 @@ pub struct LinearVehicle {
     bt: Matrix,
     trim: BTreeMap<String, f64>,
     provenance: String,
+    fidelity: Option<Fidelity>,
 }
 
 /// The names of a system that [`LinearVehicle::new`] has checked to carry them.
@@ -117,7 +119,22 @@ impl LinearVehicle {
                 problem: format!("{k} = {v} is not finite"),
             });
         }
-        Ok(Self { name: name.into(), system, bt, trim, provenance: provenance.into() })
+        let provenance = provenance.into();
+        Ok(Self { name: name.into(), system, bt, trim, provenance, fidelity: None })
+    }
+
+    /// The same vehicle recording the fidelity level it was built at.
+    pub fn with_fidelity(self, level: Fidelity) -> Self {
+        Self { fidelity: Some(level), ..self }
+    }
+
+    /// The fidelity level it was built at: set by the hover builders
+    /// ([`crate::HoverParts::at`]), read from a model file's provenance
+    /// ([`crate::fidelity::FIDELITY_MARK`]), `None` for a model that records none. A
+    /// derived model (closed loop, new gust matrix, m/s) keeps it; the 9-state reduction
+    /// makes it quasi-static.
+    pub fn fidelity(&self) -> Option<Fidelity> {
+        self.fidelity
     }
 
     /// Model name (`uh60`, `nasa-quad`, ...).
@@ -251,6 +268,7 @@ impl LinearVehicle {
     /// The same vehicle with the gust matrix replaced (n x 6, finite).
     pub fn with_gust_matrix(&self, bt: Matrix) -> Result<Self> {
         Self::new(&*self.name, self.system.clone(), bt, self.trim.clone(), &*self.provenance)
+            .map(|v| Self { fidelity: self.fidelity, ..v })
     }
 
     /// The same vehicle with its velocity states and outputs in m/s instead of ft/s (every
@@ -284,7 +302,8 @@ impl LinearVehicle {
                 *u = "m/s".into();
             }
         }
-        m.try_into()
+        let v: Self = m.try_into()?;
+        Ok(Self { fidelity: self.fidelity, ..v })
     }
 
     /// The same vehicle with `A` and `C` replaced by the closed loop `A - B K`, `C - D K`
@@ -292,6 +311,7 @@ impl LinearVehicle {
     pub fn with_feedback(&self, k: &Matrix) -> Result<Self> {
         let closed = self.system.with_state_feedback(k)?;
         Self::new(&*self.name, closed, self.bt.clone(), self.trim.clone(), &*self.provenance)
+            .map(|v| Self { fidelity: self.fidelity, ..v })
     }
 
     /// The quasi-static reduction onto the 9 hover body states [`BODY_STATES`]:
@@ -331,7 +351,8 @@ impl LinearVehicle {
             "{} Reduced to the 9 body states (quasi-static residualization).",
             self.provenance
         );
-        Self::new(&*self.name, system, g, self.trim.clone(), provenance)
+        Ok(Self::new(&*self.name, system, g, self.trim.clone(), provenance)?
+            .with_fidelity(Fidelity::QuasiStatic))
     }
 
     /// `(C, D)` of the outputs with the fast states `f_idx` residualized,

@@ -1,8 +1,9 @@
 //! Vehicle presets with their provenance (`docs/vehicles.md`, presets).
 
-use crate::dynamics::{Actuation, Fidelity};
+use crate::dynamics::Actuation;
 use crate::error::Result;
 use crate::error::VehicleError;
+use crate::fidelity::Fidelity;
 use crate::hover::HoverParts;
 use crate::hover::{Airframe, Gearing, Helicopter, Multirotor, RotorControl, quad_mixer};
 use crate::model::LinearVehicle;

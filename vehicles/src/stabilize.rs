@@ -2,8 +2,8 @@
 //! [`turb_lti_sim::mirror_feedback`]) and a modal report: eigenvalues with mode names where
 //! the eigenvector makes them clear.
 
-use crate::dynamics::StateKind;
 use crate::error::Result;
+use crate::fidelity::StateKind;
 use crate::model::LinearVehicle;
 use turb_lti_sim::{Matrix, c64, mirror_feedback};
 

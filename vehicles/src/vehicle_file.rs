@@ -184,7 +184,12 @@ impl TryFrom<VehicleFile> for LinearVehicle {
                     inputs: pairs(&f.input_names, &f.input_units),
                     outputs: pairs(&f.output_names, &f.output_units),
                 })?;
-        LinearVehicle::new(f.name, system, matrix(&f.bt, 6), f.trim, f.provenance)
+        let level = crate::fidelity::recorded_in(&f.provenance);
+        let v = LinearVehicle::new(f.name, system, matrix(&f.bt, 6), f.trim, f.provenance)?;
+        Ok(match level {
+            Some(level) => v.with_fidelity(level),
+            None => v,
+        })
     }
 }
 

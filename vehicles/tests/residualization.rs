@@ -101,3 +101,33 @@ fn model_orders_per_level() {
     );
     assert!(full.provenance().contains("Fidelity: full (33 states"), "{}", full.provenance());
 }
+
+/// The builder records the level it built and the kind of every state; a model file keeps
+/// the level in its provenance and the kind in the state's name, and both read back the same.
+#[test]
+fn built_models_record_their_level_and_files_read_it_back() {
+    use turb_vehicles::{StateKind, VehicleFile};
+    let parts = [
+        uh60_params().parts().unwrap(),
+        nasa_quad_params(RotorControl::Collective).parts().unwrap(),
+        iris_plus_params().parts().unwrap(),
+    ];
+    for p in &parts {
+        for &level in Fidelity::VARIANTS {
+            let v = p.at(level).unwrap();
+            assert_eq!(v.fidelity(), Some(level), "{} {level}", v.name());
+            // every state the model kept is of a kind the level keeps dynamic
+            for name in v.state_names() {
+                assert!(level.keeps(StateKind::of(name)), "{} {level}: {name}", v.name());
+            }
+            let back = LinearVehicle::try_from(VehicleFile::from(&v)).unwrap();
+            assert_eq!(back.fidelity(), Some(level), "file round trip of {} {level}", v.name());
+            let closed = v.with_feedback(&Matrix::zeros(v.n_inputs(), v.n_states())).unwrap();
+            assert_eq!(closed.fidelity(), Some(level));
+            assert_eq!(v.reduce_to_body().unwrap().fidelity(), Some(Fidelity::QuasiStatic));
+        }
+    }
+    let mut file = VehicleFile::from(&parts[0].at(Fidelity::Full).unwrap());
+    file.provenance = "hand-written, no level".into();
+    assert_eq!(LinearVehicle::try_from(file).unwrap().fidelity(), None);
+}

@@ -298,7 +298,9 @@ fn the_vehicle_holds_a_named_system_and_checks_it() {
     bad_trim.insert("thrust_lb".into(), f64::INFINITY);
     assert_eq!(field(LinearVehicle::new("x", sys.clone(), bt.clone(), bad_trim, "")), "trim");
     let same = LinearVehicle::new(v.name(), sys, bt, trim, v.provenance()).unwrap();
-    assert_eq!(same, v);
+    // the level is recorded by the builder, not by `new`
+    assert_eq!(same.fidelity(), None);
+    assert_eq!(same.with_fidelity(v.fidelity().unwrap()), v);
     assert_eq!(v.derivative("q", "u").unwrap(), v.a()[(Q, U)]);
     assert_eq!(v.control_derivative("w", "col").unwrap(), v.b()[(W, 3)]);
     assert!(v.control_derivative("w", "throttle").unwrap_err().to_string().contains("lat, lon"));

@@ -74,7 +74,7 @@ fn describe(v: &LinearVehicle) -> Result<String> {
     table(&mut s, "B", v.b(), &inputs);
     let gusts: Vec<String> = turb::vehicles::GUST_NAMES.iter().map(|g| g.to_string()).collect();
     table(&mut s, "Bt", v.bt(), &gusts);
-    let level = v.recorded_fidelity().map_or("unrecorded", |l| l.name());
+    let level = v.fidelity().map_or("unrecorded", |l| l.name());
     s.push_str(&format!("fidelity: {level} ({} states)\n", v.n_states()));
     s.push_str("modes by kind (eigenvalues in rad/s):\n");
     s.push_str(&modes_by_kind(v)?);
