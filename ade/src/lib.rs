@@ -16,10 +16,14 @@
 
 #![warn(missing_docs)]
 
+pub mod frequency;
 pub mod hybrid;
 pub mod options;
 pub mod records;
 
+pub use frequency::{
+    FrequencyAde, FrequencyAdeOptions, ResponseFit, ValidFrequencyAde, frequency_ade, response_fit,
+};
 pub use options::{AdeDiagnostics, AdeMapped, AdeOptions, HybridOptions, ValidAde, ValidHybrid};
 
 use turb_lti_sim::{Matrix, Signals};
@@ -262,24 +266,7 @@ impl AdeMapping {
     /// those of the vehicle the mapping was made for: its velocity unit and rad/s) of the
     /// control channels of `controls`, which must be as many as the mapping takes.
     pub fn map_signals(&self, controls: &Signals, gust_units: [&str; 6]) -> Result<Signals> {
-        let m = self.mapping.ncols();
-        if controls.n_channels() != m {
-            return Err(AdeError::Mismatch(format!(
-                "{} control signals ({}), the mapping takes {m}",
-                controls.n_channels(),
-                controls.names().join(", ")
-            )));
-        }
-        let mut delta = vec![0.0; m];
-        let mut frames = Vec::with_capacity(controls.len());
-        for k in 0..controls.len() {
-            controls.frame(k, &mut delta);
-            frames.push(self.map_one(&delta)?);
-        }
-        let names = turb_vehicles::GUST_SIGNALS.map(String::from).to_vec();
-        let units = gust_units.map(String::from).to_vec();
-        Ok(Signals::from_frames(controls.dt_s(), names, units, &frames)
-            .map_err(turb_lti_sim::LtiError::from)?)
+        map_control_signals(&self.mapping, controls, gust_units)
     }
 
     /// The gust equivalent `x_t = M delta` of one control sample (the same sums as
@@ -382,6 +369,38 @@ pub fn ceti_equivalent(vehicle: &LinearVehicle, gusts: &Signals) -> Result<Signa
         .collect();
     let (names, units): (Vec<String>, Vec<String>) = vehicle.inputs().iter().cloned().unzip();
     Ok(Signals::from_channels(gusts.dt_s(), names, units, controls)
+        .map_err(turb_lti_sim::LtiError::from)?)
+}
+
+/// The gusts `x_t = M delta` (`mapping` 6 x m, any static ADE) of the control signals
+/// `controls` (m channels): named `u v w p q r`, in `gust_units`, on the controls' grid.
+pub fn map_control_signals(
+    mapping: &Matrix,
+    controls: &Signals,
+    gust_units: [&str; 6],
+) -> Result<Signals> {
+    let m = mapping.ncols();
+    if controls.n_channels() != m || mapping.nrows() != 6 {
+        return Err(AdeError::Mismatch(format!(
+            "{} control signals ({}) for a {} x {m} gust mapping",
+            controls.n_channels(),
+            controls.names().join(", "),
+            mapping.nrows()
+        )));
+    }
+    let mut delta = vec![0.0; m];
+    let mut frames = Vec::with_capacity(controls.len());
+    for k in 0..controls.len() {
+        controls.frame(k, &mut delta);
+        let mut x = [0.0; 6];
+        for (i, xi) in x.iter_mut().enumerate() {
+            *xi = (0..m).map(|j| mapping[(i, j)] * delta[j]).sum();
+        }
+        frames.push(x);
+    }
+    let names = turb_vehicles::GUST_SIGNALS.map(String::from).to_vec();
+    let units = gust_units.map(String::from).to_vec();
+    Ok(Signals::from_frames(controls.dt_s(), names, units, &frames)
         .map_err(turb_lti_sim::LtiError::from)?)
 }
 

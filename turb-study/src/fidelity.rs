@@ -35,12 +35,19 @@ use crate::error::{Context, Result, Stop, StudyError};
 use crate::results::StudyResult;
 use crate::schema::{CetiSource, FidelityStudy, Scenario, Source};
 use crate::series::{GUST_CHANNELS, Signals};
-use crate::summary::{FidelityBtRecord, FidelityLevelRecord, FidelityRecord, MeanSe, StudyRecord};
+use crate::summary::{
+    FidelityBtRecord, FidelityLevelRecord, FidelityRecord, FrequencyAdeRecord, MeanSe, StudyRecord,
+};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
-use turb_ade::{AdeMapping, BtVariant, Weighting, control_matrix_at_actuator_outputs, gust_matrix};
+use turb_ade::{
+    AdeMapping, BtVariant, FrequencyAdeOptions, ResponseFit, Weighting,
+    control_matrix_at_actuator_outputs, frequency_ade, gust_matrix, response_fit,
+};
 use turb_analysis::{Spectrum, ValidWelch};
+use turb_lti_sim::TransferFunction;
+use turb_names::Params;
 use turb_output::Table;
 use turb_plot::{Line, LineFigure, LineStyle, Panel};
 use turb_vehicles::{Fidelity, LinearVehicle, Stabilization, presets};
@@ -64,6 +71,16 @@ struct VariantModel {
     map: AdeMapping,
     residual_through_inputs: f64,
     flown: LinearVehicle,
+    /// The frequency-domain ADE of the same gust matrix: its mapping on the CETI channels
+    /// (6 x channels) and fit, and the static mapping's fit in the same metric.
+    frequency: FrequencyVariant,
+}
+
+/// The frequency-domain ADE beside the static one ([`turb_ade::frequency`]).
+struct FrequencyVariant {
+    mapping: turb_lti_sim::Matrix,
+    fit: ResponseFit,
+    static_fit: ResponseFit,
 }
 
 /// One fidelity level: the closed loop and its gust matrices.
@@ -96,6 +113,9 @@ pub const EXCITED_FRACTION: f64 = 1e-6;
 struct VariantRun {
     gust_rms: [f64; 6],
     ade_rms: [f64; 6],
+    /// The response RMS and gust RMS under the frequency-domain ADE.
+    frequency_ade_rms: [f64; 6],
+    frequency_gust_rms: [f64; 6],
     coherence_band: [f64; 6],
     coherence_6_12: [f64; 6],
     /// Per band of [`PSD_BANDS_HZ`], per axis, dB.
@@ -103,13 +123,15 @@ struct VariantRun {
 }
 
 /// Memory held by the study, bytes: the records in flight (one job per thread: the CETI
-/// record, each variant's gusts, and the responses, at most 64 channels each, and the six
-/// CETI spectra of `nperseg / 2 + 1` bins) and each job's numbers.
+/// record, each variant's static and frequency-domain ADE gusts, and the responses, at most
+/// 64 channels each, and the six CETI spectra of `nperseg / 2 + 1` bins) and each job's
+/// numbers.
 pub fn memory_bytes(f: &FidelityStudy, n: f64, nperseg: usize, threads: f64) -> f64 {
     let v = f.bt.len() as f64;
     let jobs = (f.levels.len() * f.realizations) as f64;
     let spectra = 6.0 * (nperseg / 2 + 1) as f64;
-    let in_flight = threads.min(jobs) * 8.0 * (n * (4.0 + 6.0 * v + (1.0 + v) * 64.0) + spectra);
+    let records = n * (4.0 + 2.0 * 6.0 * v + (1.0 + 2.0 * v) * 64.0);
+    let in_flight = threads.min(jobs) * 8.0 * (records + spectra);
     in_flight + jobs * (1.0 + v) * 64.0 * 8.0
 }
 
@@ -129,7 +151,8 @@ pub fn ceti_ade_fidelity(
         .levels
         .iter()
         .map(|l| {
-            level_model(&f.preset, *l, &f.bt, &channels).context(|| format!("{} at {l}", f.preset))
+            level_model(&f.preset, *l, &f.bt, (&channels, &ceti.transfer_functions))
+                .context(|| format!("{} at {l}", f.preset))
         })
         .collect::<Result<_>>()?;
     let jobs: Vec<(usize, usize)> =
@@ -166,7 +189,7 @@ fn level_model(
     preset: &str,
     level: Fidelity,
     variants: &[BtVariant],
-    channels: &[String],
+    (channels, ceti): (&[String], &[TransferFunction]),
 ) -> Result<LevelModel> {
     let open = presets::preset_at(preset, level)
         .ok_or_else(|| StudyError::Invalid(format!("'{preset}' is not a preset")))??;
@@ -183,7 +206,11 @@ fn level_model(
             })
         })
         .collect::<Result<_>>()?;
-    let drive = (0..inputs.len()).map(|i| cols.iter().position(|&c| c == i)).collect();
+    let drive: Vec<Option<usize>> =
+        (0..inputs.len()).map(|i| cols.iter().position(|&c| c == i)).collect();
+    let by_input: Vec<Option<TransferFunction>> =
+        drive.iter().map(|d| d.map(|j| ceti[j].clone())).collect();
+    let band = FrequencyAdeOptions::default().check()?;
     let take = |m: &turb_lti_sim::Matrix| {
         turb_lti_sim::Matrix::from_fn(m.nrows(), cols.len(), |i, j| m[(i, cols[j])])
     };
@@ -196,11 +223,18 @@ fn level_model(
         let map = AdeMapping::weighted(&bt, &b_ceti, Weighting::None, None)?;
         let direct = AdeMapping::weighted(&bt, &b_direct, Weighting::None, None)?;
         let flown = closed.with_gust_matrix(bt)?;
+        let on_inputs = turb_lti_sim::Matrix::from_fn(6, inputs.len(), |g, i| {
+            drive[i].map_or(0.0, |j| map.mapping[(g, j)])
+        });
+        let static_fit = response_fit(&flown, &by_input, &on_inputs, &band)?;
+        let ade = frequency_ade(&flown, &by_input, &band)?;
+        let frequency = FrequencyVariant { mapping: take(&ade.mapping), fit: ade.fit, static_fit };
         models.push(VariantModel {
             variant: *v,
             map,
             residual_through_inputs: direct.residual,
             flown,
+            frequency,
         });
     }
     Ok(LevelModel {
@@ -290,9 +324,13 @@ fn variant_run(
 ) -> Result<VariantRun> {
     let gusts = v.map.map_signals(ceti, units)?;
     let resp = v.flown.gust_response(&gusts)?;
+    let frequency_gusts = turb_ade::map_control_signals(&v.frequency.mapping, ceti, units)?;
+    let frequency_resp = v.flown.gust_response(&frequency_gusts)?;
     let mut out = VariantRun {
         gust_rms: [0.0; 6],
         ade_rms: [0.0; 6],
+        frequency_ade_rms: [0.0; 6],
+        frequency_gust_rms: [0.0; 6],
         coherence_band: [f64::NAN; 6],
         coherence_6_12: [f64::NAN; 6],
         psd_ratio_db: [[f64::NAN; 6]; 4],
@@ -302,6 +340,8 @@ fn variant_run(
         out.gust_rms[a] = turb_analysis::rms(gusts.channel(axis)?)?;
         let (x, y) = (reference.response.channel(axis)?, resp.channel(axis)?);
         out.ade_rms[a] = turb_analysis::rms(y)?;
+        out.frequency_ade_rms[a] = turb_analysis::rms(frequency_resp.channel(axis)?)?;
+        out.frequency_gust_rms[a] = turb_analysis::rms(frequency_gusts.channel(axis)?)?;
         if !reference.excited[a] {
             continue;
         }
@@ -399,6 +439,17 @@ fn level_record(m: &LevelModel, runs: &[Run]) -> Result<FidelityLevelRecord> {
             coherence_0p1_10_rad_s: per_axis_on(on, r, |k, a| vr(k).coherence_band[a])?,
             coherence_6_12_hz: per_axis_on(on, r, |k, a| vr(k).coherence_6_12[a])?,
             psd_ratio_db,
+            frequency_ade: FrequencyAdeRecord {
+                residual: v.frequency.fit.residual,
+                row_residuals: row_residuals(&v.frequency.fit),
+                static_residual: v.frequency.static_fit.residual,
+                static_row_residuals: row_residuals(&v.frequency.static_fit),
+                gust_rms: per_axis(r, |k, a| vr(k).frequency_gust_rms[a])?,
+                ade_rms: per_axis(r, |k, a| vr(k).frequency_ade_rms[a])?,
+                rel_diff: per_axis_on(on, r, |k, a| {
+                    vr(k).frequency_ade_rms[a] / runs[k].ceti_rms[a] - 1.0
+                })?,
+            },
         };
         bt.insert(v.variant.name().to_string(), record);
     }
@@ -416,6 +467,16 @@ fn level_record(m: &LevelModel, runs: &[Run]) -> Result<FidelityLevelRecord> {
         ceti_rms: per_axis(r, |k, a| runs[k].ceti_rms[a])?,
         bt,
     })
+}
+
+/// The per-output residuals of a fit by output name (outputs the CETI does not reach left
+/// out).
+fn row_residuals(fit: &ResponseFit) -> BTreeMap<String, f64> {
+    fit.outputs
+        .iter()
+        .zip(&fit.row_residuals)
+        .filter_map(|(name, r)| r.map(|r| (name.clone(), r)))
+        .collect()
 }
 
 /// `||M_columns - M_no_phi_theta||_F / ||M_no_phi_theta||_F` when both are studied.

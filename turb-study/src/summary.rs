@@ -433,6 +433,31 @@ pub struct FidelityBtRecord {
     /// [`crate::fidelity::PSD_BANDS_HZ`] (by its key, e.g. `0p1_1_hz`), per axis, dB: 0 where
     /// the PSDs agree, positive in `8_12_hz` for an ADE peak near 10 Hz.
     pub psd_ratio_db: BTreeMap<String, BTreeMap<String, MeanSe>>,
+    /// The frequency-domain ADE of the same gust matrix ([`turb_ade::frequency`]) beside
+    /// this static one.
+    pub frequency_ade: FrequencyAdeRecord,
+}
+
+/// The frequency-domain ADE of one gust matrix at one level: its fit over 0.1-10 rad/s (the
+/// body-output response error relative to the CETI response, [`turb_ade::ResponseFit`]),
+/// the static pseudo-inverse's fit in the same metric, and its gusts flown over the same
+/// realizations as the static ADE.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FrequencyAdeRecord {
+    /// Total relative response residual of the frequency-domain ADE.
+    pub residual: f64,
+    /// Its relative response residual per body output (`u v w p q r`).
+    pub row_residuals: BTreeMap<String, f64>,
+    /// Total relative response residual of the static ADE (the study's mapping).
+    pub static_residual: f64,
+    /// The static ADE's relative response residual per body output.
+    pub static_row_residuals: BTreeMap<String, f64>,
+    /// RMS of its gust components u_t .. r_t (ft/s, rad/s).
+    pub gust_rms: BTreeMap<String, MeanSe>,
+    /// Its response RMS per axis.
+    pub ade_rms: BTreeMap<String, MeanSe>,
+    /// (its RMS - CETI RMS) / CETI RMS per axis, per realization, then averaged.
+    pub rel_diff: BTreeMap<String, MeanSe>,
 }
 
 /// Realized and predicted variance over analytic variance per method, channel and step.

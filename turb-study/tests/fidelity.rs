@@ -103,6 +103,17 @@ fn realization_zero_is_the_scenarios_own_simulation_and_the_errors_are_the_table
         assert_eq!(inflow.bt[bt].residual, inflow.bt[bt].residual_through_inputs, "{bt}");
     }
     assert!(full.states > inflow.states && inflow.states > rec.levels["quasi-static"].states);
+    // the frequency-domain ADE minimizes the response metric the static one is judged in
+    for (level, lr) in &rec.levels {
+        for (bt, br) in &lr.bt {
+            let f = &br.frequency_ade;
+            // up to round-off where both fits are exact (quasi-static physics Bt, residuals
+            // near 1e-10): the frequency problem's condition number there is 2e8, so its
+            // round-off floor is about 2e8 eps = 4e-8
+            assert!(f.residual <= f.static_residual + 4e-8, "{level} {bt}: {f:?}");
+            assert_eq!(f.row_residuals.len(), 6, "{level} {bt}: every output reached");
+        }
+    }
 }
 
 /// Every mean and standard error of the summary recomputed from the per-realization rows.
@@ -302,6 +313,11 @@ fn a_one_channel_ceti_drives_its_input_alone_and_only_the_axes_it_reaches_are_ju
         assert!(physics.rel_diff[axis].mean.abs() < 1e-9, "{axis}: {:?}", physics.rel_diff[axis]);
     }
     assert!(!physics.rel_diff.contains_key("v") && !physics.coherence_6_12_hz.contains_key("p"));
+    // the frequency-domain ADE judges and fits the reached outputs alone (round-off lateral
+    // outputs would otherwise carry weights of 1e9 and more), and it is exact here too
+    let f = &physics.frequency_ade;
+    assert_eq!(f.row_residuals.keys().collect::<Vec<_>>(), ["q", "u"]);
+    assert!(f.residual < 1e-12 && f.static_residual < 1e-12, "{f:?}");
     // the lateral responses are round-off against the longitudinal ones
     assert!(qs.ceti_rms["v"].mean < 1e-9 * qs.ceti_rms["u"].mean);
     // the full model's rotors take RPM commands through delays: through B the fit is zero
