@@ -24,8 +24,9 @@
 //! error `sd / sqrt(R)` (independent realizations, so no correlation time enters). Where the
 //! PSDs agree is told by the ADE / CETI power ratio, `10 log10(sum G_ADE / sum G_CETI)` over
 //! the Welch bins of each band of [`PSD_BANDS_HZ`] (per realization, then mean and standard
-//! error): 0 dB where they agree, and positive in 8-12 Hz for the thesis's ADE peak near
-//! 10 Hz.
+//! error): 0 dB where they agree, positive where the ADE response is the stronger (the
+//! thesis saw that around 10 Hz; here it is the servo roll-off of the `full` level, given
+//! beside as `servo_rolloff_db`).
 //!
 //! The numbers do not depend on the thread count: every (level, realization) job draws the
 //! streams of its realization number and the sums run in job order afterwards.
@@ -57,7 +58,7 @@ const BAND_RAD_S: [f64; 2] = [0.1, 10.0];
 /// The band where the thesis saw high coherence, Hz.
 const COHERENCE_BAND_HZ: [f64; 2] = [6.0, 12.0];
 /// The bands of the PSD power ratio, Hz, with their keys in the summary: three decades and
-/// the band of the thesis's ADE peak near 10 Hz.
+/// the band around 10 Hz where the thesis saw the ADE response the stronger.
 pub const PSD_BANDS_HZ: [(&str, [f64; 2]); 4] = [
     ("0p01_0p1_hz", [0.01, 0.1]),
     ("0p1_1_hz", [0.1, 1.0]),
@@ -92,6 +93,8 @@ struct LevelModel {
     states: usize,
     through_actuators: bool,
     max_pq: f64,
+    /// The first-order servo time constant, s, where this level keeps servos.
+    servo_s: Option<f64>,
     variants: Vec<VariantModel>,
 }
 
@@ -101,6 +104,8 @@ struct Run {
     /// Whether the CETI reaches the axis ([`EXCITED_FRACTION`]); the coherence and band
     /// ratios of the others are not computed (NaN here, absent from the summary).
     excited: [bool; 6],
+    /// The servo roll-off its CETI response saw, per band and axis, dB (NaN without servos).
+    servo_rolloff_db: [[f64; 6]; 4],
     variants: Vec<VariantRun>,
 }
 
@@ -243,9 +248,20 @@ fn level_model(
         states: open.n_states(),
         through_actuators,
         max_pq: max_pq_column_entry(&open),
+        servo_s: first_order_servo_s(preset, level)?,
         closed,
         variants: models,
     })
+}
+
+/// The time constant of the preset's first-order servos, s, where `level` keeps them.
+fn first_order_servo_s(preset: &str, level: Fidelity) -> Result<Option<f64>> {
+    if !level.keeps(turb_vehicles::StateKind::Servo) {
+        return Ok(None);
+    }
+    let Some(parts) = presets::preset_parts(preset) else { return Ok(None) };
+    let a = parts?.actuation().clone();
+    Ok(a.servo_time_constant_s.filter(|_| a.servo_damping_ratio.is_none()))
 }
 
 /// The largest |A(i, p)| and |A(i, q)| over the rows other than phi' and theta'.
@@ -277,13 +293,14 @@ fn run_one(
     }
     let largest = ceti_rms.iter().copied().fold(0.0, f64::max);
     let excited = ceti_rms.map(|r| r > EXCITED_FRACTION * largest);
+    let servo_rolloff_db = servo_rolloff_db(m.servo_s, &ceti_psd, excited);
     let reference = Reference { response: &ceti_resp, psd: &ceti_psd, excited };
     let variants = m
         .variants
         .iter()
         .map(|v| variant_run(v, &ceti, &reference, m.closed.gust_units(), wp))
         .collect::<Result<_>>()?;
-    Ok(Run { ceti_rms, excited, variants })
+    Ok(Run { ceti_rms, excited, servo_rolloff_db, variants })
 }
 
 /// The vehicle's inputs from the CETI channels, zero where no channel drives one.
@@ -417,6 +434,29 @@ fn power_ratio_db(ade: &Spectrum, ceti: &Spectrum, [lo, hi]: [f64; 2], axis: &st
 }
 
 /// The summary of one level from its runs.
+/// The servo roll-off the CETI response of one run saw, per band of [`PSD_BANDS_HZ`] and
+/// axis, dB: `10 log10(sum G |1 + j 2 pi f tau|^2 / sum G)` over the band's bins of the
+/// CETI response PSD `G` (the power the response would have before a servo of time
+/// constant `tau`, weighted as the band ratio weights it); NaN without a servo or where the
+/// axis is not excited.
+fn servo_rolloff_db(servo_s: Option<f64>, psd: &[Spectrum], excited: [bool; 6]) -> [[f64; 6]; 4] {
+    let mut out = [[f64::NAN; 6]; 4];
+    let Some(tau) = servo_s else { return out };
+    for (b, (_, [lo, hi])) in PSD_BANDS_HZ.iter().enumerate() {
+        for a in (0..6).filter(|&a| excited[a]) {
+            let (mut before, mut after) = (0.0, 0.0);
+            for (f, g) in psd[a].frequency_hz.iter().zip(&psd[a].values) {
+                if (*lo..=*hi).contains(f) {
+                    before += g * (1.0 + (2.0 * PI * f * tau).powi(2));
+                    after += g;
+                }
+            }
+            out[b][a] = 10.0 * (before / after).log10();
+        }
+    }
+    out
+}
+
 fn level_record(m: &LevelModel, runs: &[Run]) -> Result<FidelityLevelRecord> {
     let r = runs.len();
     let on = excited_in_all(runs);
@@ -453,6 +493,13 @@ fn level_record(m: &LevelModel, runs: &[Run]) -> Result<FidelityLevelRecord> {
         };
         bt.insert(v.variant.name().to_string(), record);
     }
+    let mut servo_rolloff_db = BTreeMap::new();
+    if m.servo_s.is_some() {
+        for (b, (key, _)) in PSD_BANDS_HZ.iter().enumerate() {
+            let rolloff = per_axis_on(on, r, |k, a| runs[k].servo_rolloff_db[b][a])?;
+            servo_rolloff_db.insert(key.to_string(), rolloff);
+        }
+    }
     Ok(FidelityLevelRecord {
         states: m.states,
         b_ceti: if m.through_actuators { "actuator-outputs" } else { "inputs" }.into(),
@@ -466,6 +513,7 @@ fn level_record(m: &LevelModel, runs: &[Run]) -> Result<FidelityLevelRecord> {
             .collect(),
         ceti_rms: per_axis(r, |k, a| runs[k].ceti_rms[a])?,
         bt,
+        servo_rolloff_db,
     })
 }
 
@@ -529,12 +577,13 @@ fn runs_table(models: &[LevelModel], runs: &[Run], realizations: usize) -> Table
 
 /// A line through the levels with +-2 standard-error bars (unlabelled segments).
 fn with_error_bars(label: &str, colour: usize, values: &[MeanSe]) -> Vec<Line> {
-    let x: Vec<f64> = (0..values.len()).map(|i| i as f64).collect();
+    // categories (levels) as markers without lines between them, each axis set a little
+    // aside (by its colour index) so that the error bars of the six axes do not overlap
+    let aside = (colour as f64 - 2.5) * 0.05;
+    let x: Vec<f64> = (0..values.len()).map(|i| i as f64 + aside).collect();
     let y: Vec<f64> = values.iter().map(|v| v.mean).collect();
-    let mut lines = vec![
-        Line { label: label.into(), x: x.clone(), y: y.clone(), style: LineStyle::Solid, colour },
-        Line { label: String::new(), x: x.clone(), y, style: LineStyle::Points, colour },
-    ];
+    let mut lines =
+        vec![Line { label: label.into(), x: x.clone(), y, style: LineStyle::Points, colour }];
     for (i, v) in values.iter().enumerate() {
         let e = 2.0 * v.standard_error;
         lines.push(Line {

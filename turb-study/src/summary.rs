@@ -405,6 +405,13 @@ pub struct FidelityLevelRecord {
     pub ceti_rms: BTreeMap<String, MeanSe>,
     /// Each gust matrix's results, by variant name.
     pub bt: BTreeMap<String, FidelityBtRecord>,
+    /// Where the level has first-order servos of time constant `tau` on the controls: per
+    /// band of [`crate::fidelity::PSD_BANDS_HZ`] and excited axis, the servo roll-off its
+    /// CETI response saw, `10 log10(sum G |1 + j 2 pi f tau|^2 / sum G)` over the band's
+    /// Welch bins of the CETI response PSD `G`, dB: the predicted rise of the ADE / CETI
+    /// power ratio over the same model without servos, since the ADE enters after them
+    /// (empty without servos).
+    pub servo_rolloff_db: BTreeMap<String, BTreeMap<String, MeanSe>>,
 }
 
 /// One gust matrix at one fidelity level.
@@ -431,7 +438,7 @@ pub struct FidelityBtRecord {
     pub coherence_6_12_hz: BTreeMap<String, MeanSe>,
     /// `10 log10` of the ADE over the CETI response power in each band of
     /// [`crate::fidelity::PSD_BANDS_HZ`] (by its key, e.g. `0p1_1_hz`), per axis, dB: 0 where
-    /// the PSDs agree, positive in `8_12_hz` for an ADE peak near 10 Hz.
+    /// the PSDs agree, positive where the ADE response is the stronger.
     pub psd_ratio_db: BTreeMap<String, BTreeMap<String, MeanSe>>,
     /// The frequency-domain ADE of the same gust matrix ([`turb_ade::frequency`]) beside
     /// this static one.

@@ -86,6 +86,11 @@ pub struct HoverParts {
 }
 
 impl HoverParts {
+    /// The servo, motor and delay data of the `full` level.
+    pub fn actuation(&self) -> &Actuation {
+        &self.actuation
+    }
+
     /// The linear model at `level`: the closed-form quasi-static model, or the full rotor
     /// model with the states the level drops residualized (their acceleration coupling
     /// dropped, the quasi-static convention, so that every level reduces to the same
