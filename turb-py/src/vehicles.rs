@@ -127,6 +127,15 @@ impl Vehicle {
         let k = k.ok_or_else(|| value_error("pole mirroring gave no gain"))?;
         Ok((Vehicle { inner: closed }, faer_array(py, &k)?))
     }
+    /// `(closed, K)`: the loop closed by the attitude command / attitude hold law (roll and
+    /// pitch attitude loops at 3 rad/s, damping 0.7, speed, heading and vertical-speed hold,
+    /// designed on the quasi-static body model: `docs/vehicles.md`) and the gain `K`
+    /// `(m, n)`, `delta = -K x`, zero on every non-body state.
+    fn stabilize_acah<'py>(&self, py: Python<'py>) -> PyResult<(Vehicle, Array<'py>)> {
+        let (closed, k) = py.detach(|| Stabilization::AttitudeHold.apply(&self.inner)).py()?;
+        let k = k.ok_or_else(|| value_error("the attitude-hold law gave no gain"))?;
+        Ok((Vehicle { inner: closed }, faer_array(py, &k)?))
+    }
     /// The model file text (JSON) that `turb vehicle -o model.json` writes.
     fn to_json(&self) -> String {
         self.inner.to_json()

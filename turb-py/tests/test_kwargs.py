@@ -67,6 +67,7 @@ def calls(tmp_path_factory):
         "GustGenerator.fill": (turb.GustGenerator.from_config(cfg).fill, (3,), {}),
         "Vehicle.modes": (v.modes, (), {}),
         "Vehicle.stabilize_mirror": (v.stabilize_mirror, (), {}),
+        "Vehicle.stabilize_acah": (v.stabilize_acah, (), {}),
         "Vehicle.to_json": (v.to_json, (), {}),
         "WindConfig": (turb.WindConfig, ("dryden",), {"span": 26.0, "dt": 0.1, "w20": 15.0}),
         "WindConfig.record": (wind.record, path, {}),

@@ -25,6 +25,23 @@ def test_vehicle_equals_the_model_file_of_the_command_line(turb_cli, tmp_path):
     assert n > 9, "the flapping level adds rotor states to the 9 body states"
 
 
+def test_stabilize_acah_holds_every_mode_below_10_s():
+    # numpy's eigenvalues of A - B K: every pole decays, none slower than 10 s, where
+    # mirroring leaves the heading integrator at 0
+    for name in ["uh60", "nasa-quad", "iris-plus"]:
+        v = turb.vehicle(name, fidelity="full")
+        closed, k = v.stabilize_acah()
+        np.testing.assert_allclose(closed.A, v.A - v.B @ k, rtol=0, atol=1e-12 * np.abs(v.A).max())
+        poles = np.linalg.eigvals(closed.A)
+        assert np.all(poles.real < -0.1), (name, poles[np.argmax(poles.real)])
+        body = [v.state_names.index(s) for s in ["u", "v", "w", "p", "q", "r", "phi", "theta", "psi"]]
+        rotor = [i for i in range(len(v.state_names)) if i not in body]
+        assert np.all(k[:, rotor] == 0.0), "the law feeds back body states alone"
+        assert "attitude hold" in closed.provenance
+        mirrored, _ = v.stabilize_mirror()
+        assert np.max(np.linalg.eigvals(mirrored.A).real) > -1e-9
+
+
 def test_stabilize_mirror_closes_the_loop_with_its_gain():
     v = turb.vehicle("uh60")
     closed, k = v.stabilize_mirror()

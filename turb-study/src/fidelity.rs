@@ -51,7 +51,10 @@ use turb_lti_sim::TransferFunction;
 use turb_names::Params;
 use turb_output::Table;
 use turb_plot::{Line, LineFigure, LineStyle, Panel};
-use turb_vehicles::{Fidelity, LinearVehicle, Stabilization, presets};
+use turb_vehicles::{
+    AttitudeAxis, Fidelity, LinearVehicle, Stabilization, TimeConstants, attitude_bandwidth,
+    presets, time_constants,
+};
 
 /// The thesis's band of interest, rad/s.
 const BAND_RAD_S: [f64; 2] = [0.1, 10.0];
@@ -95,7 +98,17 @@ struct LevelModel {
     max_pq: f64,
     /// The first-order servo time constant, s, where this level keeps servos.
     servo_s: Option<f64>,
+    closed_loop: ClosedLoop,
     variants: Vec<VariantModel>,
+}
+
+/// The closed loop's slowest time constant and, under the attitude-hold law, its ADS-33
+/// attitude bandwidths ([`turb_vehicles::control_law`]).
+#[derive(Debug, Clone, Copy)]
+struct ClosedLoop {
+    time_constants: TimeConstants,
+    roll_bandwidth_rad_s: Option<f64>,
+    pitch_bandwidth_rad_s: Option<f64>,
 }
 
 /// What one realization at one level gives, per axis.
@@ -156,8 +169,13 @@ pub fn ceti_ade_fidelity(
         .levels
         .iter()
         .map(|l| {
-            level_model(&f.preset, *l, &f.bt, (&channels, &ceti.transfer_functions))
-                .context(|| format!("{} at {l}", f.preset))
+            level_model(
+                (&f.preset, f.control_law),
+                *l,
+                &f.bt,
+                (&channels, &ceti.transfer_functions),
+            )
+            .context(|| format!("{} at {l}", f.preset))
         })
         .collect::<Result<_>>()?;
     let jobs: Vec<(usize, usize)> =
@@ -176,6 +194,7 @@ pub fn ceti_ade_fidelity(
     }
     let record = FidelityRecord {
         preset: f.preset.clone(),
+        control_law: f.control_law.name().to_string(),
         realizations: f.realizations,
         seed: noise.seed,
         duration_s: (n - 1) as f64 * dt,
@@ -191,14 +210,20 @@ pub fn ceti_ade_fidelity(
 /// The CETI channels `channels` must be inputs of the vehicle; `B_CETI` is made of their
 /// columns (an Iris CETI drives `lon` alone).
 fn level_model(
-    preset: &str,
+    (preset, law): (&str, Stabilization),
     level: Fidelity,
     variants: &[BtVariant],
     (channels, ceti): (&[String], &[TransferFunction]),
 ) -> Result<LevelModel> {
     let open = presets::preset_at(preset, level)
         .ok_or_else(|| StudyError::Invalid(format!("'{preset}' is not a preset")))??;
-    let (closed, _) = Stabilization::Mirror.apply(&open)?;
+    let (closed, gain) = law.apply(&open)?;
+    let gain = gain.expect("the study closes the loop (validated)");
+    let closed_loop = ClosedLoop {
+        time_constants: time_constants(&closed)?,
+        roll_bandwidth_rad_s: attitude_bandwidth(&closed, &gain, AttitudeAxis::Roll)?,
+        pitch_bandwidth_rad_s: attitude_bandwidth(&closed, &gain, AttitudeAxis::Pitch)?,
+    };
     let inputs = open.input_names();
     let cols: Vec<usize> = channels
         .iter()
@@ -249,6 +274,11 @@ fn level_model(
         through_actuators,
         max_pq: max_pq_column_entry(&open),
         servo_s: first_order_servo_s(preset, level)?,
+        closed_loop: if law == Stabilization::AttitudeHold {
+            closed_loop
+        } else {
+            ClosedLoop { roll_bandwidth_rad_s: None, pitch_bandwidth_rad_s: None, ..closed_loop }
+        },
         closed,
         variants: models,
     })
@@ -501,6 +531,10 @@ fn level_record(m: &LevelModel, runs: &[Run]) -> Result<FidelityLevelRecord> {
         }
     }
     Ok(FidelityLevelRecord {
+        slowest_time_constant_s: m.closed_loop.time_constants.slowest_s,
+        neutral_or_unstable_poles: m.closed_loop.time_constants.neutral_or_unstable,
+        roll_bandwidth_rad_s: m.closed_loop.roll_bandwidth_rad_s,
+        pitch_bandwidth_rad_s: m.closed_loop.pitch_bandwidth_rad_s,
         states: m.states,
         b_ceti: if m.through_actuators { "actuator-outputs" } else { "inputs" }.into(),
         max_abs_pq_column_entry: m.max_pq,
@@ -650,8 +684,8 @@ fn figure(k: &str, rec: &FidelityRecord, f: &FidelityStudy) -> LineFigure {
     }
     LineFigure {
         title: format!(
-            "{k}: {} CETI vs CETI-ADE across fidelity ({} realizations of {:.0} s; bars +-2 standard errors)",
-            rec.preset, rec.realizations, rec.duration_s
+            "{k}: {} CETI vs CETI-ADE across fidelity, closed by {} ({} realizations of {:.0} s; bars +-2 standard errors)",
+            rec.preset, rec.control_law, rec.realizations, rec.duration_s
         ),
         panels,
         columns: 2,

@@ -525,7 +525,8 @@ pub struct VehicleSpec {
     /// `flapping-inflow`, `full` (`docs/rotor-dynamics.md`).
     #[serde(default)]
     pub fidelity: Option<turb_vehicles::Fidelity>,
-    /// `mirror` (default: the thesis closes the loop) or `none`.
+    /// `mirror` (default: the thesis closes the loop), `acah` (the attitude-hold law,
+    /// [`turb_vehicles::control_law`]) or `none`.
     #[serde(default = "default_stabilize", deserialize_with = "named")]
     pub stabilize: Stabilization,
 }
@@ -700,8 +701,12 @@ pub struct FidelityStudy {
     /// of the source's streams, so realization 0 is the source's own record).
     pub ceti: String,
     /// The vehicle preset (the CETI channels must be among its inputs; the others are held
-    /// at zero), stabilized by pole mirroring at every level.
+    /// at zero), closed at every level by `control_law`.
     pub preset: String,
+    /// How the loop is closed at every level: `mirror` (default, the thesis's pole
+    /// mirroring) or `acah` (the attitude-hold law, [`turb_vehicles::control_law`]).
+    #[serde(default = "default_stabilize", deserialize_with = "named")]
+    pub control_law: Stabilization,
     /// Fidelity levels compared, in order.
     pub levels: Vec<turb_vehicles::Fidelity>,
     /// Gust matrices compared.

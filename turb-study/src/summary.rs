@@ -370,6 +370,8 @@ pub struct MeanSe {
 pub struct FidelityRecord {
     /// The vehicle preset.
     pub preset: String,
+    /// How the loop is closed at every level (`mirror` or `acah`).
+    pub control_law: String,
     /// Independent realizations per level (realizations `0 .. realizations - 1` of the CETI
     /// source's noise).
     pub realizations: usize,
@@ -388,6 +390,16 @@ pub struct FidelityRecord {
 pub struct FidelityLevelRecord {
     /// Number of states.
     pub states: usize,
+    /// The slowest time constant `1 / |Re(lambda)|` of the decaying closed-loop poles, s.
+    pub slowest_time_constant_s: f64,
+    /// Closed-loop poles left neutral or unstable (`Re(lambda) >= -1e-9` 1/s): pole
+    /// mirroring keeps the heading integrator, the attitude-hold law none.
+    pub neutral_or_unstable_poles: usize,
+    /// Under the attitude-hold law, the ADS-33 roll attitude bandwidth (the -135 deg phase
+    /// frequency of phi / phi_c from the closed-loop frequency response), rad/s.
+    pub roll_bandwidth_rad_s: Option<f64>,
+    /// The same for pitch, rad/s.
+    pub pitch_bandwidth_rad_s: Option<f64>,
     /// `inputs` (B_CETI = B) or `actuator-outputs` (B_CETI = B with the actuator states
     /// residualized, [`turb_ade::control_matrix_at_actuator_outputs`]).
     pub b_ceti: String,

@@ -391,6 +391,12 @@ fn fidelity_study(k: &str, f: &schema::FidelityStudy, s: &Scenario) -> Check {
             f.realizations
         ));
     }
+    if f.control_law == turb_vehicles::Stabilization::None {
+        return Err(format!(
+            "key 'studies.{k}.control_law': 'none' flies the open loop, which diverges in \
+             hover; use mirror or acah"
+        ));
+    }
     Ok(())
 }
 

@@ -186,6 +186,11 @@ fn bad_studies_are_refused_naming_the_key() {
         (keys(q, "\"physics\"", "2", "ade", "uh60"), "'ade' is not a CETI source"),
         (keys(q, "\"physics\"", "2", "ceti", "uh61"), "'uh61' is not a preset"),
         (keys("\"hi-fi\"", "\"physics\"", "2", "ceti", "uh60"), "hi-fi"),
+        (
+            keys(q, "\"physics\"", "2", "ceti", "uh60") + "\ncontrol_law = \"none\"",
+            "control_law': 'none'",
+        ),
+        (keys(q, "\"physics\"", "2", "ceti", "uh60") + "\ncontrol_law = \"pid\"", "pid"),
     ] {
         let e = resolve(&scenario(&study)).err().unwrap_or_else(|| panic!("accepted: {study}"));
         assert!(e.contains(needle), "{study}: {e}");

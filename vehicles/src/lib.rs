@@ -15,6 +15,7 @@
 #![warn(missing_docs)]
 
 pub mod choice;
+pub mod control_law;
 pub mod descriptor;
 pub mod dynamics;
 pub mod error;
@@ -27,6 +28,10 @@ pub mod stabilize;
 pub mod vehicle_file;
 
 pub use choice::{VehicleChoice, VehicleModelOptions};
+pub use control_law::{
+    AttitudeAxis, AttitudeHoldOptions, TimeConstants, attitude_bandwidth, attitude_hold,
+    time_constants,
+};
 pub use dynamics::Actuation;
 pub use error::{Result, VehicleError};
 pub use fidelity::{Fidelity, StateKind};

@@ -123,6 +123,11 @@ impl LinearVehicle {
         Ok(Self { name: name.into(), system, bt, trim, provenance, fidelity: None })
     }
 
+    /// The same vehicle with its provenance replaced (a control law appends its design).
+    pub fn with_provenance(self, provenance: impl Into<String>) -> Result<Self> {
+        Ok(Self { provenance: provenance.into(), ..self })
+    }
+
     /// The same vehicle recording the fidelity level it was built at.
     pub fn with_fidelity(self, level: Fidelity) -> Self {
         Self { fidelity: Some(level), ..self }

@@ -16,12 +16,20 @@ pub enum Stabilization {
     Mirror,
     /// The open loop as it is.
     None,
+    /// Attitude command / attitude hold with speed, heading and vertical-speed hold
+    /// ([`crate::control_law::attitude_hold`], default design): a hover control law.
+    AttitudeHold,
 }
 
-turb_names::names!(Stabilization, "stabilization", { Mirror => "mirror", None => "none" });
+turb_names::names!(Stabilization, "stabilization", {
+    Mirror => "mirror",
+    None => "none",
+    AttitudeHold => "acah",
+});
 
 impl Stabilization {
-    /// The vehicle flown: `v` closed by pole mirroring (with its gain `K`, `u = -K x`), or `v`.
+    /// The vehicle flown: `v` closed by pole mirroring or the attitude-hold law (with its
+    /// gain `K`, `u = -K x`), or `v`.
     pub fn apply(self, v: &LinearVehicle) -> Result<(LinearVehicle, Option<Matrix>)> {
         match self {
             Stabilization::Mirror => {
@@ -29,6 +37,11 @@ impl Stabilization {
                 Ok((closed, Some(k)))
             }
             Stabilization::None => Ok((v.clone(), None)),
+            Stabilization::AttitudeHold => {
+                let options = crate::control_law::AttitudeHoldOptions::default();
+                let (k, closed) = crate::control_law::attitude_hold(v, &options)?;
+                Ok((closed, Some(k)))
+            }
         }
     }
 }

@@ -184,6 +184,8 @@ class Vehicle:
         """[(mode name, eigenvalue rad/s)]."""
     def stabilize_mirror(self) -> tuple[Vehicle, _F64]:
         """(closed loop, gain K (m, n)), delta = -K x."""
+    def stabilize_acah(self) -> tuple[Vehicle, _F64]:
+        """(closed loop by attitude command / attitude hold, gain K (m, n)), delta = -K x."""
     def to_json(self) -> str: ...
 
 def welch(x: _F64, options: Any) -> tuple[_F64, _F64]: ...
