@@ -127,8 +127,8 @@ fn the_memory_estimate_counts_a_vehicle_at_its_fidelity() {
         mb * 1e6
     };
     let (quasi, full) = (needs("quasi-static"), needs("full"));
-    // 33 states against 9: 24 more state histories of 60001 samples, 8 bytes each
-    assert!(full - quasi > 0.9 * 24.0 * 8.0 * 60_001.0, "{quasi} {full}");
+    // 31 states against 9: 22 more state histories of 60001 samples, 8 bytes each
+    assert!(full - quasi > 0.9 * 22.0 * 8.0 * 60_001.0, "{quasi} {full}");
     let cap = format!("{}", ((quasi + full) / 2.0) as u64);
     let file = write_file(dir.path(), "full.toml", &scenario("full"));
     let out = dir.path().join("out");

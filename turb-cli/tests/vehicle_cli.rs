@@ -42,7 +42,8 @@ fn fidelity_levels_describe_and_reduce() {
     let (code, out, err) =
         turb(&["vehicle", "--preset", "uh60", "--fidelity", "full", "--describe"]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("fidelity: full (33 states)"), "{out}");
+    // 9 body + 2 x 8 flap (4 blades each) + 2 uniform inflow + 4 servos
+    assert!(out.contains("fidelity: full (31 states)"), "{out}");
     for kind in
         ["regressing flap:", "advancing flap:", "coning:", "inflow:", "servo:", "closed loop"]
     {

@@ -42,7 +42,10 @@ pub fn uh60_params() -> Helicopter {
         axis: [shaft.sin(), 0.0, -shaft.cos()],
         spin: Spin::Ccw,
         pitch_flap_coupling: 0.0,
-        inflow: Inflow::PittPeters,
+        // uniform (momentum) inflow: the quasi-steady Pitt-Peters harmonics cut every cyclic
+        // term's Lock number to gamma* and raise L_p from -3.56 to -5.38 1/s, 60 % beyond
+        // TM 85890's -3.35 (docs/vehicles.md, "Presets against published data")
+        inflow: Inflow::Uniform,
         terms: RotorTerms::default(),
     };
     let tail = RotorParams {
@@ -75,7 +78,7 @@ pub fn uh60_params() -> Helicopter {
 as transcribed in docs/vehicles.md; lambda_beta from e/R = 0.04659; tail delta_3 35 deg (GenHel, NASA \
 CR-166309, via J-GenHel); assumed: main and tail lift slope 5.73/rad, Cd0 0.01, tail-rotor chord from its \
 solidity, tail flap ratio 1, CCW main rotor; rotor model of turb-vehicles (docs/rotor-dynamics.md: \
-flapping in multi-blade coordinates, Pitt-Peters main-rotor and uniform tail-rotor inflow; no fuselage \
+flapping in multi-blade coordinates, uniform main- and tail-rotor inflow; no fuselage \
 or tail surfaces)."
             .into(),
         actuation: Actuation {
@@ -84,6 +87,21 @@ or tail surfaces)."
             ..Actuation::default()
         },
     }
+}
+
+/// [`uh60_params`] with Pitt-Peters dynamic inflow on the main rotor (uniform, harmonics
+/// `lambda1s, lambda1c`) instead of uniform momentum inflow: the rotor-dynamics variant,
+/// whose quasi-steady lift deficiency raises L_p to -5.38 1/s against TM 85890's -3.35
+/// (`docs/vehicles.md`).
+pub fn uh60_pitt_peters_params() -> Helicopter {
+    let mut h = uh60_params();
+    h.main.inflow = Inflow::PittPeters;
+    h.provenance = h.provenance.replace(
+        "uniform main- and tail-rotor inflow",
+        "Pitt-Peters main-rotor and uniform tail-rotor inflow",
+    );
+    h.name = "uh60-pitt-peters".into();
+    h
 }
 
 /// The UH-60A hover model: 9 body states, the four mixer inputs in inches, and a hover that

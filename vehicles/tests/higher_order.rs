@@ -3,7 +3,11 @@
 use faer::linalg::solvers::SolveLstsq;
 use turb_lti_sim::c64;
 use turb_lti_sim::state_space::{eigenvalues, match_eigenvalues};
-use turb_vehicles::presets::{iris_plus_params, nasa_quad_params, uh60_params};
+// written for the Pitt-Peters main rotor (the default preset has uniform inflow since it
+// was brought back to TM 85890's L_p): the same fixtures as before
+use turb_vehicles::presets::{
+    iris_plus_params, nasa_quad_params, uh60_pitt_peters_params as uh60_params,
+};
 use turb_vehicles::{Fidelity, LinearVehicle, RotorControl, modes, stabilize_mirror};
 
 fn full_models() -> Vec<LinearVehicle> {
@@ -95,7 +99,7 @@ fn reducing_a_model_file_differs_from_the_quasi_static_model_by_a_mass_matrix_on
         let name = v.name().to_string();
         let r = v.reduce_to_body().unwrap();
         let qs = match name.as_str() {
-            "uh60" => uh60_params().linearize().unwrap(),
+            "uh60-pitt-peters" => uh60_params().linearize().unwrap(),
             _ => nasa_quad_params(RotorControl::Rpm).linearize().unwrap(),
         };
         assert_eq!(r.state_names(), qs.state_names());

@@ -155,3 +155,32 @@ fn compare(h: &Helicopter, label: &str) {
     assert!(nr < 0.0 && nr > -0.735 * 3.0 && nr < -0.735 / 3.0, "{report}");
     eprintln!("{report}");
 }
+
+/// The default UH-60 preset against NASA TM 85890's hover roll damping, L_p = -3.35 1/s
+/// (Hilbert 1984, as the project's earlier comparison quoted it), at 35 %: with uniform
+/// main-rotor inflow at every level's body reduction. The Pitt-Peters variant's quasi-steady
+/// lift deficiency (gamma* = gamma / (1 + sigma a / (8 V_m))) raises it beyond the band, as
+/// it does for the Lynx above.
+#[test]
+fn uh60_roll_damping_against_tm_85890() {
+    use turb_vehicles::Fidelity;
+    use turb_vehicles::presets::{uh60_params, uh60_pitt_peters_params};
+    const LP_TM85890: f64 = -3.35;
+    let lp = |v: &turb_vehicles::LinearVehicle| {
+        let b = v.reduce_to_body().unwrap();
+        b.derivative("p", "p").unwrap()
+    };
+    for &level in Fidelity::VARIANTS {
+        let v = uh60_params().linearize_at(level).unwrap();
+        let rel = lp(&v) / LP_TM85890 - 1.0;
+        assert!(rel.abs() <= 0.35, "{level}: L_p {} ({:+.0} %)", lp(&v), 100.0 * rel);
+        // the heave damping of the momentum-theory check stays
+        assert!((v.reduce_to_body().unwrap().derivative("w", "w").unwrap() + 0.29).abs() < 0.01);
+    }
+    let pp = lp(&uh60_pitt_peters_params().linearize().unwrap());
+    assert!(pp / LP_TM85890 - 1.0 > 0.35, "Pitt-Peters L_p {pp}");
+    eprintln!(
+        "UH-60 L_p: uniform {:.3}, Pitt-Peters {pp:.3}, TM 85890 {LP_TM85890}",
+        lp(&uh60_params().linearize().unwrap())
+    );
+}

@@ -7,7 +7,11 @@
 //! multi-blade-coordinate equations of `dynamics.rs` eliminated numerically.
 
 use turb_lti_sim::Matrix;
-use turb_vehicles::presets::{iris_plus_params, nasa_quad_params, uh60_params};
+// written for the Pitt-Peters main rotor (the default preset has uniform inflow since it
+// was brought back to TM 85890's L_p): the same fixtures as before
+use turb_vehicles::presets::{
+    iris_plus_params, nasa_quad_params, uh60_pitt_peters_params as uh60_params,
+};
 use turb_vehicles::rotor::{Inflow, RotorTerms};
 use turb_vehicles::{Fidelity, HoverParts, LinearVehicle, RotorControl};
 

@@ -9,7 +9,11 @@
 use std::f64::consts::PI;
 use turb_lti_sim::{Matrix, c64, state_space::eigenvalues};
 use turb_vehicles::descriptor::Descriptor;
-use turb_vehicles::presets::{iris_plus_params, nasa_quad_params, uh60_params};
+// written for the Pitt-Peters main rotor (the default preset has uniform inflow since it
+// was brought back to TM 85890's L_p): the same fixtures as before
+use turb_vehicles::presets::{
+    iris_plus_params, nasa_quad_params, uh60_pitt_peters_params as uh60_params,
+};
 use turb_vehicles::rotor::{ApparentMass, Inflow, RHO_SEA_LEVEL_SLUG_FT3, RotorInput, RotorTerms};
 use turb_vehicles::{Fidelity, Helicopter, RotorControl};
 
