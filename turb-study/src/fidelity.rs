@@ -88,8 +88,7 @@ struct FrequencyVariant {
 }
 
 /// One fidelity level: the closed loop and its gust matrices.
-struct LevelModel {
-    level: Fidelity,
+pub(crate) struct LevelModel {
     closed: LinearVehicle,
     /// For each vehicle input, the CETI channel that drives it (the others are held at 0).
     drive: Vec<Option<usize>>,
@@ -160,63 +159,94 @@ pub fn ceti_ade_fidelity(
     (s, ceti): (&Scenario, &turb_ceti::ValidCeti),
     stop: Stop,
 ) -> Result<StudyResult> {
-    let Source::Ceti(c) = &s.sources[&f.ceti] else { unreachable!("validated") };
-    let noise = ceti.noise;
-    let (dt, n) = (ceti.dt_s, ceti.samples);
-    let wp = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?;
     let channels: Vec<String> = ceti.channels().iter().map(|(name, _)| name.to_string()).collect();
-    let models: Vec<LevelModel> = f
+    let models: Vec<(String, LevelModel)> = f
         .levels
         .iter()
-        .map(|l| {
-            level_model(
-                (&f.preset, f.control_law),
-                *l,
+        .map(|&l| {
+            let open = presets::preset_at(&f.preset, l)
+                .ok_or_else(|| StudyError::Invalid(format!("'{}' is not a preset", f.preset)))??;
+            let servo_s = first_order_servo_s(&f.preset, l)?;
+            let model = level_model(
+                (open, servo_s),
+                f.control_law,
                 &f.bt,
                 (&channels, &ceti.transfer_functions),
             )
-            .context(|| format!("{} at {l}", f.preset))
+            .context(|| format!("{} at {l}", f.preset))?;
+            Ok((l.name().to_string(), model))
         })
         .collect::<Result<_>>()?;
+    let points = Points {
+        ceti: &f.ceti,
+        preset: &f.preset,
+        law: f.control_law,
+        realizations: f.realizations,
+    };
+    let (record, table) = run_points(&points, models, (s, ceti), stop)?;
+    let figure = figure(k, &record, &f.bt, ("fidelity", "fidelity level"));
+    Ok(StudyResult { table, figure, summary: StudyRecord::CetiAdeFidelity(record) })
+}
+
+/// What the points of a fidelity or sensitivity study share.
+pub(crate) struct Points<'a> {
+    /// The CETI source's name.
+    pub ceti: &'a str,
+    pub preset: &'a str,
+    pub law: Stabilization,
+    pub realizations: usize,
+}
+
+/// Flies every point (a fidelity level, or one value of a swept parameter: its label and
+/// model) over the realizations and reduces the runs to the record and the runs table.
+pub(crate) fn run_points(
+    p: &Points,
+    models: Vec<(String, LevelModel)>,
+    (s, ceti): (&Scenario, &turb_ceti::ValidCeti),
+    stop: Stop,
+) -> Result<(FidelityRecord, Table)> {
+    let Source::Ceti(c) = &s.sources[p.ceti] else { unreachable!("validated") };
+    let (dt, n) = (ceti.dt_s, ceti.samples);
+    let wp = welch_params(&s.analysis.welch, 1.0 / dt).check(n)?;
     let jobs: Vec<(usize, usize)> =
-        (0..models.len()).flat_map(|i| (0..f.realizations).map(move |r| (i, r))).collect();
+        (0..models.len()).flat_map(|i| (0..p.realizations).map(move |r| (i, r))).collect();
     let runs: Vec<Run> = jobs
         .par_iter()
         .map(|&(i, r)| {
             stop.check()?;
-            run_one(&models[i], (c, ceti), r as u64, &wp)
-                .context(|| format!("{} at {}, realization {r}", f.preset, models[i].level))
+            run_one(&models[i].1, (c, ceti), r as u64, &wp)
+                .context(|| format!("{} at {}, realization {r}", p.preset, models[i].0))
         })
         .collect::<Result<_>>()?;
     let mut levels = BTreeMap::new();
-    for (m, level_runs) in models.iter().zip(runs.chunks(f.realizations)) {
-        levels.insert(m.level.name().to_string(), level_record(m, level_runs)?);
+    for ((label, m), point_runs) in models.iter().zip(runs.chunks(p.realizations)) {
+        levels.insert(label.clone(), level_record(m, point_runs)?);
     }
     let record = FidelityRecord {
-        preset: f.preset.clone(),
-        control_law: f.control_law.name().to_string(),
-        realizations: f.realizations,
-        seed: noise.seed,
+        preset: p.preset.to_string(),
+        control_law: p.law.name().to_string(),
+        realizations: p.realizations,
+        seed: ceti.noise.seed,
         duration_s: (n - 1) as f64 * dt,
-        level_order: f.levels.iter().map(|l| l.name().to_string()).collect(),
+        level_order: models.iter().map(|(label, _)| label.clone()).collect(),
         levels,
     };
-    let table = runs_table(&models, &runs, f.realizations);
-    let figure = figure(k, &record, f);
-    Ok(StudyResult { table, figure, summary: StudyRecord::CetiAdeFidelity(record) })
+    let bare: Vec<&LevelModel> = models.iter().map(|(_, m)| m).collect();
+    let table = runs_table(&bare, &runs, p.realizations);
+    Ok((record, table))
 }
 
-/// The closed loop of `preset` at `level` and the ADE fit of each gust matrix.
+/// The vehicle `open` (its servo time constant `servo_s` where it keeps servos) closed by `law`,
+/// and the ADE fit of each gust matrix.
 /// The CETI channels `channels` must be inputs of the vehicle; `B_CETI` is made of their
 /// columns (an Iris CETI drives `lon` alone).
-fn level_model(
-    (preset, law): (&str, Stabilization),
-    level: Fidelity,
+pub(crate) fn level_model(
+    (open, servo_s): (LinearVehicle, Option<f64>),
+    law: Stabilization,
     variants: &[BtVariant],
     (channels, ceti): (&[String], &[TransferFunction]),
 ) -> Result<LevelModel> {
-    let open = presets::preset_at(preset, level)
-        .ok_or_else(|| StudyError::Invalid(format!("'{preset}' is not a preset")))??;
+    let preset = open.name().to_string();
     let (closed, gain) = law.apply(&open)?;
     let gain = gain.expect("the study closes the loop (validated)");
     let closed_loop = ClosedLoop {
@@ -268,12 +298,11 @@ fn level_model(
         });
     }
     Ok(LevelModel {
-        level,
         drive,
         states: open.n_states(),
         through_actuators,
         max_pq: max_pq_column_entry(&open),
-        servo_s: first_order_servo_s(preset, level)?,
+        servo_s,
         closed_loop: if law == Stabilization::AttitudeHold {
             closed_loop
         } else {
@@ -285,7 +314,7 @@ fn level_model(
 }
 
 /// The time constant of the preset's first-order servos, s, where `level` keeps them.
-fn first_order_servo_s(preset: &str, level: Fidelity) -> Result<Option<f64>> {
+pub(crate) fn first_order_servo_s(preset: &str, level: Fidelity) -> Result<Option<f64>> {
     if !level.keeps(turb_vehicles::StateKind::Servo) {
         return Ok(None);
     }
@@ -572,7 +601,7 @@ fn variant_mapping_rel_diff(m: &LevelModel) -> Option<f64> {
 /// Every run as a row: `level` and `bt` (indices into the study's `levels` and `bt` lists),
 /// `realization`, then per axis the CETI and ADE response RMS and the gust-component RMS,
 /// and the coherence means of the axes excited in every run.
-fn runs_table(models: &[LevelModel], runs: &[Run], realizations: usize) -> Table {
+fn runs_table(models: &[&LevelModel], runs: &[Run], realizations: usize) -> Table {
     let on = excited_in_all(runs);
     let axes = |q: &str, all: bool| -> Vec<String> {
         GUST_CHANNELS
@@ -658,11 +687,16 @@ fn axis_lines(rec: &FidelityRecord, bt: &str, pick: Pick, scale: f64) -> Vec<Lin
 
 /// Per gust matrix: the relative RMS difference and the coherence over 0.1-10 rad/s of each
 /// axis against the level, with +-2 standard errors.
-fn figure(k: &str, rec: &FidelityRecord, f: &FidelityStudy) -> LineFigure {
-    let x_label = "fidelity level".to_string();
+pub(crate) fn figure(
+    k: &str,
+    rec: &FidelityRecord,
+    bt: &[BtVariant],
+    (across, x_label): (&str, &str),
+) -> LineFigure {
+    let x_label = x_label.to_string();
     let categories = Some(rec.level_order.clone());
     let mut panels = Vec::new();
-    for b in &f.bt {
+    for b in bt {
         let name = b.name();
         panels.push(Panel {
             title: format!("Bt = {name}: (RMS ADE - RMS CETI) / RMS CETI"),
@@ -684,7 +718,7 @@ fn figure(k: &str, rec: &FidelityRecord, f: &FidelityStudy) -> LineFigure {
     }
     LineFigure {
         title: format!(
-            "{k}: {} CETI vs CETI-ADE across fidelity, closed by {} ({} realizations of {:.0} s; bars +-2 standard errors)",
+            "{k}: {} CETI vs CETI-ADE across {across}, closed by {} ({} realizations of {:.0} s; bars +-2 standard errors)",
             rec.preset, rec.control_law, rec.realizations, rec.duration_s
         ),
         panels,

@@ -40,6 +40,7 @@ pub mod noise;
 pub mod plan;
 pub mod results;
 pub mod schema;
+pub mod sensitivity;
 pub mod series;
 pub mod simulate;
 pub mod sources;

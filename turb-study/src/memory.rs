@@ -56,6 +56,9 @@ pub fn memory_estimate(s: &Scenario, states_of: &dyn Fn(&str) -> usize) -> (f64,
             Study::CetiAdeFidelity(f) => {
                 crate::fidelity::memory_bytes(f, n, s.analysis.welch.nperseg, threads)
             }
+            Study::CetiAdeSensitivity(f) => {
+                crate::sensitivity::memory_bytes(f, n, s.analysis.welch.nperseg, threads)
+            }
             _ => 4.0 * 48.0 * n,
         })
         .fold(0.0, f64::max);

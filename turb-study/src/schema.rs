@@ -60,6 +60,7 @@ impl Kinded for Study {
             "ceti-fit" => variant(v).map(Study::CetiFit),
             "iris-frequency-response" => variant(v).map(Study::IrisFrequencyResponse),
             "ceti-ade-fidelity" => variant(v).map(Study::CetiAdeFidelity),
+            "ceti-ade-sensitivity" => variant(v).map(Study::CetiAdeSensitivity),
             _ => return None,
         })
     }
@@ -153,8 +154,10 @@ impl Scenario {
                     v.realizations = 1;
                 }
                 Study::MethodPsd(m) => m.duration_s = m.duration_s.min(max_duration_s),
-                Study::CetiFit(_) | Study::IrisFrequencyResponse(_) | Study::CetiAdeFidelity(_) => {
-                }
+                Study::CetiFit(_)
+                | Study::IrisFrequencyResponse(_)
+                | Study::CetiAdeFidelity(_)
+                | Study::CetiAdeSensitivity(_) => {}
             }
         }
         self
@@ -622,6 +625,8 @@ pub enum Study {
     /// The CETI-ADE comparison of a vehicle preset at each fidelity level, over independent
     /// realizations.
     CetiAdeFidelity(FidelityStudy),
+    /// `kind = "ceti-ade-sensitivity"`.
+    CetiAdeSensitivity(SensitivityStudy),
 }
 
 /// `kind = "variance-vs-dt"`.
@@ -713,6 +718,58 @@ pub struct FidelityStudy {
     pub bt: Vec<BtVariant>,
     /// Independent realizations of the CETI noise at every level (>= 2).
     pub realizations: usize,
+}
+
+/// `kind = "ceti-ade-sensitivity"`: the experiment of `ceti-ade-fidelity` at one level with
+/// one physical parameter of the preset swept ([`turb_vehicles::presets::Variation`]).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensitivityStudy {
+    /// The CETI source.
+    pub ceti: String,
+    /// The vehicle preset (one with hover parts: not `iris-plus-longitudinal`).
+    pub preset: String,
+    /// The fidelity level flown at every value.
+    pub level: turb_vehicles::Fidelity,
+    /// Gust matrices compared.
+    pub bt: Vec<BtVariant>,
+    /// How the loop is closed: `mirror` (default) or `acah`.
+    #[serde(default = "default_stabilize", deserialize_with = "named")]
+    pub control_law: Stabilization,
+    /// The parameter swept: `servo-time-constant-s` or `lock-number-scale`.
+    pub parameter: SweptParameter,
+    /// Its values (finite, > 0, each once).
+    pub values: Vec<f64>,
+    /// Independent realizations of the CETI noise at every value (>= 2).
+    pub realizations: usize,
+}
+
+/// A parameter a sensitivity study sweeps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SweptParameter {
+    /// The servo time constant of every control channel, s.
+    ServoTimeConstantS,
+    /// A factor on every rotor's Lock number.
+    LockNumberScale,
+}
+
+impl SweptParameter {
+    /// The variation of the preset at `value`.
+    pub fn variation(self, value: f64) -> turb_vehicles::presets::Variation {
+        use turb_vehicles::presets::Variation;
+        match self {
+            SweptParameter::ServoTimeConstantS => Variation::ServoTimeConstant(value),
+            SweptParameter::LockNumberScale => Variation::LockNumberScale(value),
+        }
+    }
+    /// The key it is written with.
+    pub fn name(self) -> &'static str {
+        match self {
+            SweptParameter::ServoTimeConstantS => "servo-time-constant-s",
+            SweptParameter::LockNumberScale => "lock-number-scale",
+        }
+    }
 }
 
 /// What a figure shows.

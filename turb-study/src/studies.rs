@@ -52,6 +52,9 @@ pub fn run_study(
         Study::CetiAdeFidelity(f) => {
             crate::fidelity::ceti_ade_fidelity(k, f, (s, &resolved.cetis[&f.ceti]), stop)
         }
+        Study::CetiAdeSensitivity(f) => {
+            crate::sensitivity::ceti_ade_sensitivity(k, f, (s, &resolved.cetis[&f.ceti]), stop)
+        }
     }
 }
 

@@ -351,6 +351,8 @@ pub enum StudyRecord {
     IrisFrequencyResponse(BTreeMap<String, IrisCaseRecord>),
     /// `ceti-ade-fidelity`.
     CetiAdeFidelity(FidelityRecord),
+    /// A `ceti-ade-sensitivity` study.
+    CetiAdeSensitivity(SensitivityRecord),
 }
 
 /// A mean over independent realizations and its standard error (`sd / sqrt(R)`, sd with
@@ -383,6 +385,21 @@ pub struct FidelityRecord {
     pub level_order: Vec<String>,
     /// Each level's results, by level name.
     pub levels: BTreeMap<String, FidelityLevelRecord>,
+}
+
+/// A `ceti-ade-sensitivity` study: the parameter, its values and, in `record`, one point
+/// per value (`level_order` holds the labels `<parameter> = <value>`; each point has the
+/// fields of a fidelity level).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct SensitivityRecord {
+    /// The parameter swept.
+    pub parameter: String,
+    /// Its values, in order.
+    pub values: Vec<f64>,
+    /// The fidelity level flown.
+    pub level: String,
+    /// The points, as a fidelity record over them.
+    pub record: FidelityRecord,
 }
 
 /// One fidelity level of a [`FidelityRecord`].

@@ -346,6 +346,7 @@ fn studies(s: &Scenario, r: &Refs) -> Check {
                 }
             }
             schema::Study::CetiAdeFidelity(f) => fidelity_study(k, f, s)?,
+            schema::Study::CetiAdeSensitivity(f) => sensitivity_study(k, f, s)?,
         }
     }
     Ok(())
@@ -360,6 +361,44 @@ fn listed_once<T: PartialEq + std::fmt::Display>(key: &str, items: &[T]) -> Chec
         Some((i, x)) => Err(format!("key '{key}': '{x}' appears twice (item {i})")),
         None => Ok(()),
     }
+}
+
+fn sensitivity_study(k: &str, f: &schema::SensitivityStudy, s: &Scenario) -> Check {
+    match s.sources.get(&f.ceti) {
+        Some(schema::Source::Ceti(_)) => {}
+        _ => return Err(format!("key 'studies.{k}.ceti': '{}' is not a CETI source", f.ceti)),
+    }
+    let preset = f.preset.parse::<turb_vehicles::Preset>().ok().filter(|p| p.parts().is_some());
+    if preset.is_none() {
+        return Err(format!(
+            "key 'studies.{k}.preset': '{}' is not a preset with hover parts ({})",
+            turb_output::limits::quoted(&f.preset),
+            turb_vehicles::Preset::NAMES.join(", ")
+        ));
+    }
+    listed_once(&format!("studies.{k}.bt"), &f.bt)?;
+    if f.values.is_empty() {
+        return Err(format!("key 'studies.{k}.values': empty (list at least one)"));
+    }
+    if let Some((i, v)) = f.values.iter().enumerate().find(|(_, v)| !(v.is_finite() && **v > 0.0)) {
+        return Err(format!("key 'studies.{k}.values': item {i} must be finite and > 0, got {v}"));
+    }
+    if let Some((i, v)) = f.values.iter().enumerate().find(|(i, v)| f.values[..*i].contains(v)) {
+        return Err(format!("key 'studies.{k}.values': {v} appears twice (item {i})"));
+    }
+    if f.realizations < 2 {
+        return Err(format!(
+            "key 'studies.{k}.realizations': {} is below 2 (a standard error needs two)",
+            f.realizations
+        ));
+    }
+    if f.control_law == turb_vehicles::Stabilization::None {
+        return Err(format!(
+            "key 'studies.{k}.control_law': 'none' flies the open loop, which diverges in \
+             hover; use mirror or acah"
+        ));
+    }
+    Ok(())
 }
 
 fn fidelity_study(k: &str, f: &schema::FidelityStudy, s: &Scenario) -> Check {

@@ -335,3 +335,52 @@ fn a_one_channel_ceti_drives_its_input_alone_and_only_the_axes_it_reaches_are_ju
     assert!(table.column("coherence_6_12_hz_r").is_none());
     assert!(table.column("ceti_rms_r").is_some());
 }
+
+/// A sensitivity point at the preset's own value is the fidelity study's level, number for
+/// number (the same vehicle, the same realizations); the swept servo time constant moves the
+/// 8-12 Hz power ratio as its roll-off predicts.
+#[test]
+fn a_sensitivity_point_at_the_presets_value_is_the_fidelity_level() {
+    let fid = study_keys(&["full"], &["physics"], 2);
+    let sens = "\n\n[studies.servo]\nkind = \"ceti-ade-sensitivity\"\nceti = \"ceti\"\n\
+        preset = \"uh60\"\nlevel = \"full\"\nbt = [\"physics\"]\n\
+        parameter = \"servo-time-constant-s\"\nvalues = [0.04, 0.08]\nrealizations = 2\n";
+    let results = resolve(&(scenario(&fid) + sens)).unwrap().execute(&mut |_| {}).unwrap();
+    let StudyRecord::CetiAdeFidelity(f) = &results.summary.studies["fid"] else { panic!() };
+    let StudyRecord::CetiAdeSensitivity(s) = &results.summary.studies["servo"] else { panic!() };
+    assert_eq!(
+        s.record.level_order,
+        ["servo-time-constant-s = 0.04", "servo-time-constant-s = 0.08"]
+    );
+    assert_eq!(s.record.levels["servo-time-constant-s = 0.04"], f.levels["full"]);
+    // doubling tau: the ratio rises by the change of the predicted roll-off. The two models
+    // differ only in the servo (the ADE enters after it), so this is close to an identity:
+    // 0.004 dB apart when written; 0.1 dB would already be a different cause
+    let ratio = |l: &str| s.record.levels[l].bt["physics"].psd_ratio_db["8_12_hz"]["p"].mean;
+    let roll = |l: &str| s.record.levels[l].servo_rolloff_db["8_12_hz"]["p"].mean;
+    let (a, b) = ("servo-time-constant-s = 0.04", "servo-time-constant-s = 0.08");
+    let (rise, predicted) = (ratio(b) - ratio(a), roll(b) - roll(a));
+    assert!(rise > 4.0 && (rise - predicted).abs() < 0.1, "{rise} dB against {predicted} dB");
+}
+
+#[test]
+fn bad_sensitivity_studies_are_refused_naming_the_key() {
+    let base = |preset: &str, values: &str, law: &str| {
+        format!(
+            "{}\n\n[studies.sens]\nkind = \"ceti-ade-sensitivity\"\nceti = \"ceti\"\n\
+             preset = \"{preset}\"\nlevel = \"full\"\nbt = [\"physics\"]\n\
+             parameter = \"lock-number-scale\"\nvalues = [{values}]\nrealizations = 2\n{law}",
+            scenario(&study_keys(&["quasi-static"], &["physics"], 2))
+        )
+    };
+    for (text, needle) in [
+        (base("uh60", "", ""), "studies.sens.values': empty"),
+        (base("uh60", "1.0, 0.0", ""), "item 1 must be finite and > 0, got 0"),
+        (base("uh60", "1.0, 1.0", ""), "1 appears twice"),
+        (base("iris-plus-longitudinal", "1.0", ""), "not a preset with hover parts"),
+        (base("uh60", "1.0", "control_law = \"none\"\n"), "control_law': 'none'"),
+    ] {
+        let e = resolve(&text).err().unwrap_or_else(|| panic!("accepted: {text}"));
+        assert!(e.contains(needle), "{needle}: {e}");
+    }
+}

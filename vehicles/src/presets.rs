@@ -7,7 +7,7 @@ use crate::fidelity::Fidelity;
 use crate::hover::HoverParts;
 use crate::hover::{Airframe, Gearing, Helicopter, Multirotor, RotorControl, quad_mixer};
 use crate::model::LinearVehicle;
-use crate::rotor::{Inflow, RHO_SEA_LEVEL_SLUG_FT3, RotorParams, RotorTerms, Spin};
+use crate::rotor::{ApparentMass, Inflow, RHO_SEA_LEVEL_SLUG_FT3, RotorParams, RotorTerms, Spin};
 use crate::vehicle_file::VehicleFile;
 
 const IN_PER_FT: f64 = 12.0;
@@ -293,6 +293,75 @@ pub fn preset(name: &str) -> Option<Result<LinearVehicle>> {
 /// The rotor model of a physical preset by name ([`Preset::parts`]).
 pub fn preset_parts(name: &str) -> Option<Result<HoverParts>> {
     name.parse::<Preset>().ok().and_then(Preset::parts)
+}
+
+/// One physical parameter of a preset changed, for sensitivity studies
+/// ([`Preset::parts_varied`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Variation {
+    /// The first-order servo time constant of every control channel, s (finite, > 0).
+    ServoTimeConstant(f64),
+    /// Every rotor's Lock number times this factor (finite, > 0).
+    LockNumberScale(f64),
+    /// Every rotor's inflow apparent mass `M11` ([`ApparentMass`]).
+    ApparentMass(ApparentMass),
+}
+
+impl Variation {
+    fn apply_rotor(self, r: &mut RotorParams) {
+        match self {
+            Variation::LockNumberScale(k) => r.lock_number *= k,
+            Variation::ApparentMass(m) => r.terms.apparent_mass = m,
+            Variation::ServoTimeConstant(_) => {}
+        }
+    }
+
+    fn apply_actuation(self, a: &mut Actuation) {
+        if let Variation::ServoTimeConstant(tau) = self {
+            a.servo_time_constant_s = Some(tau);
+        }
+    }
+
+    fn check(self) -> Result<Self> {
+        let value = match self {
+            Variation::ServoTimeConstant(v) => Some(("servo_time_constant_s", v)),
+            Variation::LockNumberScale(v) => Some(("lock_number_scale", v)),
+            Variation::ApparentMass(_) => None,
+        };
+        if let Some((name, v)) = value {
+            turb_names::positive(name, v).map_err(VehicleError::InvalidParameter)?;
+        }
+        Ok(self)
+    }
+}
+
+impl Preset {
+    /// The preset's hover parts with one parameter changed; `None` for a preset without
+    /// parts ([`Preset::parts`]).
+    pub fn parts_varied(self, variation: Variation) -> Option<Result<HoverParts>> {
+        let v = match variation.check() {
+            Ok(v) => v,
+            Err(e) => return Some(Err(e)),
+        };
+        let helicopter = |mut h: Helicopter| {
+            v.apply_rotor(&mut h.main);
+            v.apply_rotor(&mut h.tail);
+            v.apply_actuation(&mut h.actuation);
+            h.parts()
+        };
+        let multirotor = |mut m: Multirotor| {
+            m.rotors.iter_mut().for_each(|r| v.apply_rotor(r));
+            v.apply_actuation(&mut m.actuation);
+            m.parts()
+        };
+        Some(match self {
+            Preset::Uh60 => helicopter(uh60_params()),
+            Preset::NasaQuad => multirotor(nasa_quad_params(RotorControl::Collective)),
+            Preset::NasaQuadRpm => multirotor(nasa_quad_params(RotorControl::Rpm)),
+            Preset::IrisPlus => multirotor(iris_plus_params()),
+            Preset::IrisPlusLongitudinal => return None,
+        })
+    }
 }
 
 /// A preset by name at a fidelity level ([`Preset::at`]); `None` for another name.

@@ -8,16 +8,24 @@
 
 use serde_json::Value;
 
-/// The value at a dot-separated path.
+/// The value at a dot-separated path. An object key may itself hold dots (a sensitivity
+/// point `lock-number-scale = 1.1`): at each object the longest run of the remaining steps
+/// that is one of its keys is taken.
 pub fn lookup<'a>(summary: &'a Value, path: &str) -> Result<&'a Value, String> {
+    let steps: Vec<&str> = path.split('.').collect();
     let mut v = summary;
-    for step in path.split('.') {
-        v = match v {
-            Value::Object(m) => m.get(step),
-            Value::Array(a) => step.parse::<usize>().ok().and_then(|i| a.get(i)),
-            _ => None,
-        }
-        .ok_or_else(|| format!("no value at '{step}' of '{path}'"))?;
+    let mut i = 0;
+    while i < steps.len() {
+        let (next, used) = match v {
+            Value::Object(m) => (i + 1..=steps.len())
+                .rev()
+                .find_map(|j| m.get(&steps[i..j].join(".")).map(|x| (Some(x), j - i)))
+                .unwrap_or((None, 1)),
+            Value::Array(a) => (steps[i].parse::<usize>().ok().and_then(|k| a.get(k)), 1),
+            _ => (None, 1),
+        };
+        v = next.ok_or_else(|| format!("no value at '{}' of '{path}'", steps[i]))?;
+        i += used;
     }
     Ok(v)
 }
@@ -70,6 +78,14 @@ mod tests {
         // A different summary gives a different report: nothing is typed into the template.
         let s2 = json!({"a": {"rel": 1.4, "list": [0.0, 7.0]}, "name": "y"});
         assert_eq!(render(t, &s2).unwrap(), "v 140 % / 140.0 % / 7.00 / 0.0e0 / y");
+    }
+
+    #[test]
+    fn a_key_may_hold_dots() {
+        let s = json!({"levels": {"x = 0.5": {"m": 2.0}, "x = 0": {"m": 9.0}}});
+        assert_eq!(render("{{levels.x = 0.5.m|f1}}", &s).unwrap(), "2.0");
+        // 'x = 0' is a key, '7' then is not: still an error, never another point's number
+        assert!(render("{{levels.x = 0.7.m|f1}}", &s).unwrap_err().contains("no value at '7'"));
     }
 
     #[test]
