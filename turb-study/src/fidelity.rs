@@ -159,7 +159,6 @@ pub fn ceti_ade_fidelity(
     (s, ceti): (&Scenario, &turb_ceti::ValidCeti),
     stop: Stop,
 ) -> Result<StudyResult> {
-    let channels: Vec<String> = ceti.channels().iter().map(|(name, _)| name.to_string()).collect();
     let models: Vec<(String, LevelModel)> = f
         .levels
         .iter()
@@ -167,13 +166,8 @@ pub fn ceti_ade_fidelity(
             let open = presets::preset_at(&f.preset, l)
                 .ok_or_else(|| StudyError::Invalid(format!("'{}' is not a preset", f.preset)))??;
             let servo_s = first_order_servo_s(&f.preset, l)?;
-            let model = level_model(
-                (open, servo_s),
-                f.control_law,
-                &f.bt,
-                (&channels, &ceti.transfer_functions),
-            )
-            .context(|| format!("{} at {l}", f.preset))?;
+            let model = level_model((open, servo_s), f.control_law, &f.bt, ceti)
+                .context(|| format!("{} at {l}", f.preset))?;
             Ok((l.name().to_string(), model))
         })
         .collect::<Result<_>>()?;
@@ -244,8 +238,9 @@ pub(crate) fn level_model(
     (open, servo_s): (LinearVehicle, Option<f64>),
     law: Stabilization,
     variants: &[BtVariant],
-    (channels, ceti): (&[String], &[TransferFunction]),
+    ceti: &turb_ceti::ValidCeti,
 ) -> Result<LevelModel> {
+    let channels: Vec<String> = ceti.channels().iter().map(|(name, _)| name.to_string()).collect();
     let preset = open.name().to_string();
     let (closed, gain) = law.apply(&open)?;
     let gain = gain.expect("the study closes the loop (validated)");
@@ -269,7 +264,7 @@ pub(crate) fn level_model(
     let drive: Vec<Option<usize>> =
         (0..inputs.len()).map(|i| cols.iter().position(|&c| c == i)).collect();
     let by_input: Vec<Option<TransferFunction>> =
-        drive.iter().map(|d| d.map(|j| ceti[j].clone())).collect();
+        drive.iter().map(|d| d.map(|j| ceti.transfer_functions[j].clone())).collect();
     let band = FrequencyAdeOptions::default().check()?;
     let take = |m: &turb_lti_sim::Matrix| {
         turb_lti_sim::Matrix::from_fn(m.nrows(), cols.len(), |i, j| m[(i, cols[j])])

@@ -37,7 +37,6 @@ pub fn ceti_ade_sensitivity(
         .preset
         .parse()
         .map_err(|_| StudyError::Invalid(format!("'{}' is not a preset", f.preset)))?;
-    let channels: Vec<String> = ceti.channels().iter().map(|(name, _)| name.to_string()).collect();
     let parameter = f.parameter.name();
     let models = f
         .values
@@ -53,13 +52,8 @@ pub fn ceti_ade_sensitivity(
             let servo_s = a
                 .servo_time_constant_s
                 .filter(|_| a.servo_damping_ratio.is_none() && f.level.keeps(StateKind::Servo));
-            let model = level_model(
-                (open, servo_s),
-                f.control_law,
-                &f.bt,
-                (&channels, &ceti.transfer_functions),
-            )
-            .context(|| format!("{} at {}, {label}", f.preset, f.level))?;
+            let model = level_model((open, servo_s), f.control_law, &f.bt, ceti)
+                .context(|| format!("{} at {}, {label}", f.preset, f.level))?;
             Ok((label, model))
         })
         .collect::<Result<Vec<_>>>()?;

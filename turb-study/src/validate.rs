@@ -363,11 +363,33 @@ fn listed_once<T: PartialEq + std::fmt::Display>(key: &str, items: &[T]) -> Chec
     }
 }
 
-fn sensitivity_study(k: &str, f: &schema::SensitivityStudy, s: &Scenario) -> Check {
-    match s.sources.get(&f.ceti) {
-        Some(schema::Source::Ceti(_)) => {}
-        _ => return Err(format!("key 'studies.{k}.ceti': '{}' is not a CETI source", f.ceti)),
+/// The CETI source a fidelity or sensitivity study flies.
+fn ceti_source(k: &str, name: &str, s: &Scenario) -> Check {
+    match s.sources.get(name) {
+        Some(schema::Source::Ceti(_)) => Ok(()),
+        _ => Err(format!("key 'studies.{k}.ceti': '{name}' is not a CETI source")),
     }
+}
+
+/// The realizations (>= 2: a standard error needs two) and the control law (a closed loop)
+/// of a fidelity or sensitivity study.
+fn flown(k: &str, realizations: usize, law: turb_vehicles::Stabilization) -> Check {
+    if realizations < 2 {
+        return Err(format!(
+            "key 'studies.{k}.realizations': {realizations} is below 2 (a standard error needs two)"
+        ));
+    }
+    if law == turb_vehicles::Stabilization::None {
+        return Err(format!(
+            "key 'studies.{k}.control_law': 'none' flies the open loop, which diverges in \
+             hover; use mirror or acah"
+        ));
+    }
+    Ok(())
+}
+
+fn sensitivity_study(k: &str, f: &schema::SensitivityStudy, s: &Scenario) -> Check {
+    ceti_source(k, &f.ceti, s)?;
     let preset = f.preset.parse::<turb_vehicles::Preset>().ok().filter(|p| p.parts().is_some());
     if preset.is_none() {
         return Err(format!(
@@ -386,26 +408,11 @@ fn sensitivity_study(k: &str, f: &schema::SensitivityStudy, s: &Scenario) -> Che
     if let Some((i, v)) = f.values.iter().enumerate().find(|(i, v)| f.values[..*i].contains(v)) {
         return Err(format!("key 'studies.{k}.values': {v} appears twice (item {i})"));
     }
-    if f.realizations < 2 {
-        return Err(format!(
-            "key 'studies.{k}.realizations': {} is below 2 (a standard error needs two)",
-            f.realizations
-        ));
-    }
-    if f.control_law == turb_vehicles::Stabilization::None {
-        return Err(format!(
-            "key 'studies.{k}.control_law': 'none' flies the open loop, which diverges in \
-             hover; use mirror or acah"
-        ));
-    }
-    Ok(())
+    flown(k, f.realizations, f.control_law)
 }
 
 fn fidelity_study(k: &str, f: &schema::FidelityStudy, s: &Scenario) -> Check {
-    match s.sources.get(&f.ceti) {
-        Some(schema::Source::Ceti(_)) => {}
-        _ => return Err(format!("key 'studies.{k}.ceti': '{}' is not a CETI source", f.ceti)),
-    }
+    ceti_source(k, &f.ceti, s)?;
     if f.preset.parse::<turb_vehicles::Preset>().is_err() {
         return Err(format!(
             "key 'studies.{k}.preset': '{}' is not a preset ({})",
@@ -424,19 +431,7 @@ fn fidelity_study(k: &str, f: &schema::FidelityStudy, s: &Scenario) -> Check {
     if let Some(b) = f.bt.iter().enumerate().find(|(i, b)| f.bt[..*i].contains(b)) {
         return Err(format!("key 'studies.{k}.bt': '{}' appears twice", b.1));
     }
-    if f.realizations < 2 {
-        return Err(format!(
-            "key 'studies.{k}.realizations': {} is below 2 (a standard error needs two)",
-            f.realizations
-        ));
-    }
-    if f.control_law == turb_vehicles::Stabilization::None {
-        return Err(format!(
-            "key 'studies.{k}.control_law': 'none' flies the open loop, which diverges in \
-             hover; use mirror or acah"
-        ));
-    }
-    Ok(())
+    flown(k, f.realizations, f.control_law)
 }
 
 fn figures(s: &Scenario, r: &Refs) -> Check {
