@@ -16,11 +16,13 @@
 
 #![warn(missing_docs)]
 
+pub mod extraction;
 pub mod frequency;
 pub mod hybrid;
 pub mod options;
 pub mod records;
 
+pub use extraction::{ExtractedSpectra, PsdDistance, extract_control_spectra, output_psd_distance};
 pub use frequency::{
     FrequencyAde, FrequencyAdeOptions, ResponseFit, ValidFrequencyAde, frequency_ade, response_fit,
 };

@@ -75,6 +75,7 @@ pub fn check_study_sizes(s: &Scenario) -> std::result::Result<(), String> {
                 ));
             }
             Study::CetiAdeSensitivity(_) => {}
+            Study::CetiExtraction(_) => {}
             Study::IrisFrequencyResponse(f) => {
                 let [lo, hi] = f.omega_rad_s;
                 if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {

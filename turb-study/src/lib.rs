@@ -33,6 +33,7 @@
 pub mod checks;
 pub mod convert;
 pub mod error;
+pub mod extraction;
 pub mod fidelity;
 pub mod figures;
 pub mod memory;

@@ -61,6 +61,7 @@ impl Kinded for Study {
             "iris-frequency-response" => variant(v).map(Study::IrisFrequencyResponse),
             "ceti-ade-fidelity" => variant(v).map(Study::CetiAdeFidelity),
             "ceti-ade-sensitivity" => variant(v).map(Study::CetiAdeSensitivity),
+            "ceti-extraction" => variant(v).map(Study::CetiExtraction),
             _ => return None,
         })
     }
@@ -157,7 +158,8 @@ impl Scenario {
                 Study::CetiFit(_)
                 | Study::IrisFrequencyResponse(_)
                 | Study::CetiAdeFidelity(_)
-                | Study::CetiAdeSensitivity(_) => {}
+                | Study::CetiAdeSensitivity(_)
+                | Study::CetiExtraction(_) => {}
             }
         }
         self
@@ -627,6 +629,8 @@ pub enum Study {
     CetiAdeFidelity(FidelityStudy),
     /// `kind = "ceti-ade-sensitivity"`.
     CetiAdeSensitivity(SensitivityStudy),
+    /// `kind = "ceti-extraction"`.
+    CetiExtraction(ExtractionStudy),
 }
 
 /// `kind = "variance-vs-dt"`.
@@ -742,6 +746,26 @@ pub struct SensitivityStudy {
     pub values: Vec<f64>,
     /// Independent realizations of the CETI noise at every value (>= 2).
     pub realizations: usize,
+}
+
+/// `kind = "ceti-extraction"`: the CETI extracted on a preset (closed by `control_law`) in
+/// a theoretical turbulence, beside a published CETI ([`turb_ade::extraction`]).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExtractionStudy {
+    /// The theoretical source whose spectra the vehicle flies.
+    pub source: String,
+    /// The CETI source to compare with (its channels must be the preset's inputs).
+    pub ceti: String,
+    /// The vehicle preset.
+    pub preset: String,
+    /// Fidelity levels, in order.
+    pub levels: Vec<turb_vehicles::Fidelity>,
+    /// How the loop is closed: `mirror` (default) or `acah`.
+    #[serde(default = "default_stabilize", deserialize_with = "named")]
+    pub control_law: Stabilization,
+    /// The band of the extraction, the fit and the comparison, rad/s (0 < low < high).
+    pub band_rad_s: [f64; 2],
 }
 
 /// A parameter a sensitivity study sweeps.

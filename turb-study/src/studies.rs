@@ -55,6 +55,9 @@ pub fn run_study(
         Study::CetiAdeSensitivity(f) => {
             crate::sensitivity::ceti_ade_sensitivity(k, f, (s, &resolved.cetis[&f.ceti]), stop)
         }
+        Study::CetiExtraction(e) => {
+            crate::extraction::ceti_extraction(k, e, (s, &resolved.cetis[&e.ceti]))
+        }
     }
 }
 

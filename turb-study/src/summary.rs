@@ -353,6 +353,8 @@ pub enum StudyRecord {
     CetiAdeFidelity(FidelityRecord),
     /// A `ceti-ade-sensitivity` study.
     CetiAdeSensitivity(SensitivityRecord),
+    /// A `ceti-extraction` study.
+    CetiExtraction(ExtractionRecord),
 }
 
 /// A mean over independent realizations and its standard error (`sd / sqrt(R)`, sd with
@@ -400,6 +402,61 @@ pub struct SensitivityRecord {
     pub level: String,
     /// The points, as a fidelity record over them.
     pub record: FidelityRecord,
+}
+
+/// A `ceti-extraction` study: per level, the fitted CETI of each channel beside the
+/// published one, and how far each drives the outputs from the turbulence's.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ExtractionRecord {
+    /// The preset.
+    pub preset: String,
+    /// How the loop is closed.
+    pub control_law: String,
+    /// The band, rad/s.
+    pub band_rad_s: [f64; 2],
+    /// The levels, in order.
+    pub level_order: Vec<String>,
+    /// Per level.
+    pub levels: BTreeMap<String, ExtractionLevelRecord>,
+}
+
+/// One level of an [`ExtractionRecord`].
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ExtractionLevelRecord {
+    /// Per channel of the CETI: the extracted CETI's gain and break (first-order channels,
+    /// `K / (s + a)`) or gain, zero and poles (the second-order collective), beside the
+    /// published CETI's, and the fit's RMS error, dB.
+    pub channels: BTreeMap<String, ChannelFitRecord>,
+    /// Per output: `10 log10` of the band power the extracted CETI drives over the
+    /// turbulence's, dB.
+    pub extracted_power_ratio_db: BTreeMap<String, f64>,
+    /// Per output: the RMS over the band of the dB difference of the two output PSDs.
+    pub extracted_shape_rms_db: BTreeMap<String, f64>,
+    /// The same for the published CETI.
+    pub published_power_ratio_db: BTreeMap<String, f64>,
+    /// The same for the published CETI.
+    pub published_shape_rms_db: BTreeMap<String, f64>,
+}
+
+/// One CETI channel, extracted and published.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ChannelFitRecord {
+    /// The form fitted: `first-order`, or `second-order` for the collective where its zero
+    /// and second pole are identifiable in the band (else the first-order form).
+    pub form: String,
+    /// The gain K of the extracted CETI (input unit per unit-intensity noise, times
+    /// sqrt(rad/s) for first order).
+    pub gain: f64,
+    /// Its poles, rad/s (one for first order, two for the collective).
+    pub poles_rad_s: Vec<f64>,
+    /// Its zeros, rad/s (none for first order).
+    pub zeros_rad_s: Vec<f64>,
+    /// The fit's weighted RMS log error, dB.
+    pub fit_rms_error_db: f64,
+    /// The published CETI's gain K.
+    pub published_gain: f64,
+    /// Its poles, rad/s.
+    pub published_poles_rad_s: Vec<f64>,
 }
 
 /// One fidelity level of a [`FidelityRecord`].

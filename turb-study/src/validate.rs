@@ -347,6 +347,7 @@ fn studies(s: &Scenario, r: &Refs) -> Check {
             }
             schema::Study::CetiAdeFidelity(f) => fidelity_study(k, f, s)?,
             schema::Study::CetiAdeSensitivity(f) => sensitivity_study(k, f, s)?,
+            schema::Study::CetiExtraction(e) => extraction_study(k, e, s)?,
         }
     }
     Ok(())
@@ -386,6 +387,31 @@ fn flown(k: &str, realizations: usize, law: turb_vehicles::Stabilization) -> Che
         ));
     }
     Ok(())
+}
+
+fn extraction_study(k: &str, e: &schema::ExtractionStudy, s: &Scenario) -> Check {
+    ceti_source(k, &e.ceti, s)?;
+    if !matches!(s.sources.get(&e.source), Some(schema::Source::Theoretical(_))) {
+        return Err(format!(
+            "key 'studies.{k}.source': '{}' is not a theoretical source",
+            e.source
+        ));
+    }
+    if e.preset.parse::<turb_vehicles::Preset>().is_err() {
+        return Err(format!(
+            "key 'studies.{k}.preset': '{}' is not a preset ({})",
+            turb_output::limits::quoted(&e.preset),
+            turb_vehicles::Preset::NAMES.join(", ")
+        ));
+    }
+    listed_once(&format!("studies.{k}.levels"), &e.levels)?;
+    let [lo, hi] = e.band_rad_s;
+    if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
+        return Err(format!(
+            "key 'studies.{k}.band_rad_s': need 0 < low < high, both finite, got [{lo}, {hi}]"
+        ));
+    }
+    flown(k, 2, e.control_law)
 }
 
 fn sensitivity_study(k: &str, f: &schema::SensitivityStudy, s: &Scenario) -> Check {

@@ -384,3 +384,79 @@ fn bad_sensitivity_studies_are_refused_naming_the_key() {
         assert!(e.contains(needle), "{needle}: {e}");
     }
 }
+
+/// The extraction study is the library's extraction of the same vehicle in the source's
+/// spectra (two-sided: pi times the one-sided temporal PSD): the fitted lon CETI equals a
+/// direct call, and the fitted CETI drives the outputs nearer the turbulence's power than
+/// the published one, by the record's own distances.
+#[test]
+fn the_extraction_study_is_the_librarys_extraction() {
+    use turb_ade::{FrequencyAdeOptions, extract_control_spectra};
+    use turb_names::Params;
+    use turb_spectra::{Component, LengthUnit, Model, Specification, Spectra, TurbulenceParams};
+    let study = "\n\n[sources.vk]\nkind = \"theoretical\"\nmodel = \"von-karman\"\n\
+        spec = \"mil-f-8785c\"\nmethod = \"zoh\"\naltitude_ft = 20.0\nw20_ft_s = 15.0\n\
+        airspeed_ft_s = 15.0\nspan_ft = 26.0\n\n[studies.ex]\nkind = \"ceti-extraction\"\n\
+        source = \"vk\"\nceti = \"ceti\"\npreset = \"uh60\"\nlevels = [\"quasi-static\"]\n\
+        band_rad_s = [0.1, 10.0]\n";
+    let text = scenario(&study_keys(&["quasi-static"], &["physics"], 2)) + study;
+    let results = resolve(&text).unwrap().execute(&mut |_| {}).unwrap();
+    let StudyRecord::CetiExtraction(rec) = &results.summary.studies["ex"] else { panic!() };
+    let level = &rec.levels["quasi-static"];
+    // the same extraction by hand
+    let (_, v) = turb_vehicles::stabilize_mirror(&turb_vehicles::presets::uh60().unwrap()).unwrap();
+    let params = TurbulenceParams::low_altitude(
+        Specification::MilF8785C,
+        20.0,
+        15.0,
+        26.0,
+        LengthUnit::Feet,
+    )
+    .unwrap();
+    let sp = Spectra::new(Model::VonKarman, params);
+    let axes = [Component::U, Component::V, Component::W, Component::P, Component::Q, Component::R];
+    let gust = |g: usize, w: f64| std::f64::consts::PI * sp.temporal(axes[g], w, 15.0).unwrap();
+    let band = FrequencyAdeOptions::default().check().unwrap();
+    let spectra = extract_control_spectra(&v, &gust, &band).unwrap();
+    let lon = v.input_index("lon").unwrap();
+    let (lo, hi) = (0.1 / (2.0 * std::f64::consts::PI), 10.0 / (2.0 * std::f64::consts::PI));
+    let fit = turb_ceti::fit_first_order(&spectra.one_sided_per_hz(lon), lo, hi).unwrap();
+    let recorded = &level.channels["lon"];
+    assert_eq!(recorded.form, "first-order");
+    assert!((recorded.gain / fit.gain - 1.0).abs() < 1e-12, "{} vs {}", recorded.gain, fit.gain);
+    assert!((recorded.poles_rad_s[0] / fit.break_rad_s - 1.0).abs() < 1e-12);
+    for (out, r) in &level.extracted_power_ratio_db {
+        let published = level.published_power_ratio_db[out];
+        assert!(r.abs() < published.abs(), "{out}: extracted {r} dB, published {published} dB");
+    }
+}
+
+#[test]
+fn bad_extraction_studies_are_refused_naming_the_key() {
+    let base = |source: &str, band: &str| {
+        format!(
+            "{}\n\n[studies.ex]\nkind = \"ceti-extraction\"\nsource = \"{source}\"\n\
+             ceti = \"ceti\"\npreset = \"uh60\"\nlevels = [\"quasi-static\"]\nband_rad_s = [{band}]\n",
+            scenario(&study_keys(&["quasi-static"], &["physics"], 2))
+        )
+    };
+    for (text, needle) in [
+        (base("ceti", "0.1, 10.0"), "studies.ex.source': 'ceti' is not a theoretical source"),
+        (base("ade", "0.1, 10.0"), "is not a theoretical source"),
+    ] {
+        let e = resolve(&text).err().unwrap_or_else(|| panic!("accepted: {text}"));
+        assert!(e.contains(needle), "{needle}: {e}");
+    }
+    let with_vk = |band: &str| {
+        base("vk", band).replace(
+            "[studies.ex]",
+            "[sources.vk]\nkind = \"theoretical\"\nmodel = \"von-karman\"\nspec = \"mil-f-8785c\"\n\
+             method = \"zoh\"\naltitude_ft = 20.0\nw20_ft_s = 15.0\nairspeed_ft_s = 15.0\n\
+             span_ft = 26.0\n\n[studies.ex]",
+        )
+    };
+    for band in ["0.0, 10.0", "5.0, 1.0", "0.1, inf"] {
+        let e = resolve(&with_vk(band)).err().unwrap_or_else(|| panic!("accepted {band}"));
+        assert!(e.contains("studies.ex.band_rad_s"), "{band}: {e}");
+    }
+}

@@ -1,0 +1,169 @@
+//! CETI extraction on the vehicle a CETI drives, in the frequency domain
+//! (`docs/ceti-ade.md` section 6a): the control inputs whose body-output response best
+//! matches the vehicle's response to a theoretical turbulence, as spectra, and the thesis's
+//! CETI form fitted to them.
+//!
+//! With `G_d(jw)` (controls to outputs) and `G_g(jw)` (gusts to outputs) of the vehicle as
+//! flown, the controls that best reproduce the gust response at each frequency are
+//! `delta = T(jw) x_g`, `T = (W G_d)^+ (W G_g)` (complex least squares, `W = diag(1 / s_i)`,
+//! `s_i` the RMS of output `i`'s turbulence response over the band, so units do not enter).
+//! For gusts of two-sided PSD `Phi_g` (independent axes) the controls have the PSD matrix
+//! `T Phi_g T^H`; its diagonal, `S_j(w) = sum_g |T_jg|^2 Phi_g(w)`, is the extracted CETI
+//! spectrum of channel `j` under the unit-intensity convention of `turb_ceti` (a channel
+//! `H_j` driven by unit-intensity noise has `S_j = |H_j|^2`). The cross-spectra between
+//! channels are dropped: the CETI form drives each channel by its own noise.
+//!
+//! [`output_psd_distance`] judges a CETI (published or extracted) by the distance of the
+//! output PSDs it drives, `sum_j |G_d,ij|^2 |H_j|^2`, from the turbulence's, `sum_g
+//! |G_g,ig|^2 Phi_g`, over the band: in dB, per output.
+
+use crate::frequency::ValidFrequencyAde;
+use crate::{AdeError, Result};
+use turb_lti_sim::{TransferFunction, c64};
+use turb_vehicles::LinearVehicle;
+
+/// The extracted control spectra of a vehicle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExtractedSpectra {
+    /// Frequencies, rad/s.
+    pub omega_rad_s: Vec<f64>,
+    /// Per vehicle input (in its order), the two-sided PSD `S_j(w)` at each frequency,
+    /// (input unit)^2 per unit intensity.
+    pub psd: Vec<Vec<f64>>,
+}
+
+impl ExtractedSpectra {
+    /// Input `j`'s spectrum as a one-sided PSD per Hz (`2 S_j`), the form
+    /// [`turb_ceti::fit_first_order`] and [`turb_ceti::fit_second_order`] fit.
+    pub fn one_sided_per_hz(&self, j: usize) -> turb_analysis::Spectrum {
+        turb_analysis::Spectrum {
+            frequency_hz: self
+                .omega_rad_s
+                .iter()
+                .map(|w| w / (2.0 * std::f64::consts::PI))
+                .collect(),
+            values: self.psd[j].iter().map(|s| 2.0 * s).collect(),
+            n_segments: 0,
+        }
+    }
+}
+
+/// The two-sided PSD of gust axis `g` (`u v w p q r`) at `w` rad/s.
+pub type GustPsd<'a> = &'a dyn Fn(usize, f64) -> f64;
+
+/// The frequency responses and the output weights of the extraction.
+struct Responses {
+    controls: Vec<faer::Mat<c64>>,
+    gusts: Vec<faer::Mat<c64>>,
+    weight: Vec<f64>,
+}
+
+fn responses(v: &LinearVehicle, gust: GustPsd, band: &ValidFrequencyAde) -> Result<Responses> {
+    let w = &band.omega_rad_s;
+    let controls = v.system().freq_response(w)?;
+    let gusts = v.gust_system()?.freq_response(w)?;
+    let p = v.n_outputs();
+    let variance: Vec<f64> = (0..p)
+        .map(|i| {
+            (0..w.len())
+                .map(|k| {
+                    (0..6).map(|g| gusts[k][(i, g)].norm_sqr() * gust(g, w[k])).sum::<f64>()
+                        * band.width_rad_s[k]
+                })
+                .sum()
+        })
+        .collect();
+    let largest = variance.iter().copied().fold(0.0, f64::max);
+    if !(largest > 0.0 && largest.is_finite()) {
+        return Err(AdeError::Mismatch("the turbulence reaches no output in the band".into()));
+    }
+    // outputs the turbulence does not reach (round-off) get no weight
+    let weight =
+        variance.iter().map(|&s| if s > 1e-12 * largest { 1.0 / s.sqrt() } else { 0.0 }).collect();
+    Ok(Responses { controls, gusts, weight })
+}
+
+/// The extracted control spectra of `vehicle` (as flown) in the turbulence of two-sided
+/// PSDs `gust` over `band` (module docs). An error when the weighted control response is
+/// singular at a frequency (the controls cannot be told apart there).
+pub fn extract_control_spectra(
+    vehicle: &LinearVehicle,
+    gust: GustPsd,
+    band: &ValidFrequencyAde,
+) -> Result<ExtractedSpectra> {
+    use faer::linalg::solvers::Solve;
+    let r = responses(vehicle, gust, band)?;
+    let (p, m) = (vehicle.n_outputs(), vehicle.n_inputs());
+    let mut psd = vec![vec![0.0; band.omega_rad_s.len()]; m];
+    for (k, &w) in band.omega_rad_s.iter().enumerate() {
+        let wd = faer::Mat::from_fn(p, m, |i, j| r.controls[k][(i, j)] * r.weight[i]);
+        let wg = faer::Mat::from_fn(p, 6, |i, g| r.gusts[k][(i, g)] * r.weight[i]);
+        // normal equations of the complex least squares: (Wd^H Wd) T = Wd^H Wg
+        let normal = wd.adjoint() * &wd;
+        let rhs = wd.adjoint() * &wg;
+        let t = normal.partial_piv_lu().solve(&rhs);
+        if t.col_iter().any(|c| c.iter().any(|z| !(z.re.is_finite() && z.im.is_finite()))) {
+            return Err(AdeError::Mismatch(format!(
+                "the control response is singular at {w} rad/s: the controls cannot be told apart"
+            )));
+        }
+        for (j, row) in psd.iter_mut().enumerate() {
+            row[k] = (0..6).map(|g| t[(j, g)].norm_sqr() * gust(g, w)).sum();
+        }
+    }
+    Ok(ExtractedSpectra { omega_rad_s: band.omega_rad_s.clone(), psd })
+}
+
+/// How far the output PSDs a CETI drives lie from the turbulence's, per output, dB.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PsdDistance {
+    /// The vehicle's output names.
+    pub outputs: Vec<String>,
+    /// `10 log10(int S_ceti / int S_turbulence)` over the band: the power ratio.
+    pub power_ratio_db: Vec<f64>,
+    /// The RMS over the grid points of `10 log10(S_ceti / S_turbulence)`: the shape error.
+    pub rms_db: Vec<f64>,
+}
+
+/// The distance of the outputs driven by the CETI channels `ceti` (one per vehicle input,
+/// `None` for a held input) from the outputs driven by the turbulence `gust`, over `band`.
+/// Outputs the turbulence does not reach are left out.
+pub fn output_psd_distance(
+    vehicle: &LinearVehicle,
+    ceti: &[Option<TransferFunction>],
+    gust: GustPsd,
+    band: &ValidFrequencyAde,
+) -> Result<PsdDistance> {
+    if ceti.len() != vehicle.n_inputs() {
+        return Err(AdeError::Mismatch(format!(
+            "{} CETI channels for a vehicle with {} controls",
+            ceti.len(),
+            vehicle.n_inputs()
+        )));
+    }
+    let r = responses(vehicle, gust, band)?;
+    let w = &band.omega_rad_s;
+    let h: Vec<Vec<f64>> = ceti
+        .iter()
+        .map(|tf| match tf {
+            Some(tf) => tf.freq_response(w).iter().map(|z| z.norm_sqr()).collect(),
+            None => vec![0.0; w.len()],
+        })
+        .collect();
+    let mut out =
+        PsdDistance { outputs: Vec::new(), power_ratio_db: Vec::new(), rms_db: Vec::new() };
+    for (i, (name, _)) in vehicle.outputs().iter().enumerate().filter(|(i, _)| r.weight[*i] > 0.0) {
+        let (mut sc, mut st, mut sq) = (0.0, 0.0, 0.0);
+        for k in 0..w.len() {
+            let c: f64 = (0..ceti.len()).map(|j| r.controls[k][(i, j)].norm_sqr() * h[j][k]).sum();
+            let t: f64 = (0..6).map(|g| r.gusts[k][(i, g)].norm_sqr() * gust(g, w[k])).sum();
+            sc += c * band.width_rad_s[k];
+            st += t * band.width_rad_s[k];
+            sq += (10.0 * (c / t).log10()).powi(2);
+        }
+        out.outputs.push(name.clone());
+        out.power_ratio_db.push(10.0 * (sc / st).log10());
+        out.rms_db.push((sq / w.len() as f64).sqrt());
+    }
+    Ok(out)
+}
