@@ -73,13 +73,13 @@ fn responses(v: &LinearVehicle, gust: GustPsd, band: &ValidFrequencyAde) -> Resu
                 .sum()
         })
         .collect();
-    let largest = variance.iter().copied().fold(0.0, f64::max);
-    if !(largest > 0.0 && largest.is_finite()) {
+    // outputs the turbulence does not reach (round-off, the rule of the frequency-domain
+    // ADE: compared within a unit) get no weight
+    let on = crate::frequency::reached(&variance, v);
+    if !on.iter().any(|&x| x) || variance.iter().any(|s| !s.is_finite()) {
         return Err(AdeError::Mismatch("the turbulence reaches no output in the band".into()));
     }
-    // outputs the turbulence does not reach (round-off) get no weight
-    let weight =
-        variance.iter().map(|&s| if s > 1e-12 * largest { 1.0 / s.sqrt() } else { 0.0 }).collect();
+    let weight = (0..p).map(|i| if on[i] { 1.0 / variance[i].sqrt() } else { 0.0 }).collect();
     Ok(Responses { controls, gusts, weight })
 }
 
@@ -161,9 +161,16 @@ pub fn output_psd_distance(
             st += t * band.width_rad_s[k];
             sq += (10.0 * (c / t).log10()).powi(2);
         }
+        let (power, rms) = (10.0 * (sc / st).log10(), (sq / w.len() as f64).sqrt());
+        if !(power.is_finite() && rms.is_finite()) {
+            return Err(AdeError::Mismatch(format!(
+                "the CETI drives no power into output '{name}' at some frequency of the band, \
+                 where the turbulence does: no distance in dB"
+            )));
+        }
         out.outputs.push(name.clone());
-        out.power_ratio_db.push(10.0 * (sc / st).log10());
-        out.rms_db.push((sq / w.len() as f64).sqrt());
+        out.power_ratio_db.push(power);
+        out.rms_db.push(rms);
     }
     Ok(out)
 }

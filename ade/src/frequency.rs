@@ -126,6 +126,8 @@ struct Responses {
     controls: Vec<faer::Mat<c64>>,
     gusts: Vec<faer::Mat<c64>>,
     psd: Vec<Vec<f64>>,
+    /// `s_i^2` of every output ([`ceti_variance`]).
+    variance: Vec<f64>,
 }
 
 fn responses(
@@ -148,7 +150,9 @@ fn responses(
         Some(tf) => tf.freq_response(w).iter().map(|h| h.norm_sqr()).collect(),
         None => vec![0.0; w.len()],
     });
-    Ok(Responses { controls, gusts, psd: psd.collect() })
+    let mut r = Responses { controls, gusts, psd: psd.collect(), variance: Vec::new() };
+    r.variance = ceti_variance(&r, band);
+    Ok(r)
 }
 
 /// The share of the largest CETI response among the outputs of the same unit below which an
@@ -158,7 +162,7 @@ pub const REACHED_FRACTION: f64 = 1e-6;
 
 /// Whether the CETI reaches each output: `s_i > REACHED_FRACTION * max s_k` over the
 /// outputs `k` in the same unit as `i` (so no two units are compared).
-fn reached(variance: &[f64], vehicle: &LinearVehicle) -> Vec<bool> {
+pub(crate) fn reached(variance: &[f64], vehicle: &LinearVehicle) -> Vec<bool> {
     let units: Vec<&str> = vehicle.outputs().iter().map(|(_, u)| u.as_str()).collect();
     (0..variance.len())
         .map(|i| {
@@ -214,7 +218,7 @@ fn fit_of(
     band: &ValidFrequencyAde,
     vehicle: &LinearVehicle,
 ) -> ResponseFit {
-    let variance = ceti_variance(r, band);
+    let variance = &r.variance;
     let (p, m) = (variance.len(), mapping.ncols());
     let error: Vec<f64> = (0..p)
         .map(|i| {
@@ -232,7 +236,7 @@ fn fit_of(
             sum
         })
         .collect();
-    let on = reached(&variance, vehicle);
+    let on = reached(variance, vehicle);
     let reached: Vec<usize> = (0..p).filter(|&i| on[i]).collect();
     let j: f64 = reached.iter().map(|&i| error[i] / variance[i]).sum();
     ResponseFit {
@@ -253,8 +257,8 @@ pub fn frequency_ade(
     band: &ValidFrequencyAde,
 ) -> Result<FrequencyAde> {
     let r = responses(vehicle, ceti, band)?;
-    let variance = ceti_variance(&r, band);
-    let on = reached(&variance, vehicle);
+    let variance = &r.variance;
+    let on = reached(variance, vehicle);
     let weight: Vec<f64> =
         (0..variance.len()).map(|i| if on[i] { 1.0 / variance[i].sqrt() } else { 0.0 }).collect();
     let (p, m, nk) = (variance.len(), vehicle.n_inputs(), band.omega_rad_s.len());

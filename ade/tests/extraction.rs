@@ -53,4 +53,8 @@ fn a_known_model_gives_back_its_ceti() {
     for r in d2.power_ratio_db {
         assert!((r - 20.0 * 2f64.log10()).abs() < 1e-4, "{r}");
     }
+    // a CETI that drives nothing has no distance in dB: an error naming the output, not -inf
+    let silent = vec![None; v.n_inputs()];
+    let e = output_psd_distance(&v, &silent, &gust, &band).unwrap_err().to_string();
+    assert!(e.contains("drives no power into output 'u'"), "{e}");
 }

@@ -140,3 +140,24 @@ fn vehicle_bad_input_exits_2() {
         assert_fails(&args, needle);
     }
 }
+
+#[test]
+fn stabilize_acah_writes_the_attitude_hold_loop_or_refuses_in_one_line() {
+    // the command line's loop is the library's, gains in the provenance
+    let (code, out, err) = turb(&["vehicle", "--preset", "uh60", "--stabilize", "acah"]);
+    assert_eq!(code, 0, "{err}");
+    let v = LinearVehicle::from_json(&out).unwrap();
+    let (lib, _) =
+        turb::vehicles::Stabilization::AttitudeHold.apply(&presets::uh60().unwrap()).unwrap();
+    assert_eq!(v, lib);
+    assert!(v.provenance().contains("attitude command / attitude hold"));
+    // a model without the body states or the four controls: exit 2, nothing written
+    let dir = tempfile::tempdir().unwrap();
+    let target = dir.path().join("closed.json");
+    let t = target.to_str().unwrap();
+    assert_fails(
+        &["vehicle", "--preset", "iris-plus-longitudinal", "--stabilize", "acah", "-o", t],
+        "no state 'v'",
+    );
+    assert!(!target.exists());
+}

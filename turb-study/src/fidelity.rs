@@ -52,8 +52,8 @@ use turb_names::Params;
 use turb_output::Table;
 use turb_plot::{Line, LineFigure, LineStyle, Panel};
 use turb_vehicles::{
-    AttitudeAxis, Fidelity, LinearVehicle, Stabilization, TimeConstants, attitude_bandwidth,
-    presets, time_constants,
+    Actuation, AttitudeAxis, Fidelity, LinearVehicle, Stabilization, TimeConstants,
+    attitude_bandwidth, presets, time_constants,
 };
 
 /// The thesis's band of interest, rad/s.
@@ -244,10 +244,17 @@ pub(crate) fn level_model(
     let preset = open.name().to_string();
     let (closed, gain) = law.apply(&open)?;
     let gain = gain.expect("the study closes the loop (validated)");
+    // the ADS-33 attitude bandwidth belongs to an attitude-command law
+    let bandwidth = |axis| -> Result<Option<f64>> {
+        if law != Stabilization::AttitudeHold {
+            return Ok(None);
+        }
+        Ok(attitude_bandwidth(&closed, &gain, axis)?)
+    };
     let closed_loop = ClosedLoop {
         time_constants: time_constants(&closed)?,
-        roll_bandwidth_rad_s: attitude_bandwidth(&closed, &gain, AttitudeAxis::Roll)?,
-        pitch_bandwidth_rad_s: attitude_bandwidth(&closed, &gain, AttitudeAxis::Pitch)?,
+        roll_bandwidth_rad_s: bandwidth(AttitudeAxis::Roll)?,
+        pitch_bandwidth_rad_s: bandwidth(AttitudeAxis::Pitch)?,
     };
     let inputs = open.input_names();
     let cols: Vec<usize> = channels
@@ -298,11 +305,7 @@ pub(crate) fn level_model(
         through_actuators,
         max_pq: max_pq_column_entry(&open),
         servo_s,
-        closed_loop: if law == Stabilization::AttitudeHold {
-            closed_loop
-        } else {
-            ClosedLoop { roll_bandwidth_rad_s: None, pitch_bandwidth_rad_s: None, ..closed_loop }
-        },
+        closed_loop,
         closed,
         variants: models,
     })
@@ -310,12 +313,15 @@ pub(crate) fn level_model(
 
 /// The time constant of the preset's first-order servos, s, where `level` keeps them.
 pub(crate) fn first_order_servo_s(preset: &str, level: Fidelity) -> Result<Option<f64>> {
-    if !level.keeps(turb_vehicles::StateKind::Servo) {
-        return Ok(None);
-    }
     let Some(parts) = presets::preset_parts(preset) else { return Ok(None) };
-    let a = parts?.actuation().clone();
-    Ok(a.servo_time_constant_s.filter(|_| a.servo_damping_ratio.is_none()))
+    Ok(servo_time_constant_s(parts?.actuation(), level))
+}
+
+/// The time constant of first-order servos `a`, s, where `level` keeps them (none for a
+/// second-order servo).
+pub(crate) fn servo_time_constant_s(a: &Actuation, level: Fidelity) -> Option<f64> {
+    let first_order = a.servo_damping_ratio.is_none();
+    a.servo_time_constant_s.filter(|_| first_order && level.keeps(turb_vehicles::StateKind::Servo))
 }
 
 /// The largest |A(i, p)| and |A(i, q)| over the rows other than phi' and theta'.

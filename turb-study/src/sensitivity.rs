@@ -7,11 +7,11 @@
 //! number can be read at every value and judged against its error.
 
 use crate::error::{Context, Result, Stop, StudyError};
-use crate::fidelity::{Points, figure, level_model, run_points};
+use crate::fidelity::{Points, figure, level_model, run_points, servo_time_constant_s};
 use crate::results::StudyResult;
 use crate::schema::{Scenario, SensitivityStudy};
 use crate::summary::{SensitivityRecord, StudyRecord};
-use turb_vehicles::{Preset, StateKind};
+use turb_vehicles::Preset;
 
 /// Memory held by the study, bytes: as a fidelity study with one level per value.
 pub fn memory_bytes(f: &SensitivityStudy, n: f64, nperseg: usize, threads: f64) -> f64 {
@@ -48,10 +48,7 @@ pub fn ceti_ade_sensitivity(
                 .ok_or_else(|| StudyError::Invalid(format!("'{}' has no hover parts", f.preset)))?
                 .context(|| label.clone())?;
             let open = parts.at(f.level).context(|| label.clone())?;
-            let a = parts.actuation();
-            let servo_s = a
-                .servo_time_constant_s
-                .filter(|_| a.servo_damping_ratio.is_none() && f.level.keeps(StateKind::Servo));
+            let servo_s = servo_time_constant_s(parts.actuation(), f.level);
             let model = level_model((open, servo_s), f.control_law, &f.bt, ceti)
                 .context(|| format!("{} at {}, {label}", f.preset, f.level))?;
             Ok((label, model))

@@ -101,7 +101,7 @@ pub fn attitude_hold(
     }
     let closed = vehicle.with_feedback(&k)?;
     let provenance = format!("{} {}", closed.provenance(), describe(&o, &k_body, vehicle));
-    let closed = closed.with_provenance(provenance)?;
+    let closed = closed.with_provenance(provenance);
     Ok((k, closed))
 }
 

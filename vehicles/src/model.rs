@@ -124,8 +124,8 @@ impl LinearVehicle {
     }
 
     /// The same vehicle with its provenance replaced (a control law appends its design).
-    pub fn with_provenance(self, provenance: impl Into<String>) -> Result<Self> {
-        Ok(Self { provenance: provenance.into(), ..self })
+    pub fn with_provenance(self, provenance: impl Into<String>) -> Self {
+        Self { provenance: provenance.into(), ..self }
     }
 
     /// The same vehicle recording the fidelity level it was built at.

@@ -7,7 +7,7 @@ use crate::fidelity::Fidelity;
 use crate::hover::HoverParts;
 use crate::hover::{Airframe, Gearing, Helicopter, Multirotor, RotorControl, quad_mixer};
 use crate::model::LinearVehicle;
-use crate::rotor::{ApparentMass, Inflow, RHO_SEA_LEVEL_SLUG_FT3, RotorParams, RotorTerms, Spin};
+use crate::rotor::{Inflow, RHO_SEA_LEVEL_SLUG_FT3, RotorParams, RotorTerms, Spin};
 use crate::vehicle_file::VehicleFile;
 
 const IN_PER_FT: f64 = 12.0;
@@ -303,15 +303,12 @@ pub enum Variation {
     ServoTimeConstant(f64),
     /// Every rotor's Lock number times this factor (finite, > 0).
     LockNumberScale(f64),
-    /// Every rotor's inflow apparent mass `M11` ([`ApparentMass`]).
-    ApparentMass(ApparentMass),
 }
 
 impl Variation {
     fn apply_rotor(self, r: &mut RotorParams) {
         match self {
             Variation::LockNumberScale(k) => r.lock_number *= k,
-            Variation::ApparentMass(m) => r.terms.apparent_mass = m,
             Variation::ServoTimeConstant(_) => {}
         }
     }
@@ -323,14 +320,11 @@ impl Variation {
     }
 
     fn check(self) -> Result<Self> {
-        let value = match self {
-            Variation::ServoTimeConstant(v) => Some(("servo_time_constant_s", v)),
-            Variation::LockNumberScale(v) => Some(("lock_number_scale", v)),
-            Variation::ApparentMass(_) => None,
+        let (name, v) = match self {
+            Variation::ServoTimeConstant(v) => ("servo_time_constant_s", v),
+            Variation::LockNumberScale(v) => ("lock_number_scale", v),
         };
-        if let Some((name, v)) = value {
-            turb_names::positive(name, v).map_err(VehicleError::InvalidParameter)?;
-        }
+        turb_names::positive(name, v).map_err(VehicleError::InvalidParameter)?;
         Ok(self)
     }
 }
