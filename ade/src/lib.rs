@@ -22,7 +22,10 @@ pub mod hybrid;
 pub mod options;
 pub mod records;
 
-pub use extraction::{ExtractedSpectra, PsdDistance, extract_control_spectra, output_psd_distance};
+pub use extraction::{
+    ExtractedSpectra, ExtractionLimits, PsdDistance, extract_control_spectra, extraction_limits,
+    output_psd_distance,
+};
 pub use frequency::{
     FrequencyAde, FrequencyAdeOptions, ResponseFit, ValidFrequencyAde, frequency_ade, response_fit,
 };

@@ -36,7 +36,7 @@ pub mod window;
 pub use error::{AnalysisError, Result};
 pub use options::WelchOptions;
 pub use slope::{SlopeFit, spectral_slope};
-pub use stats::{band_power, band_rms, mean, rms, std, variance};
+pub use stats::{band_power, band_rms, mean, rms, std, trigamma, variance};
 pub use turb_signals::{SignalError, Signals};
 pub use uncertainty::{BatchMeans, Estimate, ValidBatchMeans};
 pub use welch::{

@@ -89,3 +89,20 @@ pub fn band_power(frequency: &[f64], psd: &[f64], f_lo: f64, f_hi: f64) -> Resul
 pub fn band_rms(frequency: &[f64], psd: &[f64], f_lo: f64, f_hi: f64) -> Result<f64> {
     band_power(frequency, psd, f_lo, f_hi).map(f64::sqrt)
 }
+
+/// The trigamma function `psi'(x) = sum_{k>=0} 1 / (x + k)^2` for `x > 0` (NaN otherwise):
+/// the recurrence `psi'(x) = psi'(x + 1) + 1 / x^2` up to `x >= 10`, then the asymptotic
+/// series `1/x + 1/(2x^2) + 1/(6x^3) - 1/(30x^5) + 1/(42x^7) - 1/(30x^9)` (the next term,
+/// `5/(66x^11)`, is below 1e-12 there; Abramowitz and Stegun 6.4.12). `psi'(nu / 2)` is the variance of `ln chi2(nu)`.
+pub fn trigamma(x: f64) -> f64 {
+    if !(x > 0.0 && x.is_finite()) {
+        return f64::NAN;
+    }
+    let (mut x, mut acc) = (x, 0.0);
+    while x < 10.0 {
+        acc += 1.0 / (x * x);
+        x += 1.0;
+    }
+    let r = 1.0 / (x * x);
+    acc + 1.0 / x + r / 2.0 + r / x * (1.0 / 6.0 - r * (1.0 / 30.0 - r * (1.0 / 42.0 - r / 30.0)))
+}

@@ -26,6 +26,7 @@
 
 mod complex;
 mod stream;
+mod variance;
 
 pub use stream::WelchAccumulator;
 

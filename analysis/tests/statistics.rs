@@ -148,3 +148,63 @@ fn unit_conversions_round_trip() {
     assert!((s_w * units::hz_to_rad_s(1.0) - s_f * 1.0).abs() < 1e-15);
     assert_eq!(units::two_sided_to_one_sided(units::one_sided_to_two_sided(3.0)), 3.0);
 }
+
+#[test]
+fn welch_sampling_error_from_the_settings_has_hanns_closed_forms() {
+    // periodic Hann at 50 % overlap: c(1) = 1/6, so var / P^2 = (1 + 2 (1 - 1/K) / 36) / K;
+    // bins one and two apart correlate by (2/3)^2 and (1/6)^2, then not at all
+    let w = WelchParams::new(100.0).nperseg(256).check(256 * 20).unwrap();
+    let k = w.n_segments() as f64;
+    assert_eq!(w.n_segments(), 39);
+    let expected = (1.0 + 2.0 * (1.0 - 1.0 / k) / 36.0) / k;
+    assert!((w.psd_relative_variance().unwrap() / expected - 1.0).abs() < 1e-12);
+    assert!((w.psd_degrees_of_freedom().unwrap() - 2.0 / expected).abs() < 1e-9);
+    assert!((w.bin_correlation(0) - 1.0).abs() < 1e-12);
+    assert!((w.bin_correlation(1) - 4.0 / 9.0).abs() < 1e-12);
+    assert!((w.bin_correlation(2) - 1.0 / 36.0).abs() < 1e-12);
+    assert!(w.bin_correlation(3) < 1e-20);
+    let m = 100.0;
+    assert!((w.independent_bins(100) - m / (1.0 + 2.0 * (4.0 / 9.0 + 1.0 / 36.0))).abs() < 1e-9);
+}
+
+#[test]
+fn welch_sampling_error_from_the_settings_matches_a_monte_carlo() {
+    // R records of white noise: per bin, the sample variance of the R estimates over their
+    // mean squared estimates var / P^2. Its relative error: ~ sqrt(2 / (R - 1)) per bin,
+    // averaged over M bins worth M_eff independent ones (bin correlations here are of
+    // the values, so their squares enter: >= M / (1 + 2 (r1^2 + r2^2)) = 0.72 M, taken as M/2).
+    let (fs, n, nperseg, records) = (100.0, 256 * 16, 256usize, 400usize);
+    let params = WelchParams::new(fs).nperseg(nperseg);
+    let w = params.check(n).unwrap();
+    let runs: Vec<Vec<f64>> =
+        (0..records).map(|r| w.psd(&white(1000 + r as u64, n, 1.0)).unwrap().values).collect();
+    let bins = 5..nperseg / 2 - 5;
+    let m = bins.len() as f64;
+    let measured = bins
+        .clone()
+        .map(|k| {
+            let x: Vec<f64> = runs.iter().map(|s| s[k]).collect();
+            variance(&x, 1).unwrap() / mean(&x).unwrap().powi(2)
+        })
+        .sum::<f64>()
+        / m;
+    let predicted = w.psd_relative_variance().unwrap();
+    let bound = 5.0 * (2.0 / (records as f64 - 1.0) / (m / 2.0)).sqrt();
+    assert!(
+        (measured / predicted - 1.0).abs() < bound,
+        "measured {measured}, predicted {predicted}, bound {bound}"
+    );
+}
+
+#[test]
+fn trigamma_has_its_closed_forms() {
+    use std::f64::consts::PI;
+    // psi'(1) = pi^2 / 6, psi'(1/2) = pi^2 / 2, psi'(n + 1) = psi'(n) - 1 / n^2
+    assert!((turb_analysis::trigamma(1.0) - PI * PI / 6.0).abs() < 1e-12);
+    assert!((turb_analysis::trigamma(0.5) - PI * PI / 2.0).abs() < 1e-12);
+    for n in [1.0, 3.0, 7.5, 40.0] {
+        let step = turb_analysis::trigamma(n) - turb_analysis::trigamma(n + 1.0);
+        assert!((step - 1.0 / (n * n)).abs() < 1e-12, "{n}");
+    }
+    assert!(turb_analysis::trigamma(0.0).is_nan() && turb_analysis::trigamma(f64::NAN).is_nan());
+}

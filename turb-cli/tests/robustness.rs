@@ -129,7 +129,8 @@ fn gust_and_spectrum_refuse_bad_numbers_sizes_and_targets() {
         (gust(&["--dt", "1e-300", "--duration", "1"]), "2^53"),
         (gust(&["--dt", "0.01", "--duration", "1e9", "-o", "g.csv"]), "free"),
         (gust(&["--dt", "0.01", "--duration", "1e9", "--method", "fft"]), "--max-memory"),
-        (gust(&["--dt", "0.01", "--duration", "1e9", "-o", "g.json"]), "-o"),
+        // JSON is built whole: the memory it would need is judged before the disk
+        (gust(&["--dt", "0.01", "--duration", "1e9", "-o", "g.json"]), "needs about"),
         (
             with(&gust(&ok), &["--method", "sinusoids", "--terms", "18446744073709551615"]),
             "--terms",
@@ -283,7 +284,8 @@ fn ceti_and_ade_refuse_bad_options_and_write_nothing_on_failure() {
         (ceti(&["--dt", "0", "--duration", "1"]), "--dt"),
         (ceti(&["--dt", "0.01", "--duration", "1e308"]), "--duration"),
         (ceti(&["--dt", "0.01", "--duration", "1e9", "-o", "c.csv"]), "free in its folder"),
-        (ceti(&["--dt", "0.01", "--duration", "1e9", "-o", "c.json"]), "free in its folder"),
+        // JSON is built whole: the memory it would need is judged before the disk
+        (ceti(&["--dt", "0.01", "--duration", "1e9", "-o", "c.json"]), "needs about"),
         (
             ceti(&["--dt", "0.01", "--duration", "1000", "-o", "c.json", "--max-memory", "1MB"]),
             "--max-memory",

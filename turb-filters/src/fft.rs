@@ -16,6 +16,42 @@ use realfft::RealFftPlanner;
 use std::f64::consts::PI;
 use turb_spectra::{Component, Spectra};
 
+/// The rate filter of `q_g` (from `w_g`) or `r_g` (from `v_g`) at `w` rad/s:
+/// `j sign w / V / (1 + j w tau)` (MIL-F-8785C; `tau = 4 b / (pi V)`, the sign of the
+/// convention chosen).
+fn rate_gain(sign: f64, tau: f64, airspeed: f64, w: f64) -> Complex<f64> {
+    Complex::new(0.0, sign * w / airspeed) / Complex::new(1.0, w * tau)
+}
+
+/// The turbulence in the frequency domain, as the FFT method realizes it: per independent
+/// noise `u v w p` of unit two-sided PSD (rad/s), the response of the six axes `u v w p q r`
+/// at `w` rad/s. Each noise reaches its own axis by `sqrt(pi Phi(w))` (`Phi` the one-sided
+/// temporal PSD of [`Spectra::temporal`], so the two-sided PSD is `pi Phi`), and the `v` and
+/// `w` noises reach `r` and `q` through the rate filter times that: the gusts' PSD matrix is
+/// `F F^H`, with the `v r` and `w q` cross-spectra the records carry.
+pub fn shaping(
+    spectra: &Spectra,
+    airspeed: f64,
+    signs: RateSigns,
+    w: f64,
+) -> Result<[[Complex<f64>; 6]; 4]> {
+    positive("airspeed", airspeed)?;
+    let (sq, sr) = signs.signs();
+    let (tau_q, tau_r) = rate_time_constants(spectra.params().span(), airspeed);
+    let amp = |c: Component| -> Result<f64> { Ok((PI * spectra.temporal(c, w, airspeed)?).sqrt()) };
+    let zero = Complex::new(0.0, 0.0);
+    let mut f = [[zero; 6]; 4];
+    f[0][0] = amp(Component::U)?.into();
+    let v = amp(Component::V)?;
+    f[1][1] = v.into();
+    f[1][5] = rate_gain(sr, tau_r, airspeed, w) * v;
+    let wz = amp(Component::W)?;
+    f[2][2] = wz.into();
+    f[2][4] = rate_gain(sq, tau_q, airspeed, w) * wz;
+    f[3][3] = amp(Component::P)?.into();
+    Ok(f)
+}
+
 /// `n` samples of `[u, v, w, p, q, r]` and their predicted variances.
 pub fn synthesize(
     spectra: &Spectra,
@@ -32,9 +68,7 @@ pub fn synthesize(
     let dw = 2.0 * PI / (n as f64 * dt);
     let (sq, sr) = signs.signs();
     let (tau_q, tau_r) = rate_time_constants(spectra.params().span(), airspeed);
-    let gain = |sign: f64, tau: f64, w: f64| {
-        Complex::new(0.0, sign * w / airspeed) / Complex::new(1.0, w * tau)
-    };
+    let gain = |sign: f64, tau: f64, w: f64| rate_gain(sign, tau, airspeed, w);
     let mut out = filled(n, [0.0; 6], "fft record (n_steps)")?;
     let mut spec0 = filled(nb, Complex::new(0.0, 0.0), "fft spectrum (n_steps)")?;
     let mut spec1 = filled(nb, Complex::new(0.0, 0.0), "fft spectrum (n_steps)")?;

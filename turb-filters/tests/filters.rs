@@ -297,3 +297,33 @@ fn fft_predicted_variance_needs_a_record_length() {
     let v = cfg.predicted_variance(4096).unwrap()[0];
     assert!(v > 0.0 && v < p.sigma()[0].powi(2), "{v}");
 }
+
+/// The FFT method's shaping carries each axis's MIL spectrum (`sum_n |F_na|^2 = pi Phi_a`,
+/// q and r through the rate filters from w and v: an identity of MIL-F-8785C's rate spectra)
+/// and makes q and r coherent with w and v and with nothing else.
+#[test]
+fn the_shaping_carries_every_axis_spectrum_and_the_rate_cross_spectra() {
+    use turb_filters::RateSigns;
+    use turb_filters::fft::shaping;
+    let axes = [Component::U, Component::V, Component::W, Component::P, Component::Q, Component::R];
+    for model in [Model::Dryden, Model::VonKarman] {
+        let sp = Spectra::new(model, table2(Specification::MilF8785C));
+        for w in [0.05, 0.3, 1.0, 4.0, 30.0] {
+            let f = shaping(&sp, V, RateSigns::default(), w).unwrap();
+            for (a, c) in axes.iter().enumerate() {
+                let power: f64 = f.iter().map(|n| n[a].norm_sqr()).sum();
+                let expected = std::f64::consts::PI * sp.temporal(*c, w, V).unwrap();
+                assert!(
+                    (power / expected - 1.0).abs() < 1e-12,
+                    "{model:?} {c:?} at {w}: {power} vs {expected}"
+                );
+            }
+            // q shares w's noise alone, r v's alone: coherence 1 with them, 0 with the rest
+            let noise_of = |a: usize| (0..4).filter(|&n| f[n][a].norm() > 0.0).collect::<Vec<_>>();
+            assert_eq!(noise_of(4), noise_of(2));
+            assert_eq!(noise_of(5), noise_of(1));
+            assert_eq!(noise_of(0), vec![0]);
+            assert_eq!(noise_of(3), vec![3]);
+        }
+    }
+}

@@ -75,6 +75,12 @@ pub fn check_study_sizes(s: &Scenario) -> std::result::Result<(), String> {
                 ));
             }
             Study::CetiAdeSensitivity(_) => {}
+            Study::CetiExtraction(e) if e.realizations > MAX_REALIZATIONS => {
+                return Err(format!(
+                    "key 'studies.{k}.realizations': {} is above {MAX_REALIZATIONS}",
+                    e.realizations
+                ));
+            }
             Study::CetiExtraction(_) => {}
             Study::IrisFrequencyResponse(f) => {
                 let [lo, hi] = f.omega_rad_s;

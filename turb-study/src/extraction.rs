@@ -7,23 +7,31 @@
 //! output PSDs the extracted and the published CETI drive are set against the turbulence's
 //! ([`turb_ade::output_psd_distance`]).
 
-use crate::convert::{airspeed_ft_s, spectra};
+use crate::convert::{airspeed_ft_s, gust_config, spectra, welch_params};
 use crate::error::{Context, Result, StudyError};
+use crate::extraction_welch::{Flights, welch_check};
 use crate::results::StudyResult;
-use crate::schema::{ExtractionStudy, Scenario, Source};
+use crate::schema::{ExtractionStudy, Scenario, Source, TheoreticalSource};
 use crate::summary::{ChannelFitRecord, ExtractionLevelRecord, ExtractionRecord, StudyRecord};
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
 use turb_ade::{FrequencyAdeOptions, extract_control_spectra, output_psd_distance};
-use turb_lti_sim::TransferFunction;
+use turb_filters::Method;
+use turb_lti_sim::{NoiseSource, TransferFunction};
 use turb_names::Params;
 use turb_output::Table;
 use turb_plot::{Line, LineFigure, LineStyle, Panel};
-use turb_spectra::Component;
 use turb_vehicles::presets;
 
 /// The grid of the extraction, points per decade.
 const POINTS_PER_DECADE: usize = 50;
+
+/// The bytes the study holds at its peak for records of `n` samples: per flight in flight
+/// (one realization per thread, three flights each) the record with its warm-up (taken as
+/// twice the record), its inputs, and outputs and states (at most 64 each).
+pub fn memory_bytes(e: &ExtractionStudy, n: f64, threads: f64) -> f64 {
+    threads.min(e.realizations as f64) * 3.0 * 8.0 * 2.0 * n * (6.0 + 4.0 + 2.0 * 64.0)
+}
 
 /// Runs the study `k`.
 pub fn ceti_extraction(
@@ -32,15 +40,13 @@ pub fn ceti_extraction(
     (s, ceti): (&Scenario, &turb_ceti::ValidCeti),
 ) -> Result<StudyResult> {
     let Source::Theoretical(t) = &s.sources[&e.source] else { unreachable!("validated") };
-    let (sp, v) = (spectra(t)?, airspeed_ft_s(t)?);
-    let axes = [Component::U, Component::V, Component::W, Component::P, Component::Q, Component::R];
-    // two-sided per rad/s (variance = (1/2 pi) int S dw): pi times the one-sided Phi
-    let gust = |g: usize, w: f64| PI * sp.temporal(axes[g], w, v).unwrap_or(0.0);
-    let [lo, hi] = e.band_rad_s;
-    let band =
-        FrequencyAdeOptions { low_rad_s: lo, high_rad_s: hi, points_per_decade: POINTS_PER_DECADE }
-            .check()?;
+    let turbulence_shape = Turbulence::of(t)?;
+    let gust = |w: f64| turbulence_shape.shape(w);
+    let band = grid(e.band_rad_s)?;
     let channels: Vec<&str> = ceti.channels().iter().map(|(n, _)| *n).collect();
+    let dt = s.scenario.dt_s;
+    let turbulence = gust_config(t, Method::Fft, dt, s.noise_of(&e.source))?;
+    let welch = welch_params(&s.analysis.welch, 1.0 / dt).check(ceti.samples)?;
     let mut levels = BTreeMap::new();
     let mut columns = vec![band.omega_rad_s.iter().map(|w| w / (2.0 * PI)).collect::<Vec<_>>()];
     let mut names = vec!["frequency_hz".to_string()];
@@ -49,10 +55,22 @@ pub fn ceti_extraction(
             .ok_or_else(|| StudyError::Invalid(format!("'{}' is not a preset", e.preset)))??;
         let (flown, _) = e.control_law.apply(&open)?;
         let label = format!("{} at {level}", e.preset);
-        let extracted = extract_control_spectra(&flown, &gust, &band).context(|| label.clone())?;
-        let (rec, fitted) = level_record(&flown, (&extracted, &band), ceti, &gust, &channels)
-            .context(|| label.clone())?;
-        for (name, (psd, fit)) in &fitted {
+        let fits = fit_channels(&flown, &gust, &band, ceti).context(|| label.clone())?;
+        let flights = Flights {
+            turbulence: &turbulence,
+            published: ceti,
+            extracted_noise: NoiseSource::new(
+                ceti.noise.seed,
+                &format!("studies.{k}.extracted.{}", level.name()),
+            ),
+            realizations: e.realizations,
+            samples: ceti.samples,
+            welch: &welch,
+            band_hz: e.band_rad_s.map(|w| w / (2.0 * PI)),
+        };
+        let rec =
+            level_record(&flown, (&fits, &band), &flights, &gust).context(|| label.clone())?;
+        for (name, (psd, fit)) in &fits.spectra {
             names.push(format!("{level}_{name}_extracted"));
             columns.push(psd.clone());
             names.push(format!("{level}_{name}_fit"));
@@ -81,23 +99,71 @@ pub fn ceti_extraction(
     Ok(StudyResult { table, figure, summary: StudyRecord::CetiExtraction(record) })
 }
 
-/// One level: the fits beside the published CETI and the output distances; with each
-/// channel's extracted and fitted spectra (one-sided per Hz) for the table.
-#[allow(clippy::type_complexity)]
-fn level_record(
+/// The turbulence of a theoretical source as the extraction takes it: its spectra, airspeed
+/// and rate signs, shaped as the FFT method realizes it ([`turb_filters::fft::shaping`]:
+/// `q` and `r` coherent with `w` and `v`).
+pub(crate) struct Turbulence {
+    spectra: turb_spectra::Spectra,
+    airspeed_ft_s: f64,
+    signs: turb_filters::RateSigns,
+}
+
+impl Turbulence {
+    /// The turbulence of source `t`.
+    pub(crate) fn of(t: &TheoreticalSource) -> Result<Self> {
+        let this =
+            Turbulence { spectra: spectra(t)?, airspeed_ft_s: airspeed_ft_s(t)?, signs: t.signs };
+        // the shaping's only error, a non-positive airspeed, is refused here once
+        turb_filters::fft::shaping(&this.spectra, this.airspeed_ft_s, this.signs, 1.0)?;
+        Ok(this)
+    }
+
+    /// The shaping at `w` rad/s ([`turb_ade::extraction::GustShape`]).
+    pub(crate) fn shape(&self, w: f64) -> Vec<[turb_lti_sim::c64; 6]> {
+        turb_filters::fft::shaping(&self.spectra, self.airspeed_ft_s, self.signs, w)
+            .map(|f| f.to_vec())
+            .unwrap_or_default()
+    }
+}
+
+/// The extraction grid over `band_rad_s`.
+pub(crate) fn grid([lo, hi]: [f64; 2]) -> Result<turb_ade::ValidFrequencyAde> {
+    Ok(FrequencyAdeOptions { low_rad_s: lo, high_rad_s: hi, points_per_decade: POINTS_PER_DECADE }
+        .check()?)
+}
+
+/// A channel's name with its extracted and fitted spectra, one-sided per Hz.
+pub(crate) type ChannelSpectra = (String, (Vec<f64>, Vec<f64>));
+
+/// The CETI form fitted to each channel of `ceti` on `flown`: the transfer functions by
+/// vehicle input (fitted and published), the fit records, and each channel's extracted and
+/// fitted spectra (one-sided per Hz) for the table.
+pub(crate) struct Fits {
+    pub fitted_by_input: Vec<Option<TransferFunction>>,
+    pub published_by_input: Vec<Option<TransferFunction>>,
+    pub records: BTreeMap<String, ChannelFitRecord>,
+    pub spectra: Vec<ChannelSpectra>,
+}
+
+/// Extracts the control spectra of `flown` in `gust` over `band` and fits the CETI form to
+/// each channel of `ceti` (first order, or the published second-order form where it is
+/// identifiable in the band).
+pub(crate) fn fit_channels(
     flown: &turb_vehicles::LinearVehicle,
-    (extracted, band): (&turb_ade::ExtractedSpectra, &turb_ade::ValidFrequencyAde),
+    gust: turb_ade::extraction::GustShape,
+    band: &turb_ade::ValidFrequencyAde,
     ceti: &turb_ceti::ValidCeti,
-    gust: turb_ade::extraction::GustPsd,
-    channels: &[&str],
-) -> Result<(ExtractionLevelRecord, Vec<(String, (Vec<f64>, Vec<f64>))>)> {
+) -> Result<Fits> {
+    let extracted = extract_control_spectra(flown, gust, band)?;
     let (f_lo, f_hi) =
         (band.omega_rad_s[0] / (2.0 * PI), band.omega_rad_s.last().unwrap() / (2.0 * PI));
-    let mut records = BTreeMap::new();
-    let mut fitted_tf = vec![None; flown.n_inputs()];
-    let mut published_tf = vec![None; flown.n_inputs()];
-    let mut spectra = Vec::new();
-    for (c, name) in channels.iter().enumerate() {
+    let mut fits = Fits {
+        fitted_by_input: vec![None; flown.n_inputs()],
+        published_by_input: vec![None; flown.n_inputs()],
+        records: BTreeMap::new(),
+        spectra: Vec::new(),
+    };
+    for (c, (name, _)) in ceti.channels().iter().enumerate() {
         let j = flown.input_index(name)?;
         let psd = extracted.one_sided_per_hz(j);
         let published = &ceti.transfer_functions[c];
@@ -111,26 +177,68 @@ fn level_record(
         };
         let fit_psd =
             tf.freq_response(&extracted.omega_rad_s).iter().map(|z| 2.0 * z.norm_sqr()).collect();
-        spectra.push((name.to_string(), (psd.values, fit_psd)));
-        records.insert(name.to_string(), rec);
-        fitted_tf[j] = Some(tf);
-        published_tf[j] = Some(published.clone());
+        fits.spectra.push((name.to_string(), (psd.values, fit_psd)));
+        fits.records.insert(name.to_string(), rec);
+        fits.fitted_by_input[j] = Some(tf);
+        fits.published_by_input[j] = Some(published.clone());
     }
-    let ours = output_psd_distance(flown, &fitted_tf, gust, band)?;
-    let theirs = output_psd_distance(flown, &published_tf, gust, band)?;
+    Ok(fits)
+}
+
+/// The CETI extracted on `flown` in `turbulence` over `band_rad_s`, as a CETI source to fly:
+/// the channels of `ceti` with their fitted forms, unit-intensity noise drawn from `noise`,
+/// on `ceti`'s grid.
+pub(crate) fn extracted_ceti(
+    flown: &turb_vehicles::LinearVehicle,
+    turbulence: &Turbulence,
+    band_rad_s: [f64; 2],
+    (ceti, noise): (&turb_ceti::ValidCeti, NoiseSource),
+) -> Result<turb_ceti::ValidCeti> {
+    let gust = |w: f64| turbulence.shape(w);
+    let fits = fit_channels(flown, &gust, &grid(band_rad_s)?, ceti)?;
+    let transfer_functions = ceti
+        .channels()
+        .iter()
+        .map(|(name, _)| Ok(fits.fitted_by_input[flown.input_index(name)?].clone()))
+        .collect::<Result<Option<Vec<_>>>>()?
+        .ok_or_else(|| StudyError::Invalid("a CETI channel was not fitted".into()))?;
+    Ok(turb_ceti::ValidCeti {
+        transfer_functions,
+        noise,
+        convention: turb_ceti::NoiseConvention::UnitIntensity,
+        ..ceti.clone()
+    })
+}
+
+/// One level: the fits beside the published CETI, the output distances and the simulated
+/// check.
+fn level_record(
+    flown: &turb_vehicles::LinearVehicle,
+    (fits, band): (&Fits, &turb_ade::ValidFrequencyAde),
+    flights: &Flights,
+    gust: turb_ade::extraction::GustShape,
+) -> Result<ExtractionLevelRecord> {
+    let (fitted_tf, published_tf) = (&fits.fitted_by_input, &fits.published_by_input);
+    let ours = output_psd_distance(flown, fitted_tf, gust, band)?;
+    let theirs = output_psd_distance(flown, published_tf, gust, band)?;
+    let limits = turb_ade::extraction_limits(flown, gust, band)?;
+    let welch_check = welch_check(flown, (fitted_tf, published_tf), gust, flights)?;
     let by_output = |names: &[String], x: &[f64]| -> BTreeMap<String, f64> {
         names.iter().cloned().zip(x.iter().copied()).collect()
     };
-    Ok((
-        ExtractionLevelRecord {
-            channels: records,
-            extracted_power_ratio_db: by_output(&ours.outputs, &ours.power_ratio_db),
-            extracted_shape_rms_db: by_output(&ours.outputs, &ours.rms_db),
-            published_power_ratio_db: by_output(&theirs.outputs, &theirs.power_ratio_db),
-            published_shape_rms_db: by_output(&theirs.outputs, &theirs.rms_db),
-        },
-        spectra,
-    ))
+    Ok(ExtractionLevelRecord {
+        channels: fits.records.clone(),
+        extracted_power_ratio_db: by_output(&ours.outputs, &ours.power_ratio_db),
+        extracted_shape_rms_db: by_output(&ours.outputs, &ours.rms_db),
+        published_power_ratio_db: by_output(&theirs.outputs, &theirs.power_ratio_db),
+        published_shape_rms_db: by_output(&theirs.outputs, &theirs.rms_db),
+        correlated_shape_rms_db: by_output(&limits.correlated.outputs, &limits.correlated.rms_db),
+        independent_shape_rms_db: by_output(
+            &limits.independent.outputs,
+            &limits.independent.rms_db,
+        ),
+        welch_check,
+    })
 }
 
 /// The first-order CETI `K / (s + a)` fitted to `psd`, with its record.

@@ -47,7 +47,7 @@ use turb_ade::{
     control_matrix_at_actuator_outputs, frequency_ade, gust_matrix, response_fit,
 };
 use turb_analysis::{Spectrum, ValidWelch};
-use turb_lti_sim::TransferFunction;
+use turb_lti_sim::{NoiseSource, TransferFunction};
 use turb_names::Params;
 use turb_output::Table;
 use turb_plot::{Line, LineFigure, LineStyle, Panel};
@@ -87,9 +87,11 @@ struct FrequencyVariant {
     static_fit: ResponseFit,
 }
 
-/// One fidelity level: the closed loop and its gust matrices.
+/// One fidelity level: the closed loop, the CETI it flies and its gust matrices.
 pub(crate) struct LevelModel {
     closed: LinearVehicle,
+    /// The CETI flown at this level (the source's, or the one extracted on this level).
+    ceti: turb_ceti::ValidCeti,
     /// For each vehicle input, the CETI channel that drives it (the others are held at 0).
     drive: Vec<Option<usize>>,
     states: usize,
@@ -159,6 +161,13 @@ pub fn ceti_ade_fidelity(
     (s, ceti): (&Scenario, &turb_ceti::ValidCeti),
     stop: Stop,
 ) -> Result<StudyResult> {
+    let turbulence = match &f.extracted_from {
+        Some(e) => {
+            let Source::Theoretical(t) = &s.sources[e] else { unreachable!("validated") };
+            Some(crate::extraction::Turbulence::of(t)?)
+        }
+        None => None,
+    };
     let models: Vec<(String, LevelModel)> = f
         .levels
         .iter()
@@ -166,8 +175,21 @@ pub fn ceti_ade_fidelity(
             let open = presets::preset_at(&f.preset, l)
                 .ok_or_else(|| StudyError::Invalid(format!("'{}' is not a preset", f.preset)))??;
             let servo_s = first_order_servo_s(&f.preset, l)?;
-            let model = level_model((open, servo_s), f.control_law, &f.bt, ceti)
-                .context(|| format!("{} at {l}", f.preset))?;
+            let label = format!("{} at {l}", f.preset);
+            let flown_ceti = match &turbulence {
+                Some(t) => {
+                    let noise = NoiseSource::new(
+                        ceti.noise.seed,
+                        &format!("studies.{k}.extracted.{}", l.name()),
+                    );
+                    let (closed, _) = f.control_law.apply(&open)?;
+                    crate::extraction::extracted_ceti(&closed, t, BAND_RAD_S, (ceti, noise))
+                        .context(|| label.clone())?
+                }
+                None => ceti.clone(),
+            };
+            let model = level_model((open, servo_s), f.control_law, &f.bt, &flown_ceti)
+                .context(|| label.clone())?;
             Ok((l.name().to_string(), model))
         })
         .collect::<Result<_>>()?;
@@ -177,7 +199,10 @@ pub fn ceti_ade_fidelity(
         law: f.control_law,
         realizations: f.realizations,
     };
-    let (record, table) = run_points(&points, models, (s, ceti), stop)?;
+    let (mut record, table) = run_points(&points, models, (s, ceti), stop)?;
+    if let Some(e) = &f.extracted_from {
+        record.ceti_form = format!("extracted in {e}");
+    }
     let figure = figure(k, &record, &f.bt, ("fidelity", "fidelity level"));
     Ok(StudyResult { table, figure, summary: StudyRecord::CetiAdeFidelity(record) })
 }
@@ -208,7 +233,7 @@ pub(crate) fn run_points(
         .par_iter()
         .map(|&(i, r)| {
             stop.check()?;
-            run_one(&models[i].1, (c, ceti), r as u64, &wp)
+            run_one(&models[i].1, (c, &models[i].1.ceti), r as u64, &wp)
                 .context(|| format!("{} at {}, realization {r}", p.preset, models[i].0))
         })
         .collect::<Result<_>>()?;
@@ -221,6 +246,7 @@ pub(crate) fn run_points(
         control_law: p.law.name().to_string(),
         realizations: p.realizations,
         seed: ceti.noise.seed,
+        ceti_form: "published".into(),
         duration_s: (n - 1) as f64 * dt,
         level_order: models.iter().map(|(label, _)| label.clone()).collect(),
         levels,
@@ -300,6 +326,7 @@ pub(crate) fn level_model(
         });
     }
     Ok(LevelModel {
+        ceti: ceti.clone(),
         drive,
         states: open.n_states(),
         through_actuators,
@@ -448,14 +475,7 @@ fn band_mean(s: &Spectrum, [lo, hi]: [f64; 2], axis: &str) -> Result<f64> {
     }
 }
 
-/// Mean and standard error of independent values.
-fn mean_se(x: &[f64]) -> Result<MeanSe> {
-    let mean = turb_analysis::mean(x)?;
-    let sd = turb_analysis::std(x, 1)?;
-    Ok(MeanSe { mean, standard_error: sd / (x.len() as f64).sqrt(), standard_deviation: sd })
-}
-
-/// Per-axis [`mean_se`] of a per-realization quantity.
+/// Per-axis [`MeanSe::of`] of a per-realization quantity.
 fn per_axis(runs: usize, value: impl Fn(usize, usize) -> f64) -> Result<BTreeMap<String, MeanSe>> {
     per_axis_on([true; 6], runs, value)
 }
@@ -469,7 +489,7 @@ fn per_axis_on(
     let mut m = BTreeMap::new();
     for (a, axis) in GUST_CHANNELS.iter().enumerate().filter(|(a, _)| on[*a]) {
         let x: Vec<f64> = (0..runs).map(|r| value(r, a)).collect();
-        m.insert(axis.to_string(), mean_se(&x)?);
+        m.insert(axis.to_string(), MeanSe::of(&x)?);
     }
     Ok(m)
 }

@@ -34,6 +34,7 @@ pub mod checks;
 pub mod convert;
 pub mod error;
 pub mod extraction;
+pub mod extraction_welch;
 pub mod fidelity;
 pub mod figures;
 pub mod memory;

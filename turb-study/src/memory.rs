@@ -59,6 +59,7 @@ pub fn memory_estimate(s: &Scenario, states_of: &dyn Fn(&str) -> usize) -> (f64,
             Study::CetiAdeSensitivity(f) => {
                 crate::sensitivity::memory_bytes(f, n, s.analysis.welch.nperseg, threads)
             }
+            Study::CetiExtraction(e) => crate::extraction::memory_bytes(e, n, threads),
             _ => 4.0 * 48.0 * n,
         })
         .fold(0.0, f64::max);

@@ -722,6 +722,12 @@ pub struct FidelityStudy {
     pub bt: Vec<BtVariant>,
     /// Independent realizations of the CETI noise at every level (>= 2).
     pub realizations: usize,
+    /// A theoretical source: at every level the CETI flown is the one extracted on that
+    /// level's closed loop in its turbulence over 0.1-10 rad/s (`ceti-extraction`), with the
+    /// channels of `ceti` and unit-intensity noise of the study's own stream
+    /// (`studies.KEY.extracted.LEVEL`), instead of `ceti`'s published forms.
+    #[serde(default)]
+    pub extracted_from: Option<String>,
 }
 
 /// `kind = "ceti-ade-sensitivity"`: the experiment of `ceti-ade-fidelity` at one level with
@@ -766,6 +772,8 @@ pub struct ExtractionStudy {
     pub control_law: Stabilization,
     /// The band of the extraction, the fit and the comparison, rad/s (0 < low < high).
     pub band_rad_s: [f64; 2],
+    /// Independent realizations of each flight of the simulated check (2 or more).
+    pub realizations: usize,
 }
 
 /// A parameter a sensitivity study sweeps.

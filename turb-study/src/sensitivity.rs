@@ -22,6 +22,7 @@ pub fn memory_bytes(f: &SensitivityStudy, n: f64, nperseg: usize, threads: f64) 
         levels: vec![f.level; f.values.len()],
         bt: f.bt.clone(),
         realizations: f.realizations,
+        extracted_from: None,
     };
     crate::fidelity::memory_bytes(&as_fidelity, n, nperseg, threads)
 }

@@ -369,6 +369,16 @@ pub struct MeanSe {
     pub standard_deviation: f64,
 }
 
+impl MeanSe {
+    /// The mean of the independent samples `x`, its standard error `sd / sqrt(n)` and the
+    /// spread `sd` (`n - 1` in its denominator); an error for fewer than two samples.
+    pub fn of(x: &[f64]) -> Result<Self, turb_analysis::AnalysisError> {
+        let mean = turb_analysis::mean(x)?;
+        let sd = turb_analysis::std(x, 1)?;
+        Ok(MeanSe { mean, standard_error: sd / (x.len() as f64).sqrt(), standard_deviation: sd })
+    }
+}
+
 /// The CETI-ADE experiment across fidelity levels (`ceti-ade-fidelity`).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct FidelityRecord {
@@ -381,6 +391,9 @@ pub struct FidelityRecord {
     pub realizations: usize,
     /// The CETI source's seed.
     pub seed: u64,
+    /// The CETI flown: `published` (the CETI source's forms) or `extracted in SOURCE` (the
+    /// one extracted at each level in the turbulence of the theoretical source SOURCE).
+    pub ceti_form: String,
     /// Length of each realization, s.
     pub duration_s: f64,
     /// The levels in the study's order.
@@ -436,6 +449,65 @@ pub struct ExtractionLevelRecord {
     pub published_power_ratio_db: BTreeMap<String, f64>,
     /// The same for the published CETI.
     pub published_shape_rms_db: BTreeMap<String, f64>,
+    /// Per output, the shape RMS, dB, of the extracted controls with their cross-spectra:
+    /// the least squares' residual, which no control input beats
+    /// ([`turb_ade::ExtractionLimits`]).
+    pub correlated_shape_rms_db: BTreeMap<String, f64>,
+    /// Per output, the shape RMS, dB, of independent channels of the extracted spectra
+    /// (no fitted form): what a perfect fit of any independent-channel CETI gives.
+    pub independent_shape_rms_db: BTreeMap<String, f64>,
+    /// The vehicle flown by the turbulence, the extracted and the published CETI, their
+    /// Welch PSDs against each other (`turb_study::extraction_welch`).
+    pub welch_check: ExtractionWelchRecord,
+}
+
+/// The simulated check of an extraction at one level: the Welch settings, the bound they
+/// give, and per output the distance of each CETI's flight from the turbulence's.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ExtractionWelchRecord {
+    /// Independent realizations of each flight.
+    pub realizations: usize,
+    /// Welch segments of one record.
+    pub segments: usize,
+    /// The warm-up flown before each record is kept (five slowest time constants), s.
+    pub warmup_s: f64,
+    /// Welch bins in the band.
+    pub bins: usize,
+    /// What they are worth as independent bins.
+    pub independent_bins: f64,
+    /// Degrees of freedom of a realization-mean PSD bin.
+    pub degrees_of_freedom: f64,
+    /// The standard deviation of a bin's dB difference where the spectra are equal, dB.
+    pub bin_sigma_db: f64,
+    /// The bound on the band RMS of the dB difference, dB.
+    pub allowed_rms_db: f64,
+    /// Per output, the extracted CETI's flight.
+    pub extracted: BTreeMap<String, WelchDistanceRecord>,
+    /// Per output, the published CETI's flight.
+    pub published: BTreeMap<String, WelchDistanceRecord>,
+}
+
+/// One CETI's flight against the turbulence's on one output.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct WelchDistanceRecord {
+    /// The RMS over the band's bins of `10 log10` of the realization-mean PSDs' ratio, dB.
+    pub rms_db: f64,
+    /// Its part beyond the sampling error, `sqrt(rms^2 - sigma^2)`, dB.
+    pub systematic_rms_db: f64,
+    /// Whether `rms_db` is within the bound.
+    pub within: bool,
+    /// The band power ratio of the realization means, dB, with its standard error (delta
+    /// method) and the spread of one realization.
+    pub power_ratio_db: MeanSe,
+    /// The analytic RMS dB difference on the same bins (no sampling error), dB.
+    pub analytic_rms_db: f64,
+    /// The analytic band power ratio on the same bins, dB.
+    pub analytic_power_ratio_db: f64,
+    /// The analytic shape RMS on the same bins of the extracted controls with their
+    /// cross-spectra (the least squares' residual), dB.
+    pub correlated_rms_db: f64,
+    /// The same for independent channels of the extracted spectra (no fitted form), dB.
+    pub independent_rms_db: f64,
 }
 
 /// One CETI channel, extracted and published.

@@ -411,7 +411,7 @@ fn extraction_study(k: &str, e: &schema::ExtractionStudy, s: &Scenario) -> Check
             "key 'studies.{k}.band_rad_s': need 0 < low < high, both finite, got [{lo}, {hi}]"
         ));
     }
-    flown(k, 2, e.control_law)
+    flown(k, e.realizations, e.control_law)
 }
 
 fn sensitivity_study(k: &str, f: &schema::SensitivityStudy, s: &Scenario) -> Check {
@@ -456,6 +456,14 @@ fn fidelity_study(k: &str, f: &schema::FidelityStudy, s: &Scenario) -> Check {
     }
     if let Some(b) = f.bt.iter().enumerate().find(|(i, b)| f.bt[..*i].contains(b)) {
         return Err(format!("key 'studies.{k}.bt': '{}' appears twice", b.1));
+    }
+    if let Some(e) = &f.extracted_from
+        && !matches!(s.sources.get(e), Some(schema::Source::Theoretical(_)))
+    {
+        return Err(format!(
+            "key 'studies.{k}.extracted_from': '{}' is not a theoretical source",
+            turb_output::limits::quoted(e)
+        ));
     }
     flown(k, f.realizations, f.control_law)
 }

@@ -393,12 +393,12 @@ fn bad_sensitivity_studies_are_refused_naming_the_key() {
 fn the_extraction_study_is_the_librarys_extraction() {
     use turb_ade::{FrequencyAdeOptions, extract_control_spectra};
     use turb_names::Params;
-    use turb_spectra::{Component, LengthUnit, Model, Specification, Spectra, TurbulenceParams};
+    use turb_spectra::{LengthUnit, Model, Specification, Spectra, TurbulenceParams};
     let study = "\n\n[sources.vk]\nkind = \"theoretical\"\nmodel = \"von-karman\"\n\
         spec = \"mil-f-8785c\"\nmethod = \"zoh\"\naltitude_ft = 20.0\nw20_ft_s = 15.0\n\
         airspeed_ft_s = 15.0\nspan_ft = 26.0\n\n[studies.ex]\nkind = \"ceti-extraction\"\n\
         source = \"vk\"\nceti = \"ceti\"\npreset = \"uh60\"\nlevels = [\"quasi-static\"]\n\
-        band_rad_s = [0.1, 10.0]\n";
+        band_rad_s = [0.1, 10.0]\nrealizations = 2\n";
     let text = scenario(&study_keys(&["quasi-static"], &["physics"], 2)) + study;
     let results = resolve(&text).unwrap().execute(&mut |_| {}).unwrap();
     let StudyRecord::CetiExtraction(rec) = &results.summary.studies["ex"] else { panic!() };
@@ -414,8 +414,11 @@ fn the_extraction_study_is_the_librarys_extraction() {
     )
     .unwrap();
     let sp = Spectra::new(Model::VonKarman, params);
-    let axes = [Component::U, Component::V, Component::W, Component::P, Component::Q, Component::R];
-    let gust = |g: usize, w: f64| std::f64::consts::PI * sp.temporal(axes[g], w, 15.0).unwrap();
+    let gust = |w: f64| {
+        turb_filters::fft::shaping(&sp, 15.0, turb_filters::RateSigns::default(), w)
+            .unwrap()
+            .to_vec()
+    };
     let band = FrequencyAdeOptions::default().check().unwrap();
     let spectra = extract_control_spectra(&v, &gust, &band).unwrap();
     let lon = v.input_index("lon").unwrap();
@@ -436,7 +439,8 @@ fn bad_extraction_studies_are_refused_naming_the_key() {
     let base = |source: &str, band: &str| {
         format!(
             "{}\n\n[studies.ex]\nkind = \"ceti-extraction\"\nsource = \"{source}\"\n\
-             ceti = \"ceti\"\npreset = \"uh60\"\nlevels = [\"quasi-static\"]\nband_rad_s = [{band}]\n",
+             ceti = \"ceti\"\npreset = \"uh60\"\nlevels = [\"quasi-static\"]\nband_rad_s = [{band}]\n\
+             realizations = 2\n",
             scenario(&study_keys(&["quasi-static"], &["physics"], 2))
         )
     };

@@ -2,8 +2,8 @@
 //!
 //! A placeholder is `{{path|format}}`: `path` is a dot-separated walk through the summary's
 //! objects (keys) and arrays (indices); `format` is `f0`..`f6` (fixed decimals), `e1`..`e3`
-//! (scientific), `pct` / `pct1` (a fraction shown in percent, 0 or 1 decimal), `int`, or
-//! `str` (a string value). Every placeholder must resolve: a missing value is an error, not a
+//! (scientific), `pct` / `pct1` (a fraction shown in percent, 0 or 1 decimal), `int`, `yesno`
+//! (a boolean) or `str` (a string value). Every placeholder must resolve: a missing value is an error, not a
 //! blank, so the report cannot quote a number the run did not produce.
 
 use serde_json::Value;
@@ -34,6 +34,10 @@ pub fn lookup<'a>(summary: &'a Value, path: &str) -> Result<&'a Value, String> {
 pub fn format_value(v: &Value, format: &str) -> Result<String, String> {
     if format == "str" {
         return v.as_str().map(str::to_string).ok_or_else(|| format!("{v} is not a string"));
+    }
+    if format == "yesno" {
+        let b = v.as_bool().ok_or_else(|| format!("{v} is not a boolean"))?;
+        return Ok(if b { "yes" } else { "no" }.to_string());
     }
     let x = v.as_f64().ok_or_else(|| format!("{v} is not a number"))?;
     let digits = |s: &str| s.parse::<usize>().map_err(|_| format!("unknown format '{format}'"));
@@ -95,5 +99,12 @@ mod tests {
         assert!(render("{{a.b|zz}}", &s).unwrap_err().contains("unknown format"));
         assert!(render("{{a.b|f2", &s).unwrap_err().contains("unclosed"));
         assert!(render("{{a|f2}}", &s).unwrap_err().contains("not a number"));
+        assert!(render("{{a.b|yesno}}", &s).unwrap_err().contains("not a boolean"));
+    }
+
+    #[test]
+    fn booleans_read_yes_or_no() {
+        let s = json!({"in": true, "out": false});
+        assert_eq!(render("{{in|yesno}} / {{out|yesno}}", &s).unwrap(), "yes / no");
     }
 }

@@ -90,11 +90,11 @@ fn write_rows(
     mut staged: Staged,
     mut next: impl FnMut(&mut [f64]) -> Result<()>,
 ) -> Result<()> {
-    output.check_space(n, names.len())?;
     let mut row = vec![0.0; names.len()];
     if output.format() == Format::Json {
         let what = format!("{n} samples x {} columns", names.len());
         limits.check("the JSON table", Table::text_bytes(n, names.len()), &what)?;
+        output.check_space(n, names.len())?;
         let mut columns: Vec<Vec<f64>> = vec![Vec::with_capacity(n); names.len()];
         for k in 0..n {
             if k % CHECK_ROWS == 0 {
@@ -112,6 +112,7 @@ fn write_rows(
         return Ok(staged.commit()?);
     }
     check_streamed(limits, "the streamed record", (8 * names.len()) as f64)?;
+    output.check_space(n, names.len())?;
     let mut w = RecordWriter::new(output, names, n)?;
     for k in 0..n {
         if k % CHECK_ROWS == 0 {

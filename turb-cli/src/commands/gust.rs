@@ -34,7 +34,6 @@ pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
     limits.check(&format!("--terms {terms}"), realization.setup_bytes(), "the sinusoid bank")?;
     let valid = args.gust.check()?;
     let (cfg, n, dt) = (&valid.config, valid.samples, args.gust.record.dt);
-    output.check_space(n, 7)?;
     let method = cfg.config().method;
     if method == Method::Fft || output.format() == Format::Json {
         let per = record_bytes_per_sample(method) + TABLE_BYTES_PER_SAMPLE;
@@ -43,6 +42,7 @@ pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
             n as f64 * per,
             &format!("{n} samples x {per} B; --method zoh, tustin, recursive, exact or sinusoids to .csv or .npy streams instead"),
         )?;
+        output.check_space(n, 7)?;
         let samples = cfg.generate(n, 0)?.samples;
         let time: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
         let mut cols = vec![time];
@@ -50,6 +50,7 @@ pub fn run(args: &GustArgs, limits: &Limits) -> Result<()> {
         return Ok(Table::new(NAMES.map(String::from).to_vec(), cols).write(&output)?);
     }
     check_streamed(limits, "the streamed gust record", (BLOCK_STEPS.min(n) * 48) as f64)?;
+    output.check_space(n, 7)?;
     stream(cfg, n, dt, &output)
 }
 
