@@ -63,8 +63,15 @@ struct Responses {
     weight: Vec<f64>,
 }
 
-fn responses(v: &LinearVehicle, gust: GustShape, band: &ValidFrequencyAde) -> Result<Responses> {
-    let w = &band.omega_rad_s;
+/// One complex matrix per frequency.
+type FrequencyResponses = Vec<faer::Mat<c64>>;
+
+/// The control and gust responses (`G_d` and `G_g F`) at the frequencies `w`, rad/s.
+fn responses_at(
+    v: &LinearVehicle,
+    gust: GustShape,
+    w: &[f64],
+) -> Result<(FrequencyResponses, FrequencyResponses)> {
     let controls = v.system().freq_response(w)?;
     let axes = v.gust_system()?.freq_response(w)?;
     let p = v.n_outputs();
@@ -79,6 +86,13 @@ fn responses(v: &LinearVehicle, gust: GustShape, band: &ValidFrequencyAde) -> Re
             })
         })
         .collect();
+    Ok((controls, gusts))
+}
+
+fn responses(v: &LinearVehicle, gust: GustShape, band: &ValidFrequencyAde) -> Result<Responses> {
+    let w = &band.omega_rad_s;
+    let (controls, gusts) = responses_at(v, gust, w)?;
+    let p = v.n_outputs();
     let variance: Vec<f64> = (0..p)
         .map(|i| {
             (0..w.len())
@@ -136,6 +150,23 @@ pub fn extract_control_spectra(
         }
     }
     Ok(ExtractedSpectra { omega_rad_s: band.omega_rad_s.clone(), psd })
+}
+
+/// The extracted controls per noise of the shaping, `T_n(jw) = (W G_d)^+ (W G_g F)`
+/// (inputs by noises), at each frequency of `omega_rad_s`, with the output weights `W` of
+/// `band` (so that a finer or wider grid gives the same map where the two meet): the
+/// controls with their cross-spectra, `T_n T_n^H`, that [`ExtractionLimits::correlated`]
+/// judges, ready for a synthesis (`turb_filters::shaped`).
+pub fn extraction_maps(
+    vehicle: &LinearVehicle,
+    gust: GustShape,
+    band: &ValidFrequencyAde,
+    omega_rad_s: &[f64],
+) -> Result<Vec<faer::Mat<c64>>> {
+    let weight = responses(vehicle, gust, band)?.weight;
+    let (controls, gusts) = responses_at(vehicle, gust, omega_rad_s)?;
+    let r = Responses { controls, gusts, weight };
+    omega_rad_s.iter().enumerate().map(|(k, &w)| control_map(&r, k, w)).collect()
 }
 
 /// How far the output PSDs a CETI drives lie from the turbulence's, per output, dB.

@@ -24,7 +24,7 @@ pub mod records;
 
 pub use extraction::{
     ExtractedSpectra, ExtractionLimits, PsdDistance, extract_control_spectra, extraction_limits,
-    output_psd_distance,
+    extraction_maps, output_psd_distance,
 };
 pub use frequency::{
     FrequencyAde, FrequencyAdeOptions, ResponseFit, ValidFrequencyAde, frequency_ade, response_fit,

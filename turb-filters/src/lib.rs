@@ -45,6 +45,7 @@ pub mod fft;
 pub mod forming;
 pub mod generator;
 pub mod options;
+pub mod shaped;
 pub mod sinusoids;
 
 pub use batch::GustBatch;

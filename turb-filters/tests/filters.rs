@@ -327,3 +327,44 @@ fn the_shaping_carries_every_axis_spectrum_and_the_rate_cross_spectra() {
         }
     }
 }
+
+/// The shaped synthesis: an output whose shaping is `g` times another's is `g` times it,
+/// sample for sample; and the mean square of a record (a whole period, so Parseval holds)
+/// has the expectation `sum_k (dw / pi) |F(w_k)|^2`, each term exponentially distributed
+/// (Rayleigh amplitudes), so the mean over R records has the standard error
+/// `sqrt(sum_k m_k^2 / R)`.
+#[test]
+fn the_shaped_synthesis_has_its_covariance_and_its_identities() {
+    use num_complex::Complex;
+    use turb_filters::shaped::synthesize_shaped;
+    use turb_lti_sim::NoiseSource;
+    let (k, a, g, dt, n) = (2.0, 1.5, -2.5, 0.01, 4096usize);
+    let h = |w: f64| Complex::new(k, 0.0) / Complex::new(a, w);
+    let shape = |w: f64| Some(vec![vec![h(w)], vec![h(w) * g]]);
+    let noise = NoiseSource::new(3, "test.shaped");
+    let records = 200u64;
+    let mut squares = Vec::new();
+    for r in 0..records {
+        let mut rngs = [noise.channel(r, 0)];
+        let x = synthesize_shaped(&shape, 2, (n, n), dt, &mut rngs).unwrap();
+        for (x0, x1) in x[0].iter().zip(&x[1]) {
+            assert!((x1 - g * x0).abs() <= 1e-12 * (1.0 + x0.abs()), "{x0} {x1}");
+        }
+        squares.push(x[0].iter().map(|v| v * v).sum::<f64>() / n as f64);
+    }
+    let dw = 2.0 * std::f64::consts::PI / (n as f64 * dt);
+    let terms: Vec<f64> =
+        (1..n / 2).map(|j| dw / std::f64::consts::PI * h(j as f64 * dw).norm_sqr()).collect();
+    let expected: f64 = terms.iter().sum();
+    let se = (terms.iter().map(|m| m * m).sum::<f64>() / records as f64).sqrt();
+    let mean = squares.iter().sum::<f64>() / records as f64;
+    assert!((mean - expected).abs() < 5.0 * se, "{mean} vs {expected} (se {se})");
+    // the same streams give the same record; a shaping of the wrong size is an error
+    let mut again = [noise.channel(0, 0)];
+    let first = synthesize_shaped(&shape, 2, (n, n), dt, &mut again).unwrap();
+    let mut rngs = [noise.channel(0, 0)];
+    assert_eq!(first, synthesize_shaped(&shape, 2, (n, n), dt, &mut rngs).unwrap());
+    let e = synthesize_shaped(&shape, 3, (n, n), dt, &mut rngs).unwrap_err().to_string();
+    assert!(e.contains("not 3 outputs by 1 noises"), "{e}");
+    assert!(synthesize_shaped(&shape, 2, (n, n - 1), dt, &mut rngs).is_err());
+}

@@ -75,10 +75,10 @@ pub fn check_study_sizes(s: &Scenario) -> std::result::Result<(), String> {
                 ));
             }
             Study::CetiAdeSensitivity(_) => {}
-            Study::CetiExtraction(e) if e.realizations > MAX_REALIZATIONS => {
+            Study::CetiExtraction(e) if e.realizations.is_some_and(|r| r > MAX_REALIZATIONS) => {
                 return Err(format!(
                     "key 'studies.{k}.realizations': {} is above {MAX_REALIZATIONS}",
-                    e.realizations
+                    e.realizations.unwrap_or(0)
                 ));
             }
             Study::CetiExtraction(_) => {}

@@ -26,11 +26,17 @@ use turb_vehicles::presets;
 /// The grid of the extraction, points per decade.
 const POINTS_PER_DECADE: usize = 50;
 
-/// The bytes the study holds at its peak for records of `n` samples: per flight in flight
-/// (one realization per thread, three flights each) the record with its warm-up (taken as
-/// twice the record), its inputs, and outputs and states (at most 64 each).
+/// The bytes the study holds at its peak for records of `n` samples: per realization in
+/// flight (one per thread, four flights each) the record with its warm-up (taken as twice
+/// the record), its inputs, and outputs and states (at most 64 each); the FFT turbulence
+/// record (eight times as long, six axes) and the correlated controls' spectra (FFT length up
+/// to four times the record, eight inputs); and the map of the correlated controls (up to
+/// `n` frequencies of 8 inputs by 4 noises, complex).
 pub fn memory_bytes(e: &ExtractionStudy, n: f64, threads: f64) -> f64 {
-    threads.min(e.realizations as f64) * 3.0 * 8.0 * 2.0 * n * (6.0 + 4.0 + 2.0 * 64.0)
+    let per_flight = 8.0 * 2.0 * n * (6.0 + 4.0 + 2.0 * 64.0);
+    let synthesis = 8.0 * (8.0 * 2.0 * n * 6.0 + 4.0 * 2.0 * n * 8.0 * 2.0);
+    let realizations = e.realizations.unwrap_or(0) as f64;
+    threads.min(realizations) * (4.0 * per_flight + synthesis) + 16.0 * n * 32.0
 }
 
 /// Runs the study `k`.
@@ -63,7 +69,12 @@ pub fn ceti_extraction(
                 ceti.noise.seed,
                 &format!("studies.{k}.extracted.{}", level.name()),
             ),
-            realizations: e.realizations,
+            correlated_noise: NoiseSource::new(
+                ceti.noise.seed,
+                &format!("studies.{k}.correlated.{}", level.name()),
+            ),
+            extraction_band: &band,
+            realizations: e.realizations.unwrap_or(0),
             samples: ceti.samples,
             welch: &welch,
             band_hz: e.band_rad_s.map(|w| w / (2.0 * PI)),
@@ -222,7 +233,9 @@ fn level_record(
     let ours = output_psd_distance(flown, fitted_tf, gust, band)?;
     let theirs = output_psd_distance(flown, published_tf, gust, band)?;
     let limits = turb_ade::extraction_limits(flown, gust, band)?;
-    let welch_check = welch_check(flown, (fitted_tf, published_tf), gust, flights)?;
+    let welch_check = (flights.realizations > 0)
+        .then(|| welch_check(flown, (fitted_tf, published_tf), gust, flights))
+        .transpose()?;
     let by_output = |names: &[String], x: &[f64]| -> BTreeMap<String, f64> {
         names.iter().cloned().zip(x.iter().copied()).collect()
     };

@@ -1,8 +1,9 @@
 //! The simulated check of a CETI extraction (`docs/ceti-ade.md` section 6b): the vehicle
 //! flown by the turbulence (the FFT method: the exact spectra and the `w q`, `v r`
-//! cross-spectra the extraction assumed), by the extracted CETI and by the published one,
-//! `R` independent realizations each, and the Welch PSDs of the body outputs `u v w p q r`
-//! set against each other over the band.
+//! cross-spectra the extraction assumed), by the extracted CETI, by the published one, and
+//! by the extracted controls with their cross-spectra (synthesized from `T_n`,
+//! [`turb_filters::shaped`]), `R` independent realizations each, and the Welch PSDs of the
+//! body outputs `u v w p q r` set against each other over the band.
 //!
 //! Each flight starts at rest and runs a warm-up of five of the vehicle's slowest time
 //! constants before the record of the scenario's length is kept, so the PSDs are those of
@@ -41,6 +42,10 @@ pub(crate) struct Flights<'a> {
     pub published: &'a ValidCeti,
     /// The noise of the extracted CETI (unit intensity).
     pub extracted_noise: NoiseSource,
+    /// The noise of the extracted controls with their cross-spectra.
+    pub correlated_noise: NoiseSource,
+    /// The extraction's grid (its output weights make the correlated controls' map).
+    pub extraction_band: &'a ValidFrequencyAde,
     /// Independent realizations of each flight.
     pub realizations: usize,
     /// Samples kept per record.
@@ -51,23 +56,88 @@ pub(crate) struct Flights<'a> {
     pub band_hz: [f64; 2],
 }
 
-/// The PSDs of one realization: per flight (turbulence, extracted, published) and output.
-type RunPsd = [[Vec<f64>; 6]; 3];
+/// The fitted extracted and the published CETI, each by vehicle input (`None` held at 0).
+type CetiPair<'a> = (&'a [Option<TransferFunction>], &'a [Option<TransferFunction>]);
+
+/// The PSDs of one realization: per flight (turbulence, extracted, published, correlated)
+/// and output.
+type RunPsd = [[Vec<f64>; 6]; 4];
+
+/// The band of the correlated controls' synthesis, rad/s: from the FFT grid's first
+/// frequency to three times the check's upper edge, so that the lowest and highest Welch bins
+/// of the band, which the window's main lobe couples to their neighbours (two bins, 0.3
+/// rad/s at 4096 points and 100 Hz), see the controls' power there too.
+const SYNTHESIS_BAND_RAD_S: [f64; 2] = [0.0, 30.0];
+
+/// The extracted controls with their cross-spectra on an FFT grid: `T_n` at `w_k = k dw`
+/// for `k` from `first`.
+struct CorrelatedControls {
+    dw: f64,
+    first: usize,
+    maps: Vec<faer::Mat<turb_lti_sim::c64>>,
+    n_fft: usize,
+}
+
+impl CorrelatedControls {
+    /// The map on the grid of `n_fft` points at `dt` over [`SYNTHESIS_BAND_RAD_S`] (above
+    /// 0 Hz, below Nyquist).
+    fn new(
+        flown: &LinearVehicle,
+        gust: turb_ade::extraction::GustShape,
+        band: &ValidFrequencyAde,
+        (n_fft, dt): (usize, f64),
+    ) -> Result<Self> {
+        let dw = 2.0 * PI / (n_fft as f64 * dt);
+        let [lo, hi] = SYNTHESIS_BAND_RAD_S;
+        let first = ((lo / dw).ceil() as usize).max(1);
+        let last = ((hi / dw).floor() as usize).min(n_fft.div_ceil(2) - 1);
+        let omega: Vec<f64> = (first..=last).map(|k| k as f64 * dw).collect();
+        let maps = turb_ade::extraction_maps(flown, gust, band, &omega)?;
+        Ok(CorrelatedControls { dw, first, maps, n_fft })
+    }
+
+    /// Realization `r` of the controls (every input of `flown`, `n` samples at `dt`).
+    fn record(
+        &self,
+        flown: &LinearVehicle,
+        noise: NoiseSource,
+        (n, dt, r): (usize, f64, u64),
+    ) -> Result<Signals> {
+        let noises = self.maps.first().map_or(0, |m| m.ncols());
+        let mut rngs: Vec<_> = (0..noises as u64).map(|c| noise.channel(r, c)).collect();
+        let shape = |w: f64| {
+            let k = (w / self.dw).round() as usize;
+            let t = self.maps.get(k.checked_sub(self.first)?)?;
+            Some((0..t.nrows()).map(|i| (0..t.ncols()).map(|c| t[(i, c)]).collect()).collect())
+        };
+        let x = turb_filters::shaped::synthesize_shaped(
+            &shape,
+            flown.n_inputs(),
+            (n, self.n_fft),
+            dt,
+            &mut rngs,
+        )?;
+        let (names, units): (Vec<String>, Vec<String>) = flown.inputs().iter().cloned().unzip();
+        Ok(Signals::from_channels(dt, names, units, x)?)
+    }
+}
 
 /// The check at one level; `gust` the shaping the extraction used (for the analytic
 /// distances on the Welch bins).
 pub(crate) fn welch_check(
     flown: &LinearVehicle,
-    ceti: (&[Option<TransferFunction>], &[Option<TransferFunction>]),
+    ceti: CetiPair,
     gust: turb_ade::extraction::GustShape,
     f: &Flights,
 ) -> Result<ExtractionWelchRecord> {
     let warmup_s = 5.0 * turb_vehicles::time_constants(flown)?.slowest_s;
     let dt = f.turbulence.config().dt;
     let warmup = (warmup_s / dt).ceil() as usize;
+    let n_fft = (f.samples + warmup).next_power_of_two();
+    let correlated = CorrelatedControls::new(flown, gust, f.extraction_band, (n_fft, dt))?;
     let runs: Vec<RunPsd> = (0..f.realizations as u64)
         .into_par_iter()
-        .map(|r| flights(flown, ceti, f, (warmup, r)))
+        .map(|r| flights(flown, (ceti, &correlated), f, (warmup, r)))
         .collect::<Result<_>>()?;
     let freq = f.welch.frequencies_hz();
     let bins: Vec<usize> =
@@ -88,8 +158,7 @@ pub(crate) fn welch_check(
     let allowed = sigma_db * (1.0 + 3.0 * (2.0 / independent).sqrt()).sqrt();
     let grid = welch_grid(&freq, &bins);
     let limits = turb_ade::extraction_limits(flown, gust, &grid)?;
-    let judge = |which: usize, tfs: &[Option<TransferFunction>]| -> Result<_> {
-        let analytic = output_psd_distance(flown, tfs, gust, &grid)?;
+    let judge = |which: usize, analytic: &turb_ade::PsdDistance| -> Result<_> {
         let mut out = BTreeMap::new();
         for (a, axis) in GUST_CHANNELS.iter().enumerate() {
             let Some(i) = analytic.outputs.iter().position(|o| o == axis) else { continue };
@@ -116,8 +185,9 @@ pub(crate) fn welch_check(
         degrees_of_freedom: nu,
         bin_sigma_db: sigma_db,
         allowed_rms_db: allowed,
-        extracted: judge(1, ceti.0)?,
-        published: judge(2, ceti.1)?,
+        extracted: judge(1, &output_psd_distance(flown, ceti.0, gust, &grid)?)?,
+        published: judge(2, &output_psd_distance(flown, ceti.1, gust, &grid)?)?,
+        correlated: judge(3, &limits.correlated)?,
     })
 }
 
@@ -181,7 +251,7 @@ fn distance(
 /// Realization `r` of the three flights, each `warmup` steps longer than the record kept.
 fn flights(
     flown: &LinearVehicle,
-    (extracted, published): (&[Option<TransferFunction>], &[Option<TransferFunction>]),
+    ((extracted, published), correlated): (CetiPair, &CorrelatedControls),
     f: &Flights,
     (warmup, r): (usize, u64),
 ) -> Result<RunPsd> {
@@ -202,7 +272,9 @@ fn flights(
         }
         Ok(out)
     };
-    Ok([psd(&turbulence)?, psd(&ours)?, psd(&theirs)?])
+    let paired =
+        flown.control_response(&correlated.record(flown, f.correlated_noise, (n, dt, r))?)?;
+    Ok([psd(&turbulence)?, psd(&ours)?, psd(&theirs)?, psd(&paired)?])
 }
 
 /// The FFT record is made this many times longer than the flight and its start flown: a
@@ -260,9 +332,10 @@ mod tests {
 
     /// A vehicle whose turbulence response is its `lat` control driven by `1.5 u_g` (`Bt = B
     /// M`, Dryden u: `pi Phi_u = 2 sigma^2 (V / L) / (w^2 + (V / L)^2)`), flown by the exact
-    /// CETI of that, `lat = 1.5 sqrt(2 sigma^2 V / L) / (s + V / L)`: the two flights are one
-    /// process, so every output lies within the bound, the analytic distance is zero and the
-    /// band power ratio is zero within its standard error.
+    /// CETI of that, `lat = 1.5 sqrt(2 sigma^2 V / L) / (s + V / L)`, and by the extracted
+    /// controls with their cross-spectra (here `lat = 1.5 u_g` itself, synthesized): the
+    /// flights are one process, so every output lies within the bound, the analytic distance
+    /// is zero and the band power ratio is zero within its standard error.
     #[test]
     fn the_exact_ceti_of_a_known_vehicle_flies_within_the_bound() {
         let open = Preset::Uh60.at(Fidelity::QuasiStatic).unwrap();
@@ -298,6 +371,8 @@ mod tests {
         let k = 1.5 * (2.0 * sigma * sigma * a).sqrt();
         let mut exact = vec![None; flown.n_inputs()];
         exact[lat] = Some(TransferFunction::new(&[k], &[1.0, a]).unwrap());
+        use turb_names::Params;
+        let band = turb_ade::FrequencyAdeOptions::default().check().unwrap();
         let welch = turb_analysis::WelchParams::new(1.0 / dt)
             .nperseg(2048)
             .check(published.samples)
@@ -306,6 +381,8 @@ mod tests {
             turbulence: &gusts,
             published: &published,
             extracted_noise: NoiseSource::new(1, "test.extracted"),
+            correlated_noise: NoiseSource::new(1, "test.correlated"),
+            extraction_band: &band,
             realizations: 8,
             samples: published.samples,
             welch: &welch,
@@ -317,7 +394,8 @@ mod tests {
         };
         let rec = welch_check(&flown, (&exact, &exact), &gust, &flights).unwrap();
         assert_eq!(rec.extracted.len(), 6);
-        for (axis, d) in rec.extracted.iter().chain(&rec.published) {
+        assert_eq!(rec.correlated.len(), 6);
+        for (axis, d) in rec.extracted.iter().chain(&rec.published).chain(&rec.correlated) {
             assert!(
                 d.within,
                 "{axis}: {} dB against the bound {} dB",

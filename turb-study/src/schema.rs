@@ -746,7 +746,8 @@ pub struct SensitivityStudy {
     /// How the loop is closed: `mirror` (default) or `acah`.
     #[serde(default = "default_stabilize", deserialize_with = "named")]
     pub control_law: Stabilization,
-    /// The parameter swept: `servo-time-constant-s` or `lock-number-scale`.
+    /// The parameter swept: `servo-time-constant-s`, `lock-number-scale` or
+    /// `inflow-apparent-mass`.
     pub parameter: SweptParameter,
     /// Its values (finite, > 0, each once).
     pub values: Vec<f64>,
@@ -772,8 +773,10 @@ pub struct ExtractionStudy {
     pub control_law: Stabilization,
     /// The band of the extraction, the fit and the comparison, rad/s (0 < low < high).
     pub band_rad_s: [f64; 2],
-    /// Independent realizations of each flight of the simulated check (2 or more).
-    pub realizations: usize,
+    /// Independent realizations of each flight of the simulated check (2 or more); without
+    /// it the study is analytic only (no `welch_check`).
+    #[serde(default)]
+    pub realizations: Option<usize>,
 }
 
 /// A parameter a sensitivity study sweeps.
@@ -784,6 +787,8 @@ pub enum SweptParameter {
     ServoTimeConstantS,
     /// A factor on every rotor's Lock number.
     LockNumberScale,
+    /// Every rotor's uniform-inflow apparent mass M11 (dimensionless).
+    InflowApparentMass,
 }
 
 impl SweptParameter {
@@ -793,6 +798,7 @@ impl SweptParameter {
         match self {
             SweptParameter::ServoTimeConstantS => Variation::ServoTimeConstant(value),
             SweptParameter::LockNumberScale => Variation::LockNumberScale(value),
+            SweptParameter::InflowApparentMass => Variation::InflowApparentMass(value),
         }
     }
     /// The key it is written with.
@@ -800,6 +806,7 @@ impl SweptParameter {
         match self {
             SweptParameter::ServoTimeConstantS => "servo-time-constant-s",
             SweptParameter::LockNumberScale => "lock-number-scale",
+            SweptParameter::InflowApparentMass => "inflow-apparent-mass",
         }
     }
 }

@@ -456,9 +456,10 @@ pub struct ExtractionLevelRecord {
     /// Per output, the shape RMS, dB, of independent channels of the extracted spectra
     /// (no fitted form): what a perfect fit of any independent-channel CETI gives.
     pub independent_shape_rms_db: BTreeMap<String, f64>,
-    /// The vehicle flown by the turbulence, the extracted and the published CETI, their
-    /// Welch PSDs against each other (`turb_study::extraction_welch`).
-    pub welch_check: ExtractionWelchRecord,
+    /// The vehicle flown by the turbulence, the extracted and the published CETI and the
+    /// correlated controls, their Welch PSDs against each other
+    /// (`turb_study::extraction_welch`); absent from a study without `realizations`.
+    pub welch_check: Option<ExtractionWelchRecord>,
 }
 
 /// The simulated check of an extraction at one level: the Welch settings, the bound they
@@ -485,6 +486,9 @@ pub struct ExtractionWelchRecord {
     pub extracted: BTreeMap<String, WelchDistanceRecord>,
     /// Per output, the published CETI's flight.
     pub published: BTreeMap<String, WelchDistanceRecord>,
+    /// Per output, the flight of the extracted controls with their cross-spectra (its
+    /// analytic distance is `correlated_rms_db`).
+    pub correlated: BTreeMap<String, WelchDistanceRecord>,
 }
 
 /// One CETI's flight against the turbulence's on one output.

@@ -411,7 +411,7 @@ fn extraction_study(k: &str, e: &schema::ExtractionStudy, s: &Scenario) -> Check
             "key 'studies.{k}.band_rad_s': need 0 < low < high, both finite, got [{lo}, {hi}]"
         ));
     }
-    flown(k, e.realizations, e.control_law)
+    flown(k, e.realizations.unwrap_or(2), e.control_law)
 }
 
 fn sensitivity_study(k: &str, f: &schema::SensitivityStudy, s: &Scenario) -> Check {

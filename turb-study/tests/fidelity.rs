@@ -363,6 +363,25 @@ fn a_sensitivity_point_at_the_presets_value_is_the_fidelity_level() {
     assert!(rise > 4.0 && (rise - predicted).abs() < 0.1, "{rise} dB against {predicted} dB");
 }
 
+/// The inflow apparent mass at Pitt-Peters' 128/(75 pi), written to the last digit, is the
+/// preset's own: the point equals the fidelity level number for number.
+#[test]
+fn an_apparent_mass_point_at_the_presets_value_is_the_fidelity_level() {
+    let m11 = 128.0 / (75.0 * std::f64::consts::PI);
+    let fid = study_keys(&["full"], &["physics"], 2);
+    let sens = format!(
+        "\n\n[studies.m11]\nkind = \"ceti-ade-sensitivity\"\nceti = \"ceti\"\n\
+         preset = \"uh60\"\nlevel = \"full\"\nbt = [\"physics\"]\n\
+         parameter = \"inflow-apparent-mass\"\nvalues = [{m11:?}, 0.8488]\nrealizations = 2\n"
+    );
+    let results = resolve(&(scenario(&fid) + &sens)).unwrap().execute(&mut |_| {}).unwrap();
+    let StudyRecord::CetiAdeFidelity(f) = &results.summary.studies["fid"] else { panic!() };
+    let StudyRecord::CetiAdeSensitivity(s) = &results.summary.studies["m11"] else { panic!() };
+    let own = format!("inflow-apparent-mass = {m11}");
+    assert_eq!(s.record.levels[&own], f.levels["full"]);
+    assert_ne!(s.record.levels["inflow-apparent-mass = 0.8488"], f.levels["full"]);
+}
+
 #[test]
 fn bad_sensitivity_studies_are_refused_naming_the_key() {
     let base = |preset: &str, values: &str, law: &str| {

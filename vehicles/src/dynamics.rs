@@ -734,8 +734,9 @@ pub(crate) fn inflow_text(t: &RotorTrim) -> String {
         Inflow::Uniform => format!(
             "uniform inflow (M11 {})",
             match p.terms.apparent_mass {
-                ApparentMass::PittPeters => "128/(75 pi)",
-                ApparentMass::ImpermeableDisc => "8/(3 pi)",
+                ApparentMass::PittPeters => "128/(75 pi)".to_string(),
+                ApparentMass::ImpermeableDisc => "8/(3 pi)".to_string(),
+                ApparentMass::Value(m) => format!("{m}"),
             }
         ),
         Inflow::PittPeters => {

@@ -7,7 +7,7 @@ use crate::fidelity::Fidelity;
 use crate::hover::HoverParts;
 use crate::hover::{Airframe, Gearing, Helicopter, Multirotor, RotorControl, quad_mixer};
 use crate::model::LinearVehicle;
-use crate::rotor::{Inflow, RHO_SEA_LEVEL_SLUG_FT3, RotorParams, RotorTerms, Spin};
+use crate::rotor::{ApparentMass, Inflow, RHO_SEA_LEVEL_SLUG_FT3, RotorParams, RotorTerms, Spin};
 use crate::vehicle_file::VehicleFile;
 
 const IN_PER_FT: f64 = 12.0;
@@ -303,12 +303,17 @@ pub enum Variation {
     ServoTimeConstant(f64),
     /// Every rotor's Lock number times this factor (finite, > 0).
     LockNumberScale(f64),
+    /// Every rotor's uniform-inflow apparent mass `M11` (finite, > 0; Pitt-Peters
+    /// `128 / (75 pi)` = 0.5432, the impermeable disc `8 / (3 pi)` = 0.8488): it scales the
+    /// inflow time constant at the levels with dynamic inflow.
+    InflowApparentMass(f64),
 }
 
 impl Variation {
     fn apply_rotor(self, r: &mut RotorParams) {
         match self {
             Variation::LockNumberScale(k) => r.lock_number *= k,
+            Variation::InflowApparentMass(m) => r.terms.apparent_mass = ApparentMass::Value(m),
             Variation::ServoTimeConstant(_) => {}
         }
     }
@@ -323,6 +328,7 @@ impl Variation {
         let (name, v) = match self {
             Variation::ServoTimeConstant(v) => ("servo_time_constant_s", v),
             Variation::LockNumberScale(v) => ("lock_number_scale", v),
+            Variation::InflowApparentMass(v) => ("inflow_apparent_mass", v),
         };
         turb_names::positive(name, v).map_err(VehicleError::InvalidParameter)?;
         Ok(self)

@@ -78,7 +78,7 @@ pub enum Inflow {
 }
 
 /// The apparent mass of the uniform inflow row, `M11`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum ApparentMass {
@@ -88,6 +88,9 @@ pub enum ApparentMass {
     /// `8 / (3 pi)` = 0.8488, the impermeable-disc value of Carpenter and Fridovich
     /// (NACA TN 3044, 1953).
     ImpermeableDisc,
+    /// A value given, dimensionless (finite and > 0: a sensitivity study sweeps it between
+    /// the two above; [`crate::presets::Variation::InflowApparentMass`] checks it).
+    Value(f64),
 }
 
 impl ApparentMass {
@@ -96,6 +99,7 @@ impl ApparentMass {
         match self {
             ApparentMass::PittPeters => 128.0 / (75.0 * PI),
             ApparentMass::ImpermeableDisc => 8.0 / (3.0 * PI),
+            ApparentMass::Value(m) => m,
         }
     }
 }

@@ -581,3 +581,28 @@ fn second_order_servo_gain_and_phase() {
     bad.actuation.servo_damping_ratio = Some(-0.1);
     assert!(bad.linearize_at(Fidelity::Full).is_err());
 }
+
+/// An apparent mass given as a value scales the uniform-inflow root as `1 / M11` (the
+/// row is `(M11 / Omega) lambda0' = ...`): `s0 M11` is the same for every value, equal to
+/// Pitt-Peters' at its own; the sensitivity variation carrying it refuses a value <= 0.
+#[test]
+fn an_apparent_mass_value_scales_the_inflow_root() {
+    let s0_times_m11 = |m11: ApparentMass| {
+        let mut h = uh60_params();
+        h.main.terms.apparent_mass = m11;
+        let (d, names, _) = h.parts().unwrap().descriptor(Fidelity::Full).unwrap();
+        let i = names.iter().position(|s| s == "main.lambda0").unwrap();
+        d.a[(i, i)] / d.e[(i, i)] * m11.m11()
+    };
+    let reference = s0_times_m11(ApparentMass::PittPeters);
+    for m in [0.5, 0.7, 8.0 / (3.0 * PI)] {
+        let got = s0_times_m11(ApparentMass::Value(m));
+        assert!((got / reference - 1.0).abs() < 1e-12, "M11 {m}: {got} vs {reference}");
+    }
+    use turb_vehicles::presets::Variation;
+    for bad in [0.0, -0.5, f64::NAN] {
+        let e = turb_vehicles::Preset::Uh60.parts_varied(Variation::InflowApparentMass(bad));
+        let e = e.unwrap().err();
+        assert!(e.unwrap().to_string().contains("inflow_apparent_mass"), "{bad}");
+    }
+}
