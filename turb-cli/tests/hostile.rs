@@ -393,8 +393,9 @@ fn signal_after(
 fn a_signal_stops_a_stream_and_a_run_with_outputs_untouched() {
     let tmp = fixture();
     let d = tmp.path();
-    // A stream of about ten minutes in a debug build.
-    let child = command(d, &gust("1e6", "g.csv"), Rlimits::default())
+    // A stream of about a minute in a debug build, 140 MB of CSV: the disk check must pass
+    // on a machine with little free space (the test is of the signal, not of the disk).
+    let child = command(d, &gust("1e5", "g.csv"), Rlimits::default())
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
