@@ -50,16 +50,14 @@ pub fn synthesize_shaped(
     let scale = (2.0 * dw / PI).sqrt();
     let zero = Complex::new(0.0, 0.0);
     let mut spectra = vec![filled(n_fft / 2 + 1, zero, "shaped spectrum (n_fft)")?; outputs];
+    let mut xi = vec![zero; rngs.len()];
     for k in 1..n_fft.div_ceil(2) {
         let w = k as f64 * dw;
         // every noise draws at every frequency, so the streams do not depend on the shaping
-        let xi: Vec<Complex<f64>> = rngs
-            .iter_mut()
-            .map(|r| {
-                let (a, b): (f64, f64) = (StandardNormal.sample(r), StandardNormal.sample(r));
-                Complex::new(a, b) * std::f64::consts::FRAC_1_SQRT_2
-            })
-            .collect();
+        for (x, r) in xi.iter_mut().zip(rngs.iter_mut()) {
+            let (a, b): (f64, f64) = (StandardNormal.sample(r), StandardNormal.sample(r));
+            *x = Complex::new(a, b) * std::f64::consts::FRAC_1_SQRT_2;
+        }
         let Some(f) = shape(w) else { continue };
         check_shape(&f, (outputs, xi.len()), w)?;
         for (spectrum, row) in spectra.iter_mut().zip(&f) {

@@ -310,7 +310,7 @@ fn published_poles(tf: &TransferFunction) -> Vec<f64> {
 }
 
 /// Per channel: each level's extracted spectrum (solid) and fit (dashed), and the published
-/// CETI (dotted colour), one-sided per Hz.
+/// CETI (dashed, a colour of its own), one-sided per Hz.
 fn figure(k: &str, rec: &ExtractionRecord, table: &Table, channels: &[&str]) -> LineFigure {
     let col = |name: &str| table.column(name).map(|c| c.to_vec()).unwrap_or_default();
     let f = col("frequency_hz");

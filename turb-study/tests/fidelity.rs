@@ -482,4 +482,20 @@ fn bad_extraction_studies_are_refused_naming_the_key() {
         let e = resolve(&with_vk(band)).err().unwrap_or_else(|| panic!("accepted {band}"));
         assert!(e.contains("studies.ex.band_rad_s"), "{band}: {e}");
     }
+    // the flown check's realizations: two at least (a standard error), a million at most
+    for (count, needle) in [("1", "1 is below 2"), ("0", "0 is below 2"), ("1000001", "above")] {
+        let text = with_vk("0.1, 10.0")
+            .replace("realizations = 2\n", &format!("realizations = {count}\n"));
+        let e = resolve(&text).err().unwrap_or_else(|| panic!("accepted {count}"));
+        assert!(e.contains("studies.ex.realizations") && e.contains(needle), "{count}: {e}");
+    }
+    // a fidelity study's extracted CETI needs a theoretical source's turbulence
+    for (from, needle) in [("ceti", "'ceti' is not a theoretical source"), ("nope", "'nope'")] {
+        let text = scenario(&format!(
+            "{}\nextracted_from = \"{from}\"",
+            study_keys(&["quasi-static"], &["physics"], 2)
+        ));
+        let e = resolve(&text).err().unwrap_or_else(|| panic!("accepted {from}"));
+        assert!(e.contains("studies.fid.extracted_from") && e.contains(needle), "{from}: {e}");
+    }
 }
