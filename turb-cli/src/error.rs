@@ -65,6 +65,7 @@ from_toolkit!(
     turb::names::InvalidParameter,
     turb::spectra::SpectraError,
     turb::filters::FilterError,
+    turb::field::FieldError,
     turb::lti::LtiError,
     turb::analysis::AnalysisError,
     turb::ceti::CetiError,

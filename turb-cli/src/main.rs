@@ -41,6 +41,12 @@ enum Command {
         after_help = "Examples:\n  turb gust --model von-karman --altitude 20 --w20 15 --airspeed 15 --span 26 --dt 0.01 --duration 600 --seed 1 -o gusts.csv\n  turb gust --model dryden --method exact --sigma 3 --length 500 --airspeed 50 --span 30 --dt 0.1 --duration 60 -o g.npy"
     )]
     Gust(commands::gust::GustArgs),
+    /// Correlated turbulence at many points of a vehicle: time and u_NAME, v_NAME, w_NAME
+    /// per point of a CSV name,x,y,z (body axes, the length unit of --units)
+    #[command(
+        after_help = "Examples:\n  turb field --points rotors.csv --model von-karman --altitude 100 --w20 25 --airspeed 40 --span 10 --dt 0.01 --duration 600 --seed 1 -o field.csv\n  turb field --points hubs.csv --model dryden --sigma 5 --length 1750 --airspeed 60 --span 10 --dt 0.02 --duration 60 --coherence iec -o f.npy"
+    )]
+    Field(commands::field::FieldArgs),
     /// The wind along a flight path: body-axis wind, rotational gusts and the NED wind from
     /// a trajectory CSV (time,height,airspeed,phi,theta,psi)
     #[command(
@@ -150,6 +156,7 @@ fn main() {
                 Command::C2d(a) => commands::c2d::run(a, l),
                 Command::Lsim(a) => commands::lsim::run(a, l),
                 Command::Gust(a) => commands::gust::run(a, l),
+                Command::Field(a) => commands::field::run(a, l),
                 Command::Wind(a) => commands::wind::run(a, l),
                 Command::Ceti(a) => commands::ceti::run_ceti(a, l),
                 Command::Ade(a) => commands::ceti::run_ade(a, l),

@@ -27,6 +27,7 @@
 //! | [`signals`] | turb-signals | the one signal type: named, unit-carrying channels on a uniform grid |
 //! | [`spectra`] | turb-spectra | Dryden / von Karman PSDs, scale lengths and intensities |
 //! | [`filters`] | turb-filters | forming filters and the six realization methods |
+//! | [`field`] | turb-field | correlated turbulence at many points of a vehicle (Veers, isotropic coherence) |
 //! | [`lti`] | turb-lti-sim | state space, c2d, Lyapunov, lsim, the streaming stepper |
 //! | [`analysis`] | turb-analysis | Welch PSD / coherence, RMS, slopes, batch-means errors |
 //! | [`ceti`] | turb-ceti | CETI models, histories, extraction and fit |
@@ -45,6 +46,7 @@ pub use turb_ade as ade;
 pub use turb_analysis as analysis;
 pub use turb_ceti as ceti;
 pub use turb_ensemble as ensemble;
+pub use turb_field as field;
 pub use turb_filters as filters;
 pub use turb_lti_sim as lti;
 pub use turb_names as names;
@@ -93,6 +95,9 @@ pub enum Error {
     /// A gust generator.
     #[error(transparent)]
     Filters(#[from] turb_filters::FilterError),
+    /// A field over many points.
+    #[error(transparent)]
+    Field(#[from] turb_field::FieldError),
     /// Linear systems.
     #[error(transparent)]
     Lti(#[from] turb_lti_sim::LtiError),

@@ -3,6 +3,7 @@
 pub mod c2d;
 pub mod ceti;
 pub mod coherence;
+pub mod field;
 pub mod gust;
 pub mod lsim;
 pub mod psd;

@@ -1,0 +1,316 @@
+//! The field's options, checked once ([`FieldOptions::check`] into [`ValidField`]), and its
+//! records: streamed ([`FieldStream`], memory of two blocks) or whole ([`ValidField::record`]).
+
+use crate::cross::{CoherenceModel, CrossSpectra, Layout};
+use crate::error::{Result, filled};
+use crate::isotropic::Isotropic;
+use crate::points::{Point, Points};
+use crate::synthesis::{Diagnostics, blocks, default_block};
+use rand_pcg::Pcg64;
+use turb_lti_sim::{NoiseOptions, NoiseSource};
+use turb_names::{InvalidParameter, Params, positive};
+use turb_output::RecordOptions;
+use turb_spectra::{Specification, TurbulenceOptions, ValidTurbulence};
+
+/// The noise stream tag of `turb field`.
+pub const FIELD_STREAM: &str = "field";
+
+/// How the field is made, apart from the turbulence, the points and the time grid.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+pub struct FieldSettings {
+    /// Spatial coherence: isotropic (exact, from the model's spectral tensor), iec
+    /// (IEC 61400-1 ed. 3) or davenport
+    #[cfg_attr(feature = "clap", arg(long, value_enum, default_value = "isotropic"))]
+    pub coherence: CoherenceModel,
+    /// Decay C of the Davenport coherence exp(-C f r / V)
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = 7.0, allow_hyphen_values = true))]
+    pub decay: f64,
+    /// Block length of the synthesis, s [default: 32 correlation times (a_max + x extent) / V,
+    /// as a power of two of samples]
+    #[cfg_attr(feature = "clap", arg(long, allow_hyphen_values = true))]
+    pub block: Option<f64>,
+}
+
+impl Default for FieldSettings {
+    /// Isotropic coherence, Davenport decay 7, the default block.
+    fn default() -> Self {
+        Self { coherence: CoherenceModel::Isotropic, decay: 7.0, block: None }
+    }
+}
+
+/// Everything that defines a field record but its points (`turb field`; Python's
+/// `turb.field`): the turbulence, the time grid, the noise, the settings.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+pub struct FieldOptions {
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[cfg_attr(feature = "clap", command(flatten))]
+    pub turbulence: TurbulenceOptions,
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[cfg_attr(feature = "clap", command(flatten))]
+    pub record: RecordOptions,
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[cfg_attr(feature = "clap", command(flatten))]
+    pub noise: NoiseOptions,
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[cfg_attr(feature = "clap", command(flatten))]
+    pub settings: FieldSettings,
+}
+
+impl FieldOptions {
+    /// Checks the options with `points` (body axes, the turbulence's length unit): the
+    /// turbulence, the samples, the points, the settings and the block.
+    pub fn check(&self, points: Vec<Point>) -> Result<ValidField> {
+        let turbulence = self.turbulence.check()?;
+        let samples = self.record.samples()?;
+        let noise = self.noise.source(FIELD_STREAM);
+        ValidField::new(
+            turbulence,
+            Points::new(points)?,
+            (self.record.dt, samples),
+            noise,
+            &self.settings,
+        )
+    }
+}
+
+/// A checked field: the cross-spectral model, the grid, the noise and the block length.
+#[derive(Debug, Clone)]
+pub struct ValidField {
+    points: Points,
+    spectra: CrossSpectra,
+    dt: f64,
+    samples: usize,
+    block: usize,
+    noise: NoiseSource,
+}
+
+impl ValidField {
+    /// The field of `turbulence` at `points`, `samples` samples at `dt` s, drawing `noise`.
+    /// The airspeed must be > 0 (a frozen field needs motion through the air), the decay
+    /// > 0, the block (s) > 0 and at least 8 steps.
+    pub fn new(
+        turbulence: ValidTurbulence,
+        points: Points,
+        (dt, samples): (f64, usize),
+        noise: NoiseSource,
+        settings: &FieldSettings,
+    ) -> Result<Self> {
+        let airspeed = positive("airspeed", turbulence.airspeed)?;
+        positive("dt", dt)?;
+        positive("decay", settings.decay)?;
+        let p = turbulence.params.to_spec(Specification::MilF8785C);
+        let (sigma, length) = (p.sigma(), p.length());
+        let components = [0, 1, 2].map(|i| Isotropic::new(turbulence.model, sigma[i], length[i]));
+        let a_max = components.iter().map(Isotropic::a).fold(0.0, f64::max);
+        let block = match settings.block {
+            None => default_block((a_max + points.longitudinal_extent()) / airspeed, dt),
+            Some(b) => {
+                let steps = positive("block", b)? / dt;
+                if !(8.0..=(1u64 << 40) as f64).contains(&steps) {
+                    let need = format!("between 8 steps and 2^40 steps of dt {dt} s");
+                    return Err(InvalidParameter::new("block", need, b).into());
+                }
+                (steps.round() as usize).next_power_of_two()
+            }
+        };
+        let offsets = points.as_slice().iter().map(|p| p.offset).collect();
+        let spectra =
+            CrossSpectra::new(offsets, components, (settings.coherence, settings.decay), airspeed);
+        Ok(Self { points, spectra, dt, samples, block, noise })
+    }
+
+    /// The points.
+    pub fn points(&self) -> &Points {
+        &self.points
+    }
+    /// The cross-spectral model.
+    pub fn spectra(&self) -> &CrossSpectra {
+        &self.spectra
+    }
+    /// The record's samples, `round(duration / dt) + 1`.
+    pub fn samples(&self) -> usize {
+        self.samples
+    }
+    /// The time step, s.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+    /// The block length `n_b`, samples (a power of two).
+    pub fn block(&self) -> usize {
+        self.block
+    }
+    /// Channels `3N`.
+    pub fn channels(&self) -> usize {
+        self.spectra.channels()
+    }
+
+    /// The covariance the synthesis gives channels `p = 3 a + i` and `q = 3 b + j` at lag
+    /// `lag_s` (s), `E x_p(t) x_q(t + lag)`, of a block before the cross-fade: the Riemann
+    /// sum `dw [S_pq(0) + 2 sum_k Re (S_pq(w_k) e^{i w_k lag})]` over the block's grid below
+    /// the Nyquist frequency (synthesis module docs), (length/s)^2. At lag 0 every sample of
+    /// the stream has it exactly.
+    pub fn covariance(&self, p: usize, q: usize, lag_s: f64) -> f64 {
+        let dw = 2.0 * std::f64::consts::PI / (self.block as f64 * self.dt);
+        let (a, b) = ((p / 3, p % 3), (q / 3, q % 3));
+        let mut sum = self.spectra.spectrum(a, b, 0.0).re;
+        for k in 1..self.block / 2 {
+            let w = k as f64 * dw;
+            let s =
+                self.spectra.spectrum(a, b, w) * num_complex::Complex::from_polar(1.0, w * lag_s);
+            sum += 2.0 * s.re;
+        }
+        sum * dw
+    }
+
+    /// Bytes a stream holds: two blocks (8 B per sample and channel), the noise and
+    /// coefficients of one (16 B per bin), the FFT scratch, and per thread the factors
+    /// (16 B per matrix entry, twice).
+    pub fn stream_bytes(&self) -> f64 {
+        let (c, n) = (self.channels() as f64, self.block as f64);
+        let group: f64 = match self.spectra.layout() {
+            Layout::Tensor => c * c,
+            Layout::PerComponent => c * c / 3.0,
+        };
+        let threads = rayon::current_num_threads() as f64;
+        c * n * (2.0 * 8.0 + 8.0 + 8.0) + n * 24.0 + threads * group * 32.0
+    }
+
+    /// The stream of realization `realization` (0 for a single run): channel `c` draws the
+    /// noise source's channel `c` of that realization.
+    pub fn stream(&self, realization: u64) -> Result<FieldStream<'_>> {
+        self.streams(realization, 1)
+    }
+
+    /// Realizations `first .. first + lanes` streamed together: each frequency's factor is
+    /// computed once for all of them, and lane `k` is realization `first + k` whatever the
+    /// batch.
+    pub fn streams(&self, first: u64, lanes: usize) -> Result<FieldStream<'_>> {
+        let c = self.channels() as u64;
+        let rngs: Vec<Vec<Pcg64>> = (0..lanes as u64)
+            .map(|r| (0..c).map(|ch| self.noise.channel(first + r, ch)).collect())
+            .collect();
+        FieldStream::new(self, rngs)
+    }
+
+    /// The whole record of realization `realization`: `samples x points x 3` values
+    /// (row-major, u v w per point, the turbulence's length unit per s).
+    pub fn record(&self, realization: u64) -> Result<FieldRecord> {
+        let mut stream = self.stream(realization)?;
+        let mut values =
+            filled(self.samples * self.channels(), 0.0, "field record (samples x channels)")?;
+        stream.fill(&mut values)?;
+        Ok(FieldRecord {
+            dt: self.dt,
+            points: self.points.len(),
+            values,
+            diagnostics: stream.diagnostics(),
+        })
+    }
+}
+
+/// A whole field record.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldRecord {
+    /// Time step, s.
+    pub dt: f64,
+    /// Points.
+    pub points: usize,
+    /// `samples x points x 3` (row-major): `values[(k points + a) 3 + i]` is component `i` at
+    /// point `a`, sample `k`.
+    pub values: Vec<f64>,
+    /// What the factorizations met.
+    pub diagnostics: Diagnostics,
+}
+
+impl FieldRecord {
+    /// Samples.
+    pub fn len(&self) -> usize {
+        self.values.len() / (3 * self.points)
+    }
+    /// True when there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+    /// Component `i` at point `a` over time.
+    pub fn channel(&self, a: usize, i: usize) -> Vec<f64> {
+        self.values.iter().skip(3 * a + i).step_by(3 * self.points).copied().collect()
+    }
+}
+
+/// Realizations of a field streamed in frames (synthesis module docs): the overlap-add of
+/// independent blocks, two blocks in memory.
+pub struct FieldStream<'a> {
+    field: &'a ValidField,
+    rngs: Vec<Vec<Pcg64>>,
+    /// Per lane, the block whose second half is being faded out and the next one.
+    current: Vec<Vec<f64>>,
+    next: Vec<Vec<f64>>,
+    /// Position in the overlap, `0 .. n_b / 2`.
+    pos: usize,
+    diagnostics: Diagnostics,
+}
+
+impl<'a> FieldStream<'a> {
+    fn new(field: &'a ValidField, mut rngs: Vec<Vec<Pcg64>>) -> Result<Self> {
+        let mut diagnostics = Diagnostics::default();
+        let grid = (field.block, field.dt);
+        let current = blocks(&field.spectra, grid, &mut rngs, &mut diagnostics)?;
+        let next = blocks(&field.spectra, grid, &mut rngs, &mut diagnostics)?;
+        Ok(Self { field, rngs, current, next, pos: 0, diagnostics })
+    }
+
+    /// What the factorizations have met so far.
+    pub fn diagnostics(&self) -> Diagnostics {
+        self.diagnostics
+    }
+
+    /// Fills `out` with the next frames of lane 0: `out.len() / channels` samples, each the
+    /// `3N` channels (u v w per point). `out.len()` must be a multiple of the channels.
+    pub fn fill(&mut self, out: &mut [f64]) -> Result<()> {
+        self.fill_lanes(&mut [out])
+    }
+
+    /// Fills each `outs[k]` (equal lengths, multiples of the channels) with lane `k`'s next
+    /// frames.
+    pub fn fill_lanes(&mut self, outs: &mut [&mut [f64]]) -> Result<()> {
+        let c = self.field.channels();
+        let n_b = self.field.block;
+        let hop = n_b / 2;
+        let frames = outs.first().map_or(0, |o| o.len() / c);
+        if outs.len() != self.rngs.len() || outs.iter().any(|o| o.len() != frames * c) {
+            let got = format!(
+                "{} buffers of lengths {:?}",
+                outs.len(),
+                outs.iter().map(|o| o.len()).collect::<Vec<_>>()
+            );
+            let need = format!("{} buffers of one length, a multiple of {c}", self.rngs.len());
+            return Err(InvalidParameter::new("outs", need, got).into());
+        }
+        for m in 0..frames {
+            if self.pos == hop {
+                self.advance()?;
+            }
+            let p = self.pos;
+            let theta = std::f64::consts::PI * p as f64 / n_b as f64;
+            let (fade_out, fade_in) = (theta.cos(), theta.sin());
+            for ((out, cur), nxt) in outs.iter_mut().zip(&self.current).zip(&self.next) {
+                for ch in 0..c {
+                    out[m * c + ch] =
+                        fade_out * cur[ch * n_b + hop + p] + fade_in * nxt[ch * n_b + p];
+                }
+            }
+            self.pos += 1;
+        }
+        Ok(())
+    }
+
+    fn advance(&mut self) -> Result<()> {
+        let grid = (self.field.block, self.field.dt);
+        let fresh = blocks(&self.field.spectra, grid, &mut self.rngs, &mut self.diagnostics)?;
+        self.current = std::mem::replace(&mut self.next, fresh);
+        self.pos = 0;
+        Ok(())
+    }
+}

@@ -1,0 +1,189 @@
+//! Homogeneous isotropic turbulence: the correlation functions, the velocity correlation
+//! tensor and its cross-spectrum across the flow (`docs/spatial-turbulence.md`, sections 1
+//! and 3).
+//!
+//! **Correlations.** Of variance `sigma^2` per component, the tensor is
+//! `R_ij(d) = sigma^2 [g(r) delta_ij + (f(r) - g(r)) e_i e_j]`, `r = |d|`, `e = d / r`
+//! (von Karman and Howarth 1938), with the longitudinal `f` and transverse `g`:
+//! - Dryden: `f = exp(-r / L)`, `g = (1 - r / (2 L)) exp(-r / L)`;
+//! - von Karman: `xi = r / a`, `a = L / c`, `c = Gamma(1/2) Gamma(5/6) / Gamma(1/3)`
+//!   (`a = 1.33898 L`), `f = 2^(2/3) / Gamma(1/3) xi^(1/3) K_1/3(xi)`,
+//!   `g = 2^(2/3) / Gamma(1/3) xi^(1/3) [K_1/3(xi) - (xi / 2) K_2/3(xi)]`.
+//!
+//! **Spectrum.** Both come from the energy spectrum
+//! `E(k) = alpha sigma^2 a (a k)^4 / (1 + (a k)^2)^nu` (`nu = 3`, `a = L` for Dryden;
+//! `nu = 17/6` for von Karman; `alpha = 3 Gamma(nu) / (Gamma(5/2) Gamma(nu - 5/2))` so that
+//! `int E dk = 3 sigma^2 / 2`) through the tensor
+//! `Phi_ij(k) = E / (4 pi k^4) (k^2 delta_ij - k_i k_j)`.
+//!
+//! **Cross-spectrum across the flow.** For a separation `(d_y, d_z)` across the `x` axis
+//! and wavenumber `k1` along it, `G_ij(k1, d) = int int Phi_ij e^{i (k2 d_y + k3 d_z)}
+//! dk2 dk3`, so that `R_ij(x, d_y, d_z) = int G_ij(k1, d) e^{i k1 x} dk1` (two-sided, per
+//! rad/length). With `beta^2 = 1 + (a k1)^2`, `c = beta / a`, `mu = nu - 1`,
+//! `rho = |d|` and `Psi_m = rho^m K_m(c rho)`, the Hankel transform
+//! `int_0^inf kappa J_0(kappa rho) (kappa^2 + c^2)^(-nu) d kappa = (rho / 2c)^mu K_mu(c rho) /
+//! Gamma(nu)` and its derivatives (`d Psi_m / d rho = -c rho Psi_(m-1)`) give, with
+//! `A = alpha sigma^2 / (2 Gamma(nu)) a^(4 - nu) (2 beta)^(1 - nu)`:
+//!
+//! ```text
+//! G_11 = A (2 c Psi_(mu-1) - c^2 rho^2 Psi_(mu-2))
+//! G_22 = A (k1^2 Psi_mu + c Psi_(mu-1) - c^2 d_z^2 Psi_(mu-2))
+//! G_33 = A (k1^2 Psi_mu + c Psi_(mu-1) - c^2 d_y^2 Psi_(mu-2))
+//! G_23 = A c^2 d_y d_z Psi_(mu-2)
+//! G_12 = -i A c k1 d_y Psi_(mu-1),   G_13 = -i A c k1 d_z Psi_(mu-1)
+//! ```
+//!
+//! (the `K_5/6`, `K_1/6` forms of Kristensen and Jensen 1979 for von Karman). At `rho = 0`
+//! `G_11 = sigma^2 (L / pi) / (1 + (a k1)^2)^(5/6)`, half the one-sided MIL-F-8785C `Phi_u`,
+//! and `G_22 = G_33` half its `Phi_v`: one point of the field is today's spectra. The tests
+//! check `G` against a 2-D quadrature of `Phi_ij` and `f`, `g` against their integrals.
+
+use crate::bessel::{bessel_k_orders, gamma};
+use num_complex::Complex;
+use std::f64::consts::PI;
+use turb_spectra::Model;
+
+/// `c = Gamma(1/2) Gamma(5/6) / Gamma(1/3) = 0.746834`: the von Karman `a = L / c`, the
+/// inverse of turb-spectra's exact constant.
+pub const VON_KARMAN_C: f64 = 1.0 / turb_spectra::VON_KARMAN_A_EXACT;
+
+/// An isotropic field of one model, one intensity and one scale length.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Isotropic {
+    model: Model,
+    sigma2: f64,
+    length: f64,
+    /// `a`: `L` (Dryden) or `L / c` (von Karman), length.
+    a: f64,
+    /// The exponent `nu` of `E(k)`.
+    nu: f64,
+    /// `alpha sigma^2 / (2 Gamma(nu))`.
+    amp: f64,
+}
+
+impl Isotropic {
+    /// The field of `model` with intensity `sigma` (length/s) and MIL-F-8785C scale length
+    /// `length` (length); both finite and > 0 (the caller checks).
+    pub fn new(model: Model, sigma: f64, length: f64) -> Self {
+        let (a, nu) = match model {
+            Model::Dryden => (length, 3.0),
+            Model::VonKarman => (length / VON_KARMAN_C, 17.0 / 6.0),
+        };
+        let alpha = 3.0 * gamma(nu) / (gamma(2.5) * gamma(nu - 2.5));
+        let sigma2 = sigma * sigma;
+        Self { model, sigma2, length, a, nu, amp: alpha * sigma2 / (2.0 * gamma(nu)) }
+    }
+
+    /// The model.
+    pub fn model(&self) -> Model {
+        self.model
+    }
+    /// The variance `sigma^2` per component, (length/s)^2.
+    pub fn variance(&self) -> f64 {
+        self.sigma2
+    }
+    /// The scale length `L`, length.
+    pub fn length(&self) -> f64 {
+        self.length
+    }
+    /// `a`, length: `L` for Dryden, `L / c = 1.33898 L` for von Karman.
+    pub fn a(&self) -> f64 {
+        self.a
+    }
+
+    /// The longitudinal and transverse correlations `(f(r), g(r))` at `r >= 0` (length).
+    pub fn f_g(&self, r: f64) -> (f64, f64) {
+        let r = r.abs();
+        if r == 0.0 {
+            return (1.0, 1.0);
+        }
+        match self.model {
+            Model::Dryden => {
+                let e = (-r / self.length).exp();
+                (e, (1.0 - r / (2.0 * self.length)) * e)
+            }
+            Model::VonKarman => {
+                let xi = r / self.a;
+                let [k13, k23] = bessel_k_orders([1.0 / 3.0, 2.0 / 3.0], xi);
+                let c = 2f64.powf(2.0 / 3.0) / gamma(1.0 / 3.0) * xi.powf(1.0 / 3.0);
+                (c * k13, c * (k13 - 0.5 * xi * k23))
+            }
+        }
+    }
+
+    /// The correlation tensor `R_ij(d)` at separation `d = [x, y, z]` (length),
+    /// (length/s)^2.
+    pub fn correlation(&self, d: [f64; 3]) -> [[f64; 3]; 3] {
+        let r = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        let (f, g) = self.f_g(r);
+        let mut out = [[0.0; 3]; 3];
+        for (i, row) in out.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                let ee = if r > 0.0 { d[i] * d[j] / (r * r) } else { 0.0 };
+                let delta = if i == j { 1.0 } else { 0.0 };
+                *v = self.sigma2 * (g * delta + (f - g) * ee);
+            }
+        }
+        out
+    }
+
+    /// The cross-spectrum `G_ij(k1, d)` (module docs) at wavenumber `k1` (rad/length, either
+    /// sign) and separation `(d_y, d_z)` across the flow (length): two-sided, (length/s)^2 per
+    /// rad/length.
+    pub fn cross_spectrum(&self, k1: f64, (dy, dz): (f64, f64)) -> [[Complex<f64>; 3]; 3] {
+        let beta2 = 1.0 + (self.a * k1).powi(2);
+        let beta = beta2.sqrt();
+        let c = beta / self.a;
+        let mu = self.nu - 1.0;
+        let amp = self.amp * self.a.powf(4.0 - self.nu) * (2.0 * beta).powf(1.0 - self.nu);
+        let rho2 = dy * dy + dz * dz;
+        // Psi_mu, Psi_(mu-1), and c^2 Psi_(mu-2) (the last multiplies separations squared)
+        let (p0, p1, p2) = if rho2 == 0.0 {
+            let at_zero = |m: f64| gamma(m) * 2f64.powf(m - 1.0) * c.powf(-m);
+            (at_zero(mu), at_zero(mu - 1.0), 0.0)
+        } else {
+            let rho = rho2.sqrt();
+            let [k0, k1b, k2] = bessel_k_orders([mu, mu - 1.0, mu - 2.0], c * rho);
+            (rho.powf(mu) * k0, rho.powf(mu - 1.0) * k1b, c * c * rho.powf(mu - 2.0) * k2)
+        };
+        let re = |v: f64| Complex::new(amp * v, 0.0);
+        let im = |v: f64| Complex::new(0.0, amp * v);
+        let g11 = re(2.0 * c * p1 - rho2 * p2);
+        let g22 = re(k1 * k1 * p0 + c * p1 - dz * dz * p2);
+        let g33 = re(k1 * k1 * p0 + c * p1 - dy * dy * p2);
+        let g23 = re(dy * dz * p2);
+        let g12 = im(-c * k1 * dy * p1);
+        let g13 = im(-c * k1 * dz * p1);
+        [[g11, g12, g13], [g12, g22, g23], [g13, g23, g33]]
+    }
+
+    /// The one-sided spectrum of component `axis` (0 u, 1 v, 2 w) along the flow at `k1`
+    /// (rad/length): `2 G_ii(k1, 0)`, the MIL-F-8785C spectrum with `a = L / c` exactly.
+    pub fn one_sided(&self, axis: usize, k1: f64) -> f64 {
+        2.0 * self.cross_spectrum(k1, (0.0, 0.0))[axis][axis].re
+    }
+
+    /// The energy spectrum `E(k)` (module docs), (length/s)^2 per rad/length.
+    pub fn energy(&self, k: f64) -> f64 {
+        let x = self.a * k;
+        let alpha = self.amp * 2.0 * gamma(self.nu) / self.sigma2;
+        alpha * self.sigma2 * self.a * x.powi(4) / (1.0 + x * x).powf(self.nu)
+    }
+
+    /// The spectral tensor `Phi_ij(k)` at the wavenumber vector `k` (rad/length).
+    pub fn tensor(&self, k: [f64; 3]) -> [[f64; 3]; 3] {
+        let k2 = k[0] * k[0] + k[1] * k[1] + k[2] * k[2];
+        let mut out = [[0.0; 3]; 3];
+        if k2 == 0.0 {
+            return out;
+        }
+        let e = self.energy(k2.sqrt()) / (4.0 * PI * k2 * k2);
+        for (i, row) in out.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                let delta = if i == j { k2 } else { 0.0 };
+                *v = e * (delta - k[i] * k[j]);
+            }
+        }
+        out
+    }
+}

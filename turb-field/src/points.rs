@@ -1,0 +1,75 @@
+//! The points of a field: names and body-axis offsets (x forward, y right, z down; the
+//! length unit of the turbulence), checked once.
+
+use crate::error::{FieldError, Result};
+use std::collections::HashMap;
+use turb_names::InvalidParameter;
+
+/// One point: its name (the column suffix of its `u_NAME, v_NAME, w_NAME`) and its body-axis
+/// offset `[x, y, z]` from the reference point (length).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Point {
+    /// The name: non-empty, without commas, quotes or white space, unique in its set.
+    pub name: String,
+    /// `[x, y, z]`, body axes (x forward, y right, z down), length.
+    pub offset: [f64; 3],
+}
+
+impl Point {
+    /// The point `name` at `offset` (length).
+    pub fn new(name: impl Into<String>, offset: [f64; 3]) -> Self {
+        Self { name: name.into(), offset }
+    }
+}
+
+/// Points checked: at least one, every coordinate finite, names non-empty, of letters,
+/// digits, `_`, `-` or `.`, and unique.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Points(Vec<Point>);
+
+impl Points {
+    /// Checks `points` (the error names the point's index and the value).
+    pub fn new(points: Vec<Point>) -> Result<Self> {
+        if points.is_empty() {
+            return Err(InvalidParameter::new("points", "at least one point", "none").into());
+        }
+        let mut seen: HashMap<&str, usize> = HashMap::new();
+        for (i, p) in points.iter().enumerate() {
+            let ok = |c: char| c.is_ascii_alphanumeric() || "_-.".contains(c);
+            if p.name.is_empty() || !p.name.chars().all(ok) {
+                let need = "non-empty, of letters, digits, _ - .";
+                return Err(
+                    InvalidParameter::new(format!("points[{i}].name"), need, &p.name).into()
+                );
+            }
+            for (axis, v) in ["x", "y", "z"].iter().zip(p.offset) {
+                turb_names::finite(format!("points[{i}].{axis}"), v)?;
+            }
+            if let Some(&first) = seen.get(p.name.as_str()) {
+                return Err(FieldError::DuplicateName { name: p.name.clone(), index: i, first });
+            }
+            seen.insert(&p.name, i);
+        }
+        Ok(Self(points))
+    }
+
+    /// The points, in order.
+    pub fn as_slice(&self) -> &[Point] {
+        &self.0
+    }
+    /// How many.
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+    /// Never true (a set holds at least one point); for clippy's `len_without_is_empty`.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+    /// The largest `|x_a - x_b|` over pairs, length.
+    pub fn longitudinal_extent(&self) -> f64 {
+        let xs = self.0.iter().map(|p| p.offset[0]);
+        let (lo, hi) =
+            xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(x), h.max(x)));
+        hi - lo
+    }
+}

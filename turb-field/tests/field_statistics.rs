@@ -1,0 +1,251 @@
+//! The field's records against oracles that do not use the generator: each bound is the
+//! sampling error of the estimate, derived from the record length and the spectra.
+//!
+//! - One point: the Welch PSD of u, v, w against the MIL-F-8785C spectra (low-altitude, so
+//!   per component) within the Welch bound; the sample variance against the generator's
+//!   prediction within its standard error, and the prediction against sigma^2 less the
+//!   spectrum's tail above the Nyquist frequency (quadrature of the MIL spectrum).
+//! - Two points: zero-lag covariances at lateral separations 0.1 L to 2 L (and one
+//!   oblique) against the tensor `R_ij = sigma^2 [g delta + (f - g) e e]` of the closed forms
+//!   less the cross-spectrum's tail; cross-spectra against `S = G_ij / V`; a separation
+//!   along the path is the delay `d_x / V`.
+//!
+//! Standard errors: for a Gaussian process sampled over `T` s, a sample covariance of
+//! channels `p`, `q` has variance `(2 pi / T) int (S_pp S_qq + |S_pq|^2) dw`
+//! `<= (2 pi / T) int 2 S_pp S_qq dw` (two-sided, all `w`), evaluated on the generator's
+//! grid from the MIL spectra; bounds are 5 of them (a false failure about 1 in 10^6 a
+//! check).
+
+use num_complex::Complex;
+use std::f64::consts::PI;
+use turb_analysis::{Detrend, WelchParams};
+use turb_field::synthesis::Diagnostics;
+use turb_field::{FieldSettings, Point, Points, ValidField};
+use turb_lti_sim::NoiseSource;
+use turb_spectra::{
+    Component, LengthUnit, Model, Specification, Spectra, TurbulenceParams, ValidTurbulence,
+    VonKarmanConstant,
+};
+
+fn field(
+    model: Model,
+    params: TurbulenceParams,
+    points: Vec<Point>,
+    v: f64,
+    dt: f64,
+    n: usize,
+) -> ValidField {
+    let turbulence = ValidTurbulence { model, params, airspeed: v };
+    let noise = NoiseSource::new(11, "field-statistics");
+    ValidField::new(
+        turbulence,
+        Points::new(points).unwrap(),
+        (dt, n),
+        noise,
+        &FieldSettings::default(),
+    )
+    .unwrap()
+}
+
+/// Band means of `est` and `target` over bins with `lo <= w < hi` rad/s, and the count.
+fn band(freq_hz: &[f64], est: &[f64], target: &[f64], (lo, hi): (f64, f64)) -> (f64, f64, usize) {
+    let idx: Vec<usize> =
+        (0..freq_hz.len()).filter(|&k| (lo..hi).contains(&(2.0 * PI * freq_hz[k]))).collect();
+    let m = idx.len().max(1) as f64;
+    let e = idx.iter().map(|&k| est[k]).sum::<f64>() / m;
+    let t = idx.iter().map(|&k| target[k]).sum::<f64>() / m;
+    (e, t, idx.len())
+}
+
+/// `int_a^b h(w) dw` on a log grid (the spectra span decades).
+fn log_integral(h: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+    let n = 20_000;
+    let (la, lb) = (a.ln(), b.ln());
+    let d = (lb - la) / n as f64;
+    (0..=n)
+        .map(|k| {
+            let w = (la + k as f64 * d).exp();
+            (if k == 0 || k == n { 0.5 } else { 1.0 }) * h(w) * w
+        })
+        .sum::<f64>()
+        * d
+}
+
+#[test]
+fn one_point_has_the_mil_spectra_and_variance() {
+    let (v, dt, n) = (50.0, 0.05, 1 << 17);
+    let p = TurbulenceParams::low_altitude(
+        Specification::MilF8785C,
+        100.0,
+        25.3,
+        30.0,
+        LengthUnit::Feet,
+    )
+    .unwrap();
+    let mil = Spectra::new(Model::VonKarman, p).with_constant(VonKarmanConstant::Exact);
+    let f = field(Model::VonKarman, p, vec![Point::new("hub", [0.0; 3])], v, dt, n);
+    let rec = f.record(0).unwrap();
+    assert_eq!(rec.diagnostics, Diagnostics::default(), "one point is positive definite");
+    let welch = WelchParams::new(1.0 / dt).nperseg(2048).detrend(Detrend::None).check(n).unwrap();
+    let rel_var = welch.psd_relative_variance().unwrap();
+    let nyquist = PI / dt;
+    for (i, comp) in [Component::U, Component::V, Component::W].into_iter().enumerate() {
+        let x = rec.channel(0, i);
+        // the prediction against sigma^2 less the tail above Nyquist
+        let target = |w: f64| mil.temporal(comp, w, v).unwrap();
+        let tail = log_integral(target, nyquist, nyquist * 1e6);
+        let sigma2 = p.sigma()[i].powi(2);
+        let predicted = f.covariance(i, i, 0.0);
+        assert!(
+            (predicted - (sigma2 - tail)).abs() < 2e-3 * sigma2,
+            "{comp:?}: predicted {predicted}, sigma^2 - tail {}",
+            sigma2 - tail
+        );
+        // the sample variance within 5 standard errors
+        let sample = x.iter().map(|a| a * a).sum::<f64>() / n as f64;
+        let t = n as f64 * dt;
+        let se = (2.0 * PI / t * log_integral(|w| target(w).powi(2), 1e-6, nyquist)).sqrt();
+        assert!(
+            (sample - predicted).abs() < 5.0 * se,
+            "{comp:?}: variance {sample} vs {predicted} (se {se})"
+        );
+        // the Welch PSD in 1/5-decade bands, 0.1 to 40 rad/s
+        let est = welch.psd(&x).unwrap();
+        let per_rad: Vec<f64> = est.values.iter().map(|v| v / (2.0 * PI)).collect();
+        let theory: Vec<f64> = est.frequency_hz.iter().map(|f| target(2.0 * PI * f)).collect();
+        for j in 0..14 {
+            let lo = 0.1 * 10f64.powf(j as f64 / 5.0);
+            let (e, th, m) = band(&est.frequency_hz, &per_rad, &theory, (lo, lo * 10f64.powf(0.2)));
+            let bound = 5.0 * (rel_var / welch.independent_bins(m)).sqrt();
+            assert!(
+                (e / th - 1.0).abs() < bound,
+                "{comp:?} band from {lo:.3} rad/s: {e} vs {th} (bound {bound})"
+            );
+        }
+    }
+}
+
+/// `2 int_kn^inf Re G_ij(k1, d) dk1`: the part of `R_ij(d)` above the Nyquist wavenumber.
+fn tail(
+    f: &turb_field::isotropic::Isotropic,
+    kn: f64,
+    d: (f64, f64),
+    (i, j): (usize, usize),
+) -> f64 {
+    2.0 * log_integral(|k| f.cross_spectrum(k, d)[i][j].re, kn, kn * 1e6)
+}
+
+#[test]
+fn two_points_have_the_isotropic_correlations_and_cross_spectra() {
+    let (sigma, l, v, dt, n) = (5.0, 200.0, 60.0, 0.1, 1 << 16);
+    let lanes = 4;
+    let p = TurbulenceParams::isotropic(Specification::MilF8785C, sigma, l, 30.0, LengthUnit::Feet)
+        .unwrap();
+    let lateral = [0.1, 0.5, 1.0, 2.0];
+    let mut points = vec![Point::new("c", [0.0; 3])];
+    points.extend(lateral.iter().map(|r| Point::new(format!("y{r}"), [0.0, r * l, 0.0])));
+    points.push(Point::new("oblique", [0.0, 0.5 * l, 0.5 * l]));
+    points.push(Point::new("ahead", [v * 1.0, 0.0, 0.0]));
+    let f = field(Model::VonKarman, p, points.clone(), v, dt, n);
+    let iso = f.spectra().components()[0];
+    let c = f.channels();
+    let mut bufs = vec![vec![0.0; n * c]; lanes];
+    {
+        let mut stream = f.streams(0, lanes).unwrap();
+        let mut refs: Vec<&mut [f64]> = bufs.iter_mut().map(|b| b.as_mut_slice()).collect();
+        stream.fill_lanes(&mut refs).unwrap();
+    }
+    let chan = |lane: usize, ch: usize| -> Vec<f64> {
+        bufs[lane].iter().skip(ch).step_by(c).copied().collect()
+    };
+    let kn = PI / (dt * v);
+    let t_total = (n * lanes) as f64 * dt;
+    // the one-point two-sided spectra on a fine grid, for the standard errors
+    let mil = Spectra::new(Model::VonKarman, p).with_constant(VonKarmanConstant::Exact);
+    let two_sided = |comp: Component, w: f64| mil.temporal(comp, w, v).unwrap() / 2.0;
+    let comps = [Component::U, Component::V, Component::W];
+    let se = |i: usize, j: usize| {
+        let int = 2.0
+            * log_integral(
+                |w| 2.0 * two_sided(comps[i], w) * two_sided(comps[j], w),
+                1e-6,
+                PI / dt,
+            );
+        (2.0 * PI / t_total * int).sqrt()
+    };
+    let sample_cov = |p: usize, q: usize| -> f64 {
+        (0..lanes)
+            .map(|r| chan(r, p).iter().zip(chan(r, q)).map(|(a, b)| a * b).sum::<f64>())
+            .sum::<f64>()
+            / (n * lanes) as f64
+    };
+    for (a, point) in points.iter().enumerate().skip(1).take(lateral.len() + 1) {
+        let d = (point.offset[1], point.offset[2]);
+        for (i, j) in [(0, 0), (1, 1), (2, 2), (1, 2)] {
+            let oracle = iso.correlation(point.offset)[i][j] - tail(&iso, kn, d, (i, j));
+            let predicted = f.covariance(i, 3 * a + j, 0.0);
+            assert!(
+                (predicted - oracle).abs() < 2e-3 * sigma * sigma,
+                "{} ({i}, {j}): predicted {predicted}, closed form less tail {oracle}",
+                point.name
+            );
+            let sample = sample_cov(i, 3 * a + j);
+            let bound = 5.0 * se(i, j);
+            assert!(
+                (sample - oracle).abs() < bound,
+                "{} ({i}, {j}): sample covariance {sample} vs {oracle} (bound {bound})",
+                point.name
+            );
+        }
+    }
+    // cross-spectra of c and y0.5 (w with w, v with v) against S = G / V, by Welch
+    let welch = WelchParams::new(1.0 / dt).nperseg(1024).detrend(Detrend::None).check(n).unwrap();
+    let rel_var = welch.psd_relative_variance().unwrap();
+    for i in [0, 1, 2] {
+        let mut est = vec![Complex::new(0.0, 0.0); 513];
+        let mut freq = vec![];
+        for r in 0..lanes {
+            let s = welch.csd(&chan(r, i), &chan(r, 3 * 2 + i)).unwrap();
+            est.iter_mut().zip(&s.values).for_each(|(e, v)| *e += v / lanes as f64);
+            freq = s.frequency_hz;
+        }
+        let per_hz = |w: f64| 2.0 * 2.0 * PI * f.spectra().spectrum((0, i), (2, i), w);
+        let auto = |w: f64| 2.0 * 2.0 * PI * two_sided(comps[i], w);
+        for j in 0..10 {
+            let lo = 0.05 * 10f64.powf(j as f64 / 4.0);
+            let hi = lo * 10f64.powf(0.25);
+            let sel: Vec<usize> =
+                (0..freq.len()).filter(|&k| (lo..hi).contains(&(2.0 * PI * freq[k]))).collect();
+            let m = sel.len() as f64;
+            let e: Complex<f64> = sel.iter().map(|&k| est[k]).sum::<Complex<f64>>() / m;
+            let t: Complex<f64> =
+                sel.iter().map(|&k| per_hz(2.0 * PI * freq[k])).sum::<Complex<f64>>() / m;
+            let scale = sel.iter().map(|&k| auto(2.0 * PI * freq[k])).sum::<f64>() / m;
+            let bound =
+                5.0 * scale * (rel_var / (lanes as f64 * welch.independent_bins(sel.len()))).sqrt();
+            assert!(
+                (e - t).norm() < bound,
+                "S_(c {i}),(y0.5 {i}) from {lo:.3} rad/s: {e} vs {t} (bound {bound})"
+            );
+        }
+    }
+    // along the path: the point ahead leads by d_x / V = 1 s = 10 samples
+    let ahead = points.len() - 1;
+    for i in 0..3 {
+        let var = sample_cov(i, i);
+        let lagged = |lag: usize| -> f64 {
+            (0..lanes)
+                .map(|r| {
+                    let (x0, x1) = (chan(r, i), chan(r, 3 * ahead + i));
+                    (0..n - lag).map(|k| x1[k] * x0[k + lag]).sum::<f64>() / (n - lag) as f64
+                })
+                .sum::<f64>()
+                / lanes as f64
+        };
+        let (before, at, after) = (lagged(9), lagged(10), lagged(11));
+        // the cross-fade's factor at 1 s in a block of T_b s is at least cos(pi / T_b)
+        let floor = (PI * 1.0 / (f.block() as f64 * dt)).cos();
+        assert!(at / var > floor - 1e-3, "component {i}: correlation at the delay {}", at / var);
+        assert!(at > before && at > after, "component {i}: the peak is at the delay");
+    }
+}
