@@ -32,7 +32,6 @@ use faer::{Mat, c64};
 
 /// The spatial coherence of the field.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum CoherenceModel {
@@ -44,6 +43,12 @@ pub enum CoherenceModel {
     /// Davenport: `exp(-C f r / V)`, `C` the decay.
     Davenport,
 }
+
+turb_names::names!(CoherenceModel, "coherence", {
+    Isotropic => "isotropic",
+    Iec => "iec",
+    Davenport => "davenport",
+});
 
 /// How the channels group into mutually correlated blocks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

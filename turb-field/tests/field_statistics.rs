@@ -249,3 +249,34 @@ fn two_points_have_the_isotropic_correlations_and_cross_spectra() {
         assert!(at > before && at > after, "component {i}: the peak is at the delay");
     }
 }
+
+#[test]
+fn one_point_predicts_the_variance_turb_gust_fft_predicts() {
+    // both Riemann sums of one spectrum below Nyquist (the field's with a = L / c exactly, the
+    // gust's with the specification's 1.339: 1e-4 apart) on different grids; the gust's FFT
+    // leaves out the DC bin, [0, dw / 2) of the one-sided spectrum, which the field keeps
+    let p = TurbulenceParams::low_altitude(
+        Specification::MilF8785C,
+        100.0,
+        25.3,
+        30.0,
+        LengthUnit::Feet,
+    )
+    .unwrap();
+    let (v, dt, n) = (50.0, 0.05, 1 << 16);
+    for model in [Model::Dryden, Model::VonKarman] {
+        let f = field(model, p, vec![Point::new("hub", [0.0; 3])], v, dt, 10);
+        let gust = turb_filters::GustConfig::new(model, p, v, dt)
+            .method(turb_filters::Method::Fft)
+            .check()
+            .unwrap();
+        let predicted = gust.predicted_variance(n).unwrap();
+        let mil = Spectra::new(model, p);
+        let dc_bin = PI / (n as f64 * dt);
+        for (i, comp) in [Component::U, Component::V, Component::W].into_iter().enumerate() {
+            let ours = f.covariance(i, i, 0.0);
+            let theirs = predicted[i] + mil.temporal(comp, 0.0, v).unwrap() * dc_bin;
+            assert!((ours / theirs - 1.0).abs() < 1e-3, "{model:?} {comp:?}: {ours} vs {theirs}");
+        }
+    }
+}

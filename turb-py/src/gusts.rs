@@ -38,6 +38,13 @@ pub struct Turbulence {
     airspeed: f64,
 }
 
+impl Turbulence {
+    /// The checked turbulence (model, parameters, airspeed) this description holds.
+    pub fn valid(&self) -> ValidTurbulence {
+        ValidTurbulence { model: self.model, params: self.params, airspeed: self.airspeed }
+    }
+}
+
 #[pymethods]
 impl Turbulence {
     #[new]

@@ -2,7 +2,7 @@
 //!
 //! PyO3 bindings of the `turb` facade and `turb-study` (never the command line): MIL-F-8785C
 //! / MIL-HDBK-1797 Dryden and von Karman turbulence ([`gusts`]), SciPy-compatible spectral
-//! analysis ([`signal`]) and LTI ([`lti`]), vehicles, CETI and ADE ([`vehicles`]) and
+//! analysis ([`signal`]), correlated fields over many points ([`field`]) and LTI ([`lti`]), vehicles, CETI and ADE ([`vehicles`]) and
 //! scenario studies ([`study`]). numpy arrays in and out; arrays the toolkit computes are
 //! handed to numpy without a copy where the layout allows (a `Vec` becomes the array's
 //! buffer); long work runs without the GIL. Errors raise `ValueError` (bad input) or
@@ -14,6 +14,7 @@
 pub mod arrays;
 pub mod ensemble;
 pub mod errors;
+pub mod field;
 pub mod gusts;
 pub mod interrupt;
 pub mod limits;
@@ -38,6 +39,7 @@ fn _turb(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<vehicles::Vehicle>()?;
     m.add_class::<wind::WindConfig>()?;
     m.add_class::<wind::WindEnvironment>()?;
+    m.add_function(wrap_pyfunction!(field::field, m)?)?;
     m.add_function(wrap_pyfunction!(signal::welch, m)?)?;
     m.add_function(wrap_pyfunction!(signal::csd, m)?)?;
     m.add_function(wrap_pyfunction!(signal::coherence, m)?)?;

@@ -1,7 +1,7 @@
 """turb: atmospheric turbulence for rotorcraft and UAM flight simulation.
 
 MIL-F-8785C / MIL-HDBK-1797 Dryden and von Karman turbulence (records, streams, spectra,
-predicted variances), spectral analysis and LTI with SciPy's names, defaults and layouts
+predicted variances, correlated fields over many points), spectral analysis and LTI with SciPy's names, defaults and layouts
 (``welch``, ``csd``, ``coherence``, ``c2d``, ``lsim``), linear vehicle models, the CETI
 control-equivalent turbulence models and their atmospheric disturbance equivalents (ADE),
 and whole scenario studies. The numbers are those of the ``turb`` command line with the same
@@ -20,6 +20,7 @@ from __future__ import annotations
 from . import _turb
 from ._ceti_ade import CETI_MODELS, ade, ceti, iris_ade
 from ._ensemble import ensemble
+from ._field import field
 from ._gusts import GustGenerator, gust, gust_config, turbulence
 from ._lti import c2d, lsim
 from ._spectra import coherence, csd, predicted_variance, spectrum, welch
@@ -40,6 +41,7 @@ __all__ = [
     "turbulence",
     "gust_config",
     "gust",
+    "field",
     "spectrum",
     "predicted_variance",
     "welch",

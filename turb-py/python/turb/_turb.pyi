@@ -188,6 +188,19 @@ class Vehicle:
         """(closed loop by attitude command / attitude hold, gain K (m, n)), delta = -K x."""
     def to_json(self) -> str: ...
 
+def field(
+    turbulence: Turbulence,
+    points: list[tuple[str, float, float, float]],
+    *,
+    dt: float,
+    duration: float,
+    seed: int = 0,
+    coherence: str = "isotropic",
+    decay: float = 7.0,
+    block: Optional[float] = None,
+    realization: int = 0,
+    common_noise: Optional[str] = None,
+) -> tuple[_F64, _F64]: ...
 def welch(x: _F64, options: Any) -> tuple[_F64, _F64]: ...
 def csd(x: _F64, y: _F64, options: Any) -> tuple[_F64, npt.NDArray[np.complex128]]: ...
 def coherence(x: _F64, y: _F64, options: Any) -> tuple[_F64, _F64]: ...
