@@ -111,6 +111,14 @@ fn base(sub: &str) -> Vec<&'static str> {
         "gust" => {
             return [&common::SMALL_GUST[1..], &["5", "-o", "out.csv"]].concat();
         }
+        "field" => {
+            return [
+                &["--points", "points.csv"],
+                &common::SMALL_GUST[1..],
+                &["5", "-o", "out.csv"],
+            ]
+            .concat();
+        }
         "wind" => &[
             "--trajectory",
             "traj.csv",
@@ -182,6 +190,7 @@ const INPUTS: &[&str] = &[
     "u.csv",
     "gusts.csv",
     "traj.csv",
+    "points.csv",
     "model.json",
     "small.toml",
     "missing.csv",
@@ -293,6 +302,7 @@ fn fixture(d: &Path) {
     w("u.csv", &u);
     w("gusts.csv", &gusts);
     w("traj.csv", &traj);
+    w("points.csv", "name,x,y,z\nfr,3,3,0\nrl,-3,-3,0\nfl,3,-3,0\nrr,-3,3,0\n");
     w("model.json", r#"{"a": [[-1.0]], "b": [[1.0]], "c": [[1.0]], "d": [[0.0]]}"#);
     w("small.toml", &common::SMALL_SCENARIO.replace("DURATION", "2.0"));
     w("victim.txt", "precious\n");

@@ -76,3 +76,56 @@ pub fn gamma(x: f64) -> f64 {
     let s: f64 = G[0] + (1..9).map(|i| G[i] / (x + i as f64)).sum::<f64>();
     (2.0 * PI).sqrt() * t.powf(x + 0.5) * (-t).exp() * s
 }
+
+/// Nodes of [`KTable`]: `t` up to 40 (enough for `x` down to about `1e-15`).
+const TABLE_NODES: usize = 201;
+
+/// [`bessel_k_orders`] for three fixed orders with the nodes' `cosh t - 1` and
+/// `cosh(nu t)` tabulated at the fixed step [`STEP`] (used for `x < (0.7 / STEP)^2`, where
+/// that step applies): one exponential per node instead of four hyperbolic functions. The
+/// same sums, in the same order, as [`bessel_k_orders`].
+#[derive(Debug, Clone)]
+pub struct KTable {
+    orders: [f64; 3],
+    nu_max: f64,
+    nodes: Vec<[f64; 4]>,
+}
+
+impl KTable {
+    /// The table of `orders`.
+    pub fn new(orders: [f64; 3]) -> Self {
+        let nodes = (0..TABLE_NODES)
+            .map(|k| {
+                let t = k as f64 * STEP;
+                [
+                    t.cosh() - 1.0,
+                    (orders[0] * t).cosh(),
+                    (orders[1] * t).cosh(),
+                    (orders[2] * t).cosh(),
+                ]
+            })
+            .collect();
+        let nu_max = orders.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        Self { orders, nu_max, nodes }
+    }
+
+    /// `[K_nu(x) for nu in orders]`, `x > 0` finite (else NaN).
+    pub fn eval(&self, x: f64) -> [f64; 3] {
+        if !(x > 0.0 && x.is_finite()) || x >= (0.7 / STEP).powi(2) {
+            return bessel_k_orders(self.orders, x);
+        }
+        let mut sum = [0.0; 3];
+        for (k, node) in self.nodes.iter().enumerate() {
+            let e = x * node[0];
+            if e - self.nu_max * (k as f64 * STEP) > CUTOFF {
+                let scale = STEP * (-x).exp();
+                return sum.map(|s| s * scale);
+            }
+            let w = if k == 0 { 0.5 } else { 1.0 } * (-e).exp();
+            for (s, c) in sum.iter_mut().zip(&node[1..]) {
+                *s += w * c;
+            }
+        }
+        bessel_k_orders(self.orders, x) // beyond the table: x below about 1e-15
+    }
+}

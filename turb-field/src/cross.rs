@@ -27,7 +27,7 @@
 //! `Phi_i(w) = G_ii(w / V, 0) / V` is the two-sided MIL-F-8785C spectrum of component `i`
 //! (von Karman with `a = L / c` exactly, `c` of [`crate::isotropic::VON_KARMAN_C`]).
 
-use crate::isotropic::Isotropic;
+use crate::isotropic::{Isotropic, Wavenumber};
 use faer::{Mat, c64};
 
 /// The spatial coherence of the field.
@@ -116,46 +116,112 @@ impl CrossSpectra {
         }
     }
 
-    /// The two-sided temporal cross-spectrum `S_(a i),(b j)(w)` (module docs) at `w >= 0`
-    /// rad/s, (length/s)^2 per rad/s; zero between components in the per-component layout.
-    pub fn spectrum(&self, (a, i): (usize, usize), (b, j): (usize, usize), w: f64) -> c64 {
-        if self.layout == Layout::PerComponent && i != j {
-            return c64::new(0.0, 0.0);
-        }
-        let (k1, d) = (w / self.airspeed, self.separation(a, b));
-        let phase = c64::from_polar(1.0 / self.airspeed, k1 * d[0]);
-        match (self.layout, self.coherence) {
-            (Layout::Tensor, _) => {
-                self.components[0].cross_spectrum(k1, (d[1], d[2]))[i][j] * phase
-            }
-            (_, CoherenceModel::Isotropic) => {
-                self.components[i].cross_spectrum(k1, (d[1], d[2]))[i][i] * phase
-            }
-            (_, model) => {
-                let r = d[1].hypot(d[2]);
-                let f_r_v = w / (2.0 * std::f64::consts::PI) * r / self.airspeed;
-                let coh = match model {
-                    CoherenceModel::Iec => {
-                        let lc = self.components[0].length();
-                        (-12.0 * (f_r_v.powi(2) + (0.12 * r / lc).powi(2)).sqrt()).exp()
-                    }
-                    _ => (-self.decay * f_r_v).exp(),
-                };
-                self.components[i].cross_spectrum(k1, (0.0, 0.0))[i][i] * phase * coh
+    /// Whether the three components share one coherence matrix (IEC, Davenport): the
+    /// synthesis then factors it once per frequency and scales it by each component's
+    /// spectrum.
+    pub fn shared_coherence(&self) -> bool {
+        self.layout == Layout::PerComponent && self.coherence != CoherenceModel::Isotropic
+    }
+
+    /// Whether the matrices the synthesis factors are real: every point at one `x` (no
+    /// delays) and no cross-component terms (the imaginary `G_12`, `G_13`).
+    pub fn real(&self) -> bool {
+        let x0 = self.offsets.first().map_or(0.0, |o| o[0]);
+        self.layout == Layout::PerComponent && self.offsets.iter().all(|o| o[0] == x0)
+    }
+
+    /// The two-sided one-point spectrum `Phi_i(w) / 2` of component `i` at `w` rad/s,
+    /// (length/s)^2 per rad/s.
+    pub fn one_point(&self, i: usize, w: f64) -> f64 {
+        self.components[i].at(w / self.airspeed).one_point(i) / self.airspeed
+    }
+
+    /// Fills `m` (`N x N`) with the conjugate of the shared coherence with its delays,
+    /// `coh_ab(w) e^{i w d_x / V}` (IEC or Davenport): `S` of component `i` is `Phi_i / 2`
+    /// times it.
+    pub fn fill_coherence(&self, w: f64, m: &mut Mat<c64>) {
+        let n = self.offsets.len();
+        for a in 0..n {
+            for b in a..n {
+                let s = self.coherence_between(a, b, w);
+                m[(a, b)] = s.conj();
+                m[(b, a)] = s;
             }
         }
     }
 
+    /// `coh_ab(w) e^{i w d_x / V}` of the IEC or Davenport coherence.
+    fn coherence_between(&self, a: usize, b: usize, w: f64) -> c64 {
+        let d = self.separation(a, b);
+        let phase = if d[0] == 0.0 {
+            c64::new(1.0, 0.0)
+        } else {
+            c64::from_polar(1.0, w / self.airspeed * d[0])
+        };
+        let r = (d[1] * d[1] + d[2] * d[2]).sqrt();
+        let f_r_v = w / (2.0 * std::f64::consts::PI) * r / self.airspeed;
+        let coh = match self.coherence {
+            CoherenceModel::Iec => {
+                let lc = self.components[0].length();
+                (-12.0 * (f_r_v.powi(2) + (0.12 * r / lc).powi(2)).sqrt()).exp()
+            }
+            _ => (-self.decay * f_r_v).exp(),
+        };
+        phase * coh
+    }
+
+    /// The two-sided temporal cross-spectrum `S_(a i),(b j)(w)` (module docs) at `w >= 0`
+    /// rad/s, (length/s)^2 per rad/s; zero between components in the per-component layout.
+    pub fn spectrum(&self, (a, i): (usize, usize), (b, j): (usize, usize), w: f64) -> c64 {
+        let k1 = w / self.airspeed;
+        match self.layout {
+            Layout::Tensor => {
+                let d = self.separation(a, b);
+                self.components[0].at(k1).tensor((d[1], d[2]))[i][j] * self.delay(k1, d[0])
+            }
+            Layout::PerComponent if i != j => c64::new(0.0, 0.0),
+            Layout::PerComponent => {
+                let wn = self.components[i].at(k1);
+                self.same_component(&wn, (i, wn.one_point(i)), (a, b), w)
+            }
+        }
+    }
+
+    /// `S_(a i),(b i)(w)` in the per-component layout, `auto` the one-point `G_ii(k1, 0)`.
+    fn same_component(
+        &self,
+        wn: &Wavenumber,
+        (i, auto): (usize, f64),
+        (a, b): (usize, usize),
+        w: f64,
+    ) -> c64 {
+        if self.coherence == CoherenceModel::Isotropic {
+            let d = self.separation(a, b);
+            return wn.tensor((d[1], d[2]))[i][i] * self.delay(w / self.airspeed, d[0]);
+        }
+        self.coherence_between(a, b, w) * (auto / self.airspeed)
+    }
+
+    /// `e^{i k1 d_x} / V`: the delay of a separation along the path, and the `1 / V` of
+    /// the temporal spectrum.
+    fn delay(&self, k1: f64, dx: f64) -> c64 {
+        c64::from_polar(1.0 / self.airspeed, k1 * dx)
+    }
+
     /// Fills `m` (square, the size of group `group`) with `conj(S(w))` over the group's
     /// channels: the matrix the synthesis factors (`E[X X^H] = dw conj(S)` for the inverse
-    /// real FFT's coefficients, see [`crate::synthesis`]).
+    /// real FFT's coefficients, see [`crate::synthesis`]). The `k1` terms are computed once.
     pub fn fill(&self, group: &[usize], w: f64, m: &mut Mat<c64>) {
+        let k1 = w / self.airspeed;
         match self.layout {
-            Layout::Tensor => self.fill_tensor(w, m),
+            Layout::Tensor => self.fill_tensor(&self.components[0].at(k1), k1, m),
             Layout::PerComponent => {
+                let i = group.first().map_or(0, |c| c % 3);
+                let wn = self.components[i].at(k1);
+                let auto = wn.one_point(i);
                 for (p, &ca) in group.iter().enumerate() {
                     for (q, &cb) in group.iter().enumerate().skip(p) {
-                        let s = self.spectrum((ca / 3, ca % 3), (cb / 3, cb % 3), w);
+                        let s = self.same_component(&wn, (i, auto), (ca / 3, cb / 3), w);
                         m[(p, q)] = s.conj();
                         m[(q, p)] = s;
                     }
@@ -165,14 +231,13 @@ impl CrossSpectra {
     }
 
     /// The tensor layout: one `G` per pair of points gives its nine entries.
-    fn fill_tensor(&self, w: f64, m: &mut Mat<c64>) {
-        let k1 = w / self.airspeed;
+    fn fill_tensor(&self, wn: &Wavenumber, k1: f64, m: &mut Mat<c64>) {
         let n = self.offsets.len();
         for a in 0..n {
             for b in a..n {
                 let d = self.separation(a, b);
-                let phase = c64::from_polar(1.0 / self.airspeed, k1 * d[0]);
-                let g = self.components[0].cross_spectrum(k1, (d[1], d[2]));
+                let phase = self.delay(k1, d[0]);
+                let g = wn.tensor((d[1], d[2]));
                 for (i, row) in g.iter().enumerate() {
                     for (j, gij) in row.iter().enumerate() {
                         let s = gij * phase;

@@ -5,12 +5,16 @@ use crate::cross::{CoherenceModel, CrossSpectra, Layout};
 use crate::error::{Result, filled};
 use crate::isotropic::Isotropic;
 use crate::points::{Point, Points};
-use crate::synthesis::{Diagnostics, blocks, default_block};
+use crate::synthesis::{BinFactors, Diagnostics, blocks, default_block, factor_bytes, factors};
 use rand_pcg::Pcg64;
 use turb_lti_sim::{NoiseOptions, NoiseSource};
 use turb_names::{InvalidParameter, Params, positive};
 use turb_output::RecordOptions;
 use turb_spectra::{Specification, TurbulenceOptions, ValidTurbulence};
+
+/// The largest factor cache a stream keeps (bytes): below it the factors of every
+/// frequency are computed once and every block after the first only applies them.
+pub const FACTOR_CACHE_BYTES: f64 = 256.0 * 1024.0 * 1024.0;
 
 /// The noise stream tag of `turb field`.
 pub const FIELD_STREAM: &str = "field";
@@ -83,13 +87,18 @@ pub struct ValidField {
     dt: f64,
     samples: usize,
     block: usize,
+    /// The record is one block's first samples (it fits with a margin), not a stream.
+    whole: bool,
     noise: NoiseSource,
 }
 
 impl ValidField {
     /// The field of `turbulence` at `points`, `samples` samples at `dt` s, drawing `noise`.
     /// The airspeed must be > 0 (a frozen field needs motion through the air), the decay
-    /// > 0, the block (s) > 0 and at least 8 steps.
+    /// positive, the block (s) positive and at least 8 steps. Without a block, a record that fits in
+    /// the default block with a margin of 8 correlation times is made whole from one block
+    /// ([`ValidField::is_whole`]); otherwise, and always with a block given, it is the
+    /// overlap-add stream.
     pub fn new(
         turbulence: ValidTurbulence,
         points: Points,
@@ -104,21 +113,44 @@ impl ValidField {
         let (sigma, length) = (p.sigma(), p.length());
         let components = [0, 1, 2].map(|i| Isotropic::new(turbulence.model, sigma[i], length[i]));
         let a_max = components.iter().map(Isotropic::a).fold(0.0, f64::max);
-        let block = match settings.block {
-            None => default_block((a_max + points.longitudinal_extent()) / airspeed, dt),
+        let correlation_s = (a_max + points.longitudinal_extent()) / airspeed;
+        let (block, whole) = match settings.block {
+            None => Self::default_grid(correlation_s, dt, samples),
             Some(b) => {
                 let steps = positive("block", b)? / dt;
                 if !(8.0..=(1u64 << 40) as f64).contains(&steps) {
                     let need = format!("between 8 steps and 2^40 steps of dt {dt} s");
                     return Err(InvalidParameter::new("block", need, b).into());
                 }
-                (steps.round() as usize).next_power_of_two()
+                ((steps.round() as usize).next_power_of_two(), false)
             }
         };
         let offsets = points.as_slice().iter().map(|p| p.offset).collect();
         let spectra =
             CrossSpectra::new(offsets, components, (settings.coherence, settings.decay), airspeed);
-        Ok(Self { points, spectra, dt, samples, block, noise })
+        Ok(Self { points, spectra, dt, samples, block, whole, noise })
+    }
+
+    /// The block and whether the record is made whole from it: a record that fits in the
+    /// default block ([`default_block`]) with a margin of 8 correlation times is the first
+    /// samples of one block of the power of two at least that long (no cross-fade; the wrap
+    /// adds `R(T_b - tau)`, `T_b - tau` at least 8 correlation times); a longer one is the
+    /// overlap-add stream of default blocks.
+    fn default_grid(correlation_s: f64, dt: f64, samples: usize) -> (usize, bool) {
+        let default = default_block(correlation_s, dt);
+        let margin = (8.0 * correlation_s / dt).ceil();
+        let want = samples as f64 + margin;
+        if want <= default as f64 {
+            ((want as usize).next_power_of_two().max(64), true)
+        } else {
+            (default, false)
+        }
+    }
+
+    /// Whether the record is one block's first samples (see [`ValidField::new`]'s grid)
+    /// rather than the overlap-add stream.
+    pub fn is_whole(&self) -> bool {
+        self.whole
     }
 
     /// The points.
@@ -164,17 +196,26 @@ impl ValidField {
         sum * dw
     }
 
-    /// Bytes a stream holds: two blocks (8 B per sample and channel), the noise and
-    /// coefficients of one (16 B per bin), the FFT scratch, and per thread the factors
-    /// (16 B per matrix entry, twice).
+    /// Whether a stream keeps the factors of every frequency: a stream of more than one
+    /// block whose factors take at most [`FACTOR_CACHE_BYTES`].
+    pub fn caches_factors(&self) -> bool {
+        !self.whole && factor_bytes(&self.spectra, self.block) <= FACTOR_CACHE_BYTES
+    }
+
+    /// Bytes a stream holds: two blocks and the one being made (8 B per sample and
+    /// channel), its noise and coefficients (8 B per sample and channel), the FFT scratch,
+    /// per thread a frequency's matrices and factors (16 B per entry, twice), and the factor
+    /// cache where kept.
     pub fn stream_bytes(&self) -> f64 {
         let (c, n) = (self.channels() as f64, self.block as f64);
-        let group: f64 = match self.spectra.layout() {
+        let entries: f64 = match self.spectra.layout() {
             Layout::Tensor => c * c,
             Layout::PerComponent => c * c / 3.0,
         };
         let threads = rayon::current_num_threads() as f64;
-        c * n * (2.0 * 8.0 + 8.0 + 8.0) + n * 24.0 + threads * group * 32.0
+        let cache =
+            if self.caches_factors() { factor_bytes(&self.spectra, self.block) } else { 0.0 };
+        c * n * (3.0 * 8.0 + 8.0) + n * 24.0 + threads * entries * 32.0 + cache
     }
 
     /// The stream of realization `realization` (0 for a single run): channel `c` draws the
@@ -239,8 +280,8 @@ impl FieldRecord {
     }
 }
 
-/// Realizations of a field streamed in frames (synthesis module docs): the overlap-add of
-/// independent blocks, two blocks in memory.
+/// Realizations of a field in frames (synthesis module docs): the overlap-add of
+/// independent blocks, two blocks in memory, or a record made whole from one block.
 pub struct FieldStream<'a> {
     field: &'a ValidField,
     rngs: Vec<Vec<Pcg64>>,
@@ -250,15 +291,22 @@ pub struct FieldStream<'a> {
     /// Position in the overlap, `0 .. n_b / 2`.
     pos: usize,
     diagnostics: Diagnostics,
+    /// The factors of every bin, where they fit [`FACTOR_CACHE_BYTES`].
+    cache: Option<Vec<BinFactors>>,
 }
 
 impl<'a> FieldStream<'a> {
     fn new(field: &'a ValidField, mut rngs: Vec<Vec<Pcg64>>) -> Result<Self> {
-        let mut diagnostics = Diagnostics::default();
         let grid = (field.block, field.dt);
-        let current = blocks(&field.spectra, grid, &mut rngs, &mut diagnostics)?;
-        let next = blocks(&field.spectra, grid, &mut rngs, &mut diagnostics)?;
-        Ok(Self { field, rngs, current, next, pos: 0, diagnostics })
+        let cache =
+            if field.caches_factors() { Some(factors(&field.spectra, grid)?) } else { None };
+        let (current, diagnostics) = blocks(&field.spectra, grid, &mut rngs, cache.as_deref())?;
+        let next = if field.whole {
+            Vec::new()
+        } else {
+            blocks(&field.spectra, grid, &mut rngs, cache.as_deref())?.0
+        };
+        Ok(Self { field, rngs, current, next, pos: 0, diagnostics, cache })
     }
 
     /// What the factorizations have met so far.
@@ -288,6 +336,9 @@ impl<'a> FieldStream<'a> {
             let need = format!("{} buffers of one length, a multiple of {c}", self.rngs.len());
             return Err(InvalidParameter::new("outs", need, got).into());
         }
+        if self.field.whole {
+            return self.fill_whole(outs, frames);
+        }
         for m in 0..frames {
             if self.pos == hop {
                 self.advance()?;
@@ -306,9 +357,30 @@ impl<'a> FieldStream<'a> {
         Ok(())
     }
 
+    /// A record made whole: the block's samples in order, at most the record's.
+    fn fill_whole(&mut self, outs: &mut [&mut [f64]], frames: usize) -> Result<()> {
+        let (c, n_b) = (self.field.channels(), self.field.block);
+        if self.pos + frames > self.field.samples {
+            let need = format!(
+                "at most the record's {} samples (made whole from one block)",
+                self.field.samples
+            );
+            return Err(InvalidParameter::new("frames", need, self.pos + frames).into());
+        }
+        for (out, cur) in outs.iter_mut().zip(&self.current) {
+            for m in 0..frames {
+                for ch in 0..c {
+                    out[m * c + ch] = cur[ch * n_b + self.pos + m];
+                }
+            }
+        }
+        self.pos += frames;
+        Ok(())
+    }
+
     fn advance(&mut self) -> Result<()> {
         let grid = (self.field.block, self.field.dt);
-        let fresh = blocks(&self.field.spectra, grid, &mut self.rngs, &mut self.diagnostics)?;
+        let (fresh, _) = blocks(&self.field.spectra, grid, &mut self.rngs, self.cache.as_deref())?;
         self.current = std::mem::replace(&mut self.next, fresh);
         self.pos = 0;
         Ok(())

@@ -38,14 +38,63 @@
 //! and `G_22 = G_33` half its `Phi_v`: one point of the field is today's spectra. The tests
 //! check `G` against a 2-D quadrature of `Phi_ij` and `f`, `g` against their integrals.
 
-use crate::bessel::{bessel_k_orders, gamma};
+use crate::bessel::{KTable, bessel_k_orders, gamma};
 use num_complex::Complex;
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 use turb_spectra::Model;
 
 /// `c = Gamma(1/2) Gamma(5/6) / Gamma(1/3) = 0.746834`: the von Karman `a = L / c`, the
 /// inverse of turb-spectra's exact constant.
 pub const VON_KARMAN_C: f64 = 1.0 / turb_spectra::VON_KARMAN_A_EXACT;
+
+/// The Bessel tables of the two models' orders `mu, mu - 1, mu - 2`.
+static DRYDEN: OnceLock<KTable> = OnceLock::new();
+static VON_KARMAN: OnceLock<KTable> = OnceLock::new();
+
+/// The `k1` terms of an isotropic field's cross-spectrum ([`Isotropic::at`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Wavenumber<'a> {
+    k1: f64,
+    c: f64,
+    mu: f64,
+    amp: f64,
+    /// `Psi_mu(0)`, `Psi_(mu-1)(0)`.
+    zero: (f64, f64),
+    table: &'a KTable,
+}
+
+impl Wavenumber<'_> {
+    /// `G_ij(k1, (d_y, d_z))` (module docs).
+    pub fn tensor(&self, (dy, dz): (f64, f64)) -> [[Complex<f64>; 3]; 3] {
+        let (k1, c, mu) = (self.k1, self.c, self.mu);
+        let rho2 = dy * dy + dz * dz;
+        // Psi_mu, Psi_(mu-1), and c^2 Psi_(mu-2) (the last multiplies separations squared)
+        let (p0, p1, p2) = if rho2 == 0.0 {
+            (self.zero.0, self.zero.1, 0.0)
+        } else {
+            let rho = rho2.sqrt();
+            let [k0, k1b, k2] = self.table.eval(c * rho);
+            (rho.powf(mu) * k0, rho.powf(mu - 1.0) * k1b, c * c * rho.powf(mu - 2.0) * k2)
+        };
+        let re = |v: f64| Complex::new(self.amp * v, 0.0);
+        let im = |v: f64| Complex::new(0.0, self.amp * v);
+        let g11 = re(2.0 * c * p1 - rho2 * p2);
+        let g22 = re(k1 * k1 * p0 + c * p1 - dz * dz * p2);
+        let g33 = re(k1 * k1 * p0 + c * p1 - dy * dy * p2);
+        let g23 = re(dy * dz * p2);
+        let g12 = im(-c * k1 * dy * p1);
+        let g13 = im(-c * k1 * dz * p1);
+        [[g11, g12, g13], [g12, g22, g23], [g13, g23, g33]]
+    }
+
+    /// `G_ii(k1, 0)`, the two-sided one-point spectrum of component `i` per rad/length.
+    pub fn one_point(&self, i: usize) -> f64 {
+        let (k1, c) = (self.k1, self.c);
+        let (p0, p1) = self.zero;
+        self.amp * if i == 0 { 2.0 * c * p1 } else { k1 * k1 * p0 + c * p1 }
+    }
+}
 
 /// An isotropic field of one model, one intensity and one scale length.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -129,32 +178,25 @@ impl Isotropic {
 
     /// The cross-spectrum `G_ij(k1, d)` (module docs) at wavenumber `k1` (rad/length, either
     /// sign) and separation `(d_y, d_z)` across the flow (length): two-sided, (length/s)^2 per
-    /// rad/length.
-    pub fn cross_spectrum(&self, k1: f64, (dy, dz): (f64, f64)) -> [[Complex<f64>; 3]; 3] {
-        let beta2 = 1.0 + (self.a * k1).powi(2);
-        let beta = beta2.sqrt();
+    /// rad/length. For many separations at one `k1`, [`Isotropic::at`] once.
+    pub fn cross_spectrum(&self, k1: f64, d: (f64, f64)) -> [[Complex<f64>; 3]; 3] {
+        self.at(k1).tensor(d)
+    }
+
+    /// The terms of `G` that depend on `k1` only.
+    pub fn at(&self, k1: f64) -> Wavenumber<'_> {
+        let beta = (1.0 + (self.a * k1).powi(2)).sqrt();
         let c = beta / self.a;
         let mu = self.nu - 1.0;
         let amp = self.amp * self.a.powf(4.0 - self.nu) * (2.0 * beta).powf(1.0 - self.nu);
-        let rho2 = dy * dy + dz * dz;
-        // Psi_mu, Psi_(mu-1), and c^2 Psi_(mu-2) (the last multiplies separations squared)
-        let (p0, p1, p2) = if rho2 == 0.0 {
-            let at_zero = |m: f64| gamma(m) * 2f64.powf(m - 1.0) * c.powf(-m);
-            (at_zero(mu), at_zero(mu - 1.0), 0.0)
-        } else {
-            let rho = rho2.sqrt();
-            let [k0, k1b, k2] = bessel_k_orders([mu, mu - 1.0, mu - 2.0], c * rho);
-            (rho.powf(mu) * k0, rho.powf(mu - 1.0) * k1b, c * c * rho.powf(mu - 2.0) * k2)
+        let at_zero = |m: f64| gamma(m) * 2f64.powf(m - 1.0) * c.powf(-m);
+        let table = match self.model {
+            Model::Dryden => DRYDEN.get_or_init(|| KTable::new([2.0, 1.0, 0.0])),
+            Model::VonKarman => {
+                VON_KARMAN.get_or_init(|| KTable::new([11.0 / 6.0, 5.0 / 6.0, -1.0 / 6.0]))
+            }
         };
-        let re = |v: f64| Complex::new(amp * v, 0.0);
-        let im = |v: f64| Complex::new(0.0, amp * v);
-        let g11 = re(2.0 * c * p1 - rho2 * p2);
-        let g22 = re(k1 * k1 * p0 + c * p1 - dz * dz * p2);
-        let g33 = re(k1 * k1 * p0 + c * p1 - dy * dy * p2);
-        let g23 = re(dy * dz * p2);
-        let g12 = im(-c * k1 * dy * p1);
-        let g13 = im(-c * k1 * dz * p1);
-        [[g11, g12, g13], [g12, g22, g23], [g13, g23, g33]]
+        Wavenumber { k1, c, mu, amp, zero: (at_zero(mu), at_zero(mu - 1.0)), table }
     }
 
     /// The one-sided spectrum of component `axis` (0 u, 1 v, 2 w) along the flow at `k1`

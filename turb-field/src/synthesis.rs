@@ -36,8 +36,9 @@ use std::f64::consts::{FRAC_1_SQRT_2, PI};
 /// What the factorizations of one block met.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Diagnostics {
-    /// Frequency bins (of all blocks so far) whose cross-spectral matrix was not positive
-    /// definite to Cholesky and was factored by eigendecomposition.
+    /// Frequency bins of the block grid whose cross-spectral matrix was not positive
+    /// definite to Cholesky and was factored by eigendecomposition (every block has the
+    /// same grid, so the same bins).
     pub semidefinite_bins: usize,
     /// The most negative eigenvalue met there, relative to that matrix's largest (0 if none;
     /// set to zero in the factor).
@@ -45,7 +46,9 @@ pub struct Diagnostics {
 }
 
 impl Diagnostics {
-    fn merge(&mut self, other: Option<f64>) {
+    /// Counts a bin whose factor needed the eigendecomposition (`Some` most negative
+    /// relative eigenvalue).
+    pub fn merge(&mut self, other: Option<f64>) {
         if let Some(neg) = other {
             self.semidefinite_bins += 1;
             self.most_negative = self.most_negative.min(neg);
@@ -60,14 +63,89 @@ pub fn default_block(correlation_time_s: f64, dt_s: f64) -> usize {
     if want >= (1u64 << 62) as f64 { usize::MAX } else { (want as usize).next_power_of_two() }
 }
 
+/// A factor `H` of one matrix: real where the matrix is ([`CrossSpectra::real`]; a quarter
+/// of the complex work), lower triangular (Cholesky) or full (eigendecomposition).
+#[derive(Debug, Clone)]
+enum Factor {
+    Real(Mat<f64>, bool),
+    Complex(Mat<c64>, bool),
+}
+
+/// The factors of one frequency bin: the matrices factored, each group's factor and the
+/// scale it takes (the shared coherence's `sqrt(Phi_i / 2)`, else 1), and the most
+/// negative relative eigenvalue met.
+#[derive(Debug, Clone)]
+pub struct BinFactors {
+    factors: Vec<Factor>,
+    uses: Vec<(usize, f64)>,
+    note: Option<f64>,
+}
+
+/// Bytes the factors of every bin of a block of `n_b` take (8 B per real entry, 16 per
+/// complex one).
+pub fn factor_bytes(spectra: &CrossSpectra, n_b: usize) -> f64 {
+    let n = spectra.channels() / 3;
+    let entries = if spectra.shared_coherence() {
+        n * n
+    } else {
+        spectra.groups().iter().map(|g| g.len() * g.len()).sum()
+    };
+    let per = if spectra.real() { 8.0 } else { 16.0 };
+    (n_b / 2) as f64 * entries as f64 * per
+}
+
+/// The factors of every bin of the block grid (`n_b` samples at `dt` s), in parallel; the
+/// stream keeps them when they fit its budget, so later blocks only apply them.
+pub fn factors(spectra: &CrossSpectra, (n_b, dt): (usize, f64)) -> Result<Vec<BinFactors>> {
+    let dw = 2.0 * PI / (n_b as f64 * dt);
+    let groups = spectra.groups();
+    (0..n_b / 2)
+        .into_par_iter()
+        .map_init(|| mats(&groups), |m, k| factor_bin(spectra, &groups, k as f64 * dw, m))
+        .collect()
+}
+
+fn mats(groups: &[Vec<usize>]) -> Vec<Mat<c64>> {
+    groups.iter().map(|g| Mat::<c64>::zeros(g.len(), g.len())).collect()
+}
+
+/// The factors of the bin at `w` rad/s: the shared coherence once, or each group's matrix.
+fn factor_bin(
+    spectra: &CrossSpectra,
+    groups: &[Vec<usize>],
+    w: f64,
+    mats: &mut [Mat<c64>],
+) -> Result<BinFactors> {
+    let real = spectra.real();
+    if spectra.shared_coherence() {
+        spectra.fill_coherence(w, &mut mats[0]);
+        let (f, note) = factor(&mats[0], real, w)?;
+        let uses = (0..3).map(|i| (0, spectra.one_point(i, w).sqrt())).collect();
+        return Ok(BinFactors { factors: vec![f], uses, note });
+    }
+    let mut note: Option<f64> = None;
+    let mut factors = Vec::with_capacity(groups.len());
+    for (group, m) in groups.iter().zip(mats.iter_mut()) {
+        spectra.fill(group, w, m);
+        let (f, neg) = factor(m, real, w)?;
+        if let Some(n) = neg {
+            note = Some(note.map_or(n, |o| o.min(n)));
+        }
+        factors.push(f);
+    }
+    Ok(BinFactors { uses: (0..groups.len()).map(|g| (g, 1.0)).collect(), factors, note })
+}
+
 /// `n_b` samples of every channel of one block per realization (channel-major: channel `c`
-/// at `[c n_b, (c + 1) n_b)`), realization `r` drawing channel `c` from `rngs[r][c]`.
+/// at `[c n_b, (c + 1) n_b)`), realization `r` drawing channel `c` from `rngs[r][c]`; the
+/// factors from `cached` when given, else computed per bin. Also returns what the
+/// factorizations met (over the block's grid).
 pub fn blocks(
     spectra: &CrossSpectra,
     (n_b, dt): (usize, f64),
     rngs: &mut [Vec<Pcg64>],
-    diag: &mut Diagnostics,
-) -> Result<Vec<Vec<f64>>> {
+    cached: Option<&[BinFactors]>,
+) -> Result<(Vec<Vec<f64>>, Diagnostics)> {
     let c = spectra.channels();
     let lanes = rngs.len();
     let bins = n_b / 2;
@@ -84,85 +162,142 @@ pub fn blocks(
     }
     let dw = 2.0 * PI / (n_b as f64 * dt);
     let groups = spectra.groups();
+    let big = groups.iter().map(Vec::len).max().unwrap_or(0);
     let notes: Vec<Result<Option<f64>>> = xi
         .par_chunks_mut(width.max(1))
         .enumerate()
         .map_init(
-            || Workspace::new(&groups),
-            |ws, (k, row)| ws.shape(spectra, &groups, (k as f64 * dw, dw.sqrt()), row, c),
+            || (mats(&groups), vec![c64::new(0.0, 0.0); big]),
+            |(m, scratch), (k, row)| {
+                let w = k as f64 * dw;
+                let owned;
+                let f = match cached {
+                    Some(all) => &all[k],
+                    None => {
+                        owned = factor_bin(spectra, &groups, w, m)?;
+                        &owned
+                    }
+                };
+                apply(f, &groups, (w == 0.0, dw.sqrt()), (row, c), scratch);
+                Ok(f.note)
+            },
         )
         .collect();
+    let mut diag = Diagnostics::default();
     for note in notes {
         diag.merge(note?);
     }
-    (0..lanes).into_par_iter().map(|r| inverse(&xi, (r, c, width), n_b)).collect()
+    let out = (0..lanes)
+        .into_par_iter()
+        .map(|r| inverse(&xi, (r, c, width), n_b))
+        .collect::<Result<_>>()?;
+    Ok((out, diag))
 }
 
-/// Per-thread matrices and scratch of [`blocks`].
-struct Workspace {
-    mats: Vec<Mat<c64>>,
-    noise: Vec<c64>,
-}
-
-impl Workspace {
-    fn new(groups: &[Vec<usize>]) -> Self {
-        let big = groups.iter().map(Vec::len).max().unwrap_or(0);
-        let mats = groups.iter().map(|g| Mat::<c64>::zeros(g.len(), g.len())).collect();
-        Self { mats, noise: vec![c64::new(0.0, 0.0); big] }
-    }
-
-    /// One bin at `w` rad/s: each group's factor `H` applied to every realization's noise
-    /// in `row` (`[r c + ch]`), in place, times `sqrt(dw)`; real at `w = 0`. Returns the most
-    /// negative relative eigenvalue where a factor needed the eigendecomposition.
-    fn shape(
-        &mut self,
-        spectra: &CrossSpectra,
-        groups: &[Vec<usize>],
-        (w, sqrt_dw): (f64, f64),
-        row: &mut [c64],
-        c: usize,
-    ) -> Result<Option<f64>> {
-        let mut note: Option<f64> = None;
-        for (group, m) in groups.iter().zip(self.mats.iter_mut()) {
-            spectra.fill(group, w, m);
-            let (h, neg) = factor(m, w)?;
-            if let Some(n) = neg {
-                note = Some(note.map_or(n, |o| o.min(n)));
+/// One bin: each group's `H` applied to every realization's noise in `row` (`[r c + ch]`),
+/// in place, times its scale and `sqrt(dw)`; real at DC (one real normal of unit variance).
+fn apply(
+    f: &BinFactors,
+    groups: &[Vec<usize>],
+    (dc, sqrt_dw): (bool, f64),
+    (row, c): (&mut [c64], usize),
+    noise: &mut [c64],
+) {
+    for (group, &(which, scale)) in groups.iter().zip(&f.uses) {
+        let gain = scale * sqrt_dw;
+        for lane in row.chunks_mut(c) {
+            for (x, &ch) in noise.iter_mut().zip(group) {
+                *x = if dc { c64::new(lane[ch].re * 2f64.sqrt(), 0.0) } else { lane[ch] };
             }
-            for lane in row.chunks_mut(c) {
-                for (x, &ch) in self.noise.iter_mut().zip(group) {
-                    // at DC one real normal of unit variance
-                    *x = if w == 0.0 { c64::new(lane[ch].re * 2f64.sqrt(), 0.0) } else { lane[ch] };
-                }
-                // the Cholesky factor is lower triangular; the eigen factor full
-                let lower = neg.is_none();
-                for (p, &ch) in group.iter().enumerate() {
-                    let last = if lower { p + 1 } else { h.ncols() };
-                    let mut z = c64::new(0.0, 0.0);
-                    for q in 0..last {
-                        z += h[(p, q)] * self.noise[q];
+            for (p, &ch) in group.iter().enumerate() {
+                let z = match &f.factors[which] {
+                    Factor::Real(h, lower) => {
+                        let last = if *lower { p + 1 } else { h.ncols() };
+                        noise
+                            .iter()
+                            .take(last)
+                            .enumerate()
+                            .fold(c64::new(0.0, 0.0), |z, (q, x)| z + x * h[(p, q)])
                     }
-                    lane[ch] = if w == 0.0 { c64::new(z.re * sqrt_dw, 0.0) } else { z * sqrt_dw };
-                }
+                    Factor::Complex(h, lower) => {
+                        let last = if *lower { p + 1 } else { h.ncols() };
+                        noise
+                            .iter()
+                            .take(last)
+                            .enumerate()
+                            .fold(c64::new(0.0, 0.0), |z, (q, x)| z + h[(p, q)] * x)
+                    }
+                };
+                lane[ch] = if dc { c64::new(z.re * gain, 0.0) } else { z * gain };
             }
         }
-        Ok(note)
     }
 }
 
-/// `H` with `H H^H = m`: the Cholesky factor, or where `m` is not positive definite to it
+/// `H` with `H H^H = m` (real when `real`: the real part of `m`, whose imaginary part is
+/// then zero): the Cholesky factor, or where `m` is not positive definite to it
 /// `U sqrt(max(lambda, 0))` and the most negative eigenvalue relative to the largest.
-fn factor(m: &Mat<c64>, w: f64) -> Result<(Mat<c64>, Option<f64>)> {
+fn factor(m: &Mat<c64>, real: bool, w: f64) -> Result<(Factor, Option<f64>)> {
+    if real {
+        let re = Mat::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)].re);
+        if re.nrows() <= SMALL {
+            if let Some(l) = small_cholesky(&re) {
+                return Ok((Factor::Real(l, true), None));
+            }
+        } else if let Ok(llt) = re.llt(Side::Lower) {
+            return Ok((Factor::Real(llt.L().to_owned(), true), None));
+        }
+        let evd = re.self_adjoint_eigen(Side::Lower).map_err(|_| FieldError::NoConvergence(w))?;
+        let (u, s) = (evd.U(), evd.S());
+        let lambda: Vec<f64> = (0..re.nrows()).map(|i| s[i]).collect();
+        let h = Mat::from_fn(re.nrows(), re.nrows(), |i, j| u[(i, j)] * lambda[j].max(0.0).sqrt());
+        return Ok((Factor::Real(h, false), Some(most_negative(&lambda))));
+    }
     if let Ok(llt) = m.llt(Side::Lower) {
-        return Ok((llt.L().to_owned(), None));
+        return Ok((Factor::Complex(llt.L().to_owned(), true), None));
     }
     let evd = m.self_adjoint_eigen(Side::Lower).map_err(|_| FieldError::NoConvergence(w))?;
     let (u, s) = (evd.U(), evd.S());
-    let n = m.nrows();
-    let big = (0..n).map(|i| s[i].re.abs()).fold(0.0, f64::max);
-    let most_negative = (0..n).map(|i| s[i].re).fold(0.0, f64::min) / big.max(f64::MIN_POSITIVE);
-    let h = Mat::from_fn(n, n, |i, j| u[(i, j)] * s[j].re.max(0.0).sqrt());
-    Ok((h, Some(most_negative)))
+    let lambda: Vec<f64> = (0..m.nrows()).map(|i| s[i].re).collect();
+    let h = Mat::from_fn(m.nrows(), m.nrows(), |i, j| u[(i, j)] * lambda[j].max(0.0).sqrt());
+    Ok((Factor::Complex(h, false), Some(most_negative(&lambda))))
+}
+
+/// Up to this size a real matrix is factored by [`small_cholesky`].
+const SMALL: usize = 32;
+
+/// The lower Cholesky factor of a small real symmetric matrix, `None` where a pivot is not
+/// positive. By hand: for the `N <= 32` matrices of a few rotors, factored at every
+/// frequency, faer's general (blocked, dispatched) Cholesky spends more in its set-up than
+/// in the `N^3 / 6` multiply-adds; the test below checks the two agree.
+fn small_cholesky(a: &Mat<f64>) -> Option<Mat<f64>> {
+    let n = a.nrows();
+    let mut l = Mat::<f64>::zeros(n, n);
+    for j in 0..n {
+        let mut d = a[(j, j)];
+        for k in 0..j {
+            d -= l[(j, k)] * l[(j, k)];
+        }
+        if d.is_nan() || d <= 0.0 {
+            return None;
+        }
+        let djj = d.sqrt();
+        l[(j, j)] = djj;
+        for i in j + 1..n {
+            let mut s = a[(i, j)];
+            for k in 0..j {
+                s -= l[(i, k)] * l[(j, k)];
+            }
+            l[(i, j)] = s / djj;
+        }
+    }
+    Some(l)
+}
+
+/// The most negative eigenvalue relative to the largest magnitude (0 if none is negative).
+fn most_negative(lambda: &[f64]) -> f64 {
+    let big = lambda.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+    lambda.iter().fold(0.0f64, |m, &l| m.min(l)) / big.max(f64::MIN_POSITIVE)
 }
 
 /// Realization `r`'s channels from the bin-major coefficients: one inverse real FFT each.
@@ -177,4 +312,26 @@ fn inverse(xi: &[c64], (r, c, width): (usize, usize, usize), n_b: usize) -> Resu
         c2r.process(&mut spectrum, samples).map_err(|e| FieldError::Fft(e.to_string()))?;
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn small_cholesky_is_faers() {
+        let n = 12;
+        let b = Mat::from_fn(n, n, |i, j| ((i * 7 + j * 3) % 11) as f64 / 11.0 - 0.4);
+        let a = &b * b.transpose() + Mat::<f64>::identity(n, n) * 0.1;
+        let ours = small_cholesky(&a).unwrap();
+        let theirs = a.llt(Side::Lower).unwrap().L().to_owned();
+        for i in 0..n {
+            for j in 0..n {
+                assert!((ours[(i, j)] - theirs[(i, j)]).abs() < 1e-12, "({i}, {j})");
+            }
+        }
+        let mut singular = a.clone();
+        singular[(3, 3)] = -1.0;
+        assert!(small_cholesky(&singular).is_none());
+    }
 }

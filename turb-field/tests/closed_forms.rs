@@ -25,6 +25,17 @@ fn bessel_k_obeys_its_recurrence_and_the_half_order_closed_form() {
             );
         }
     }
+    // the tabulated form is the same sum
+    let table = turb_field::bessel::KTable::new([11.0 / 6.0, 5.0 / 6.0, -1.0 / 6.0]);
+    for &x in &[1e-12, 1e-4, 0.3, 5.0, 12.0, 13.0, 80.0] {
+        let (a, b) = (
+            table.eval(x),
+            turb_field::bessel::bessel_k_orders([11.0 / 6.0, 5.0 / 6.0, -1.0 / 6.0], x),
+        );
+        for (p, q) in a.iter().zip(&b) {
+            assert!((p / q - 1.0).abs() < 1e-14, "table at {x}: {p} vs {q}");
+        }
+    }
     // Gamma against factorials and Gamma(1/2) = sqrt(pi)
     assert!((gamma(5.0) - 24.0).abs() < 1e-12);
     assert!((gamma(0.5) - std::f64::consts::PI.sqrt()).abs() < 1e-14);
@@ -97,7 +108,7 @@ fn fourier_of_correlation(
     i: usize,
     j: usize,
 ) -> (f64, f64) {
-    let (x_max, n) = (60.0 * field.a(), 400_000);
+    let (x_max, n) = (40.0 * field.a(), 100_000);
     let h = 2.0 * x_max / n as f64;
     let (mut re, mut im) = (0.0, 0.0);
     for m in 0..=n {
@@ -119,14 +130,13 @@ fn cross_spectrum_is_the_fourier_transform_of_the_correlation_tensor() {
             for &k1 in &[0.0, 0.05, 0.4, 2.0] {
                 let g = field.cross_spectrum(k1, (dy, dz));
                 let scale = field.cross_spectrum(k1, (0.0, 0.0))[0][0].re;
-                for i in 0..3 {
-                    for j in 0..3 {
+                for (i, row) in g.iter().enumerate() {
+                    for (j, gij) in row.iter().enumerate() {
                         let (re, im) = fourier_of_correlation(&field, k1, (dy, dz), i, j);
-                        let err = (g[i][j].re - re).hypot(g[i][j].im - im);
+                        let err = (gij.re - re).hypot(gij.im - im);
                         assert!(
                             err < 2e-6 * scale,
-                            "{model:?} G_{i}{j}(k1 {k1}, d ({dy}, {dz})) = {} vs quadrature {re} + {im}i",
-                            g[i][j]
+                            "{model:?} G_{i}{j}(k1 {k1}, d ({dy}, {dz})) = {gij} vs quadrature {re} + {im}i"
                         );
                     }
                 }

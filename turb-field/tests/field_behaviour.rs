@@ -97,3 +97,44 @@ fn bad_points_and_settings_are_refused_by_name() {
     let e = ValidField::new(turbulence(40.0), pts(), (0.02, 10), noise, &decay).unwrap_err();
     assert_eq!(e.to_string(), "decay must be finite and > 0, got -1");
 }
+
+#[test]
+fn a_short_record_is_one_block_and_a_point_ahead_is_the_delayed_signal() {
+    // isotropic, 60 ft/s at 0.1 s: a point 6 ft ahead leads by exactly one step, and the
+    // record that fits one block is that block (no cross-fade): the samples agree to the
+    // roundoff of a factor with one null pivot
+    let params =
+        TurbulenceParams::isotropic(Specification::MilF8785C, 5.0, 200.0, 10.0, LengthUnit::Feet)
+            .unwrap();
+    let turbulence = ValidTurbulence { model: Model::VonKarman, params, airspeed: 60.0 };
+    let points = vec![
+        Point::new("c", [0.0; 3]),
+        Point::new("ahead", [6.0, 0.0, 0.0]),
+        Point::new("side", [0.0, 30.0, 0.0]),
+    ];
+    let noise = NoiseSource::new(1, "delay");
+    let f = ValidField::new(
+        turbulence,
+        Points::new(points).unwrap(),
+        (0.1, 1000),
+        noise,
+        &FieldSettings::default(),
+    )
+    .unwrap();
+    assert!(f.is_whole(), "1000 samples fit the default block of {}", f.block());
+    let rec = f.record(0).unwrap();
+    for i in 0..3 {
+        let (c, ahead) = (rec.channel(0, i), rec.channel(1, i));
+        let rms = (c.iter().map(|x| x * x).sum::<f64>() / c.len() as f64).sqrt();
+        let worst = (0..999).map(|k| (ahead[k] - c[k + 1]).abs()).fold(0.0, f64::max);
+        assert!(
+            worst < 1e-6 * rms,
+            "component {i}: ahead(t) - c(t + dt) up to {worst} (rms {rms})"
+        );
+    }
+    // asking a whole record for more than its samples is an error
+    let mut s = f.stream(0).unwrap();
+    let mut buf = vec![0.0; 1001 * f.channels()];
+    let e = s.fill(&mut buf).unwrap_err().to_string();
+    assert!(e.starts_with("frames must be at most the record's 1000 samples"), "{e}");
+}

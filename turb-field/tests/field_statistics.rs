@@ -280,3 +280,156 @@ fn one_point_predicts_the_variance_turb_gust_fft_predicts() {
         }
     }
 }
+
+/// The Welch cross-spectrum of channels `p`, `q` of `lanes` records against
+/// `2 (2 pi) S_pq(w)` per Hz in quarter-decade bands from 0.05 rad/s, within five standard
+/// deviations of a band mean (`|C - C_true|^2` has mean `P_p P_q / K_eff` per bin).
+fn check_cross_spectrum(f: &ValidField, recs: &[Vec<f64>], (p, q): (usize, usize), label: &str) {
+    let (c, dt) = (f.channels(), f.dt());
+    let chan =
+        |r: &Vec<f64>, ch: usize| -> Vec<f64> { r.iter().skip(ch).step_by(c).copied().collect() };
+    let n = recs[0].len() / c;
+    let welch = WelchParams::new(1.0 / dt).nperseg(1024).detrend(Detrend::None).check(n).unwrap();
+    let rel_var = welch.psd_relative_variance().unwrap();
+    let mut est = vec![Complex::new(0.0, 0.0); 513];
+    let mut freq = vec![];
+    for r in recs {
+        let s = welch.csd(&chan(r, p), &chan(r, q)).unwrap();
+        est.iter_mut().zip(&s.values).for_each(|(e, v)| *e += v / recs.len() as f64);
+        freq = s.frequency_hz;
+    }
+    let sp = f.spectra();
+    let per_hz = |w: f64| 4.0 * PI * sp.spectrum((p / 3, p % 3), (q / 3, q % 3), w);
+    let auto = |ch: usize, w: f64| 4.0 * PI * sp.one_point(ch % 3, w);
+    for j in 0..10 {
+        let lo = 0.15 * 10f64.powf(j as f64 / 4.0);
+        let hi = lo * 10f64.powf(0.25);
+        let sel: Vec<usize> =
+            (0..freq.len()).filter(|&k| (lo..hi).contains(&(2.0 * PI * freq[k]))).collect();
+        let m = sel.len() as f64;
+        let e: Complex<f64> = sel.iter().map(|&k| est[k]).sum::<Complex<f64>>() / m;
+        let t: Complex<f64> =
+            sel.iter().map(|&k| per_hz(2.0 * PI * freq[k])).sum::<Complex<f64>>() / m;
+        let scale = sel
+            .iter()
+            .map(|&k| (auto(p, 2.0 * PI * freq[k]) * auto(q, 2.0 * PI * freq[k])).sqrt())
+            .sum::<f64>()
+            / m;
+        let bound = 5.0
+            * scale
+            * (rel_var / (recs.len() as f64 * welch.independent_bins(sel.len()))).sqrt();
+        assert!((e - t).norm() < bound, "{label} from {lo:.3} rad/s: {e} vs {t} (bound {bound})");
+    }
+}
+
+#[test]
+fn low_altitude_fields_have_their_cross_spectra_for_each_coherence() {
+    // per component (real matrices without delays, complex with one), shared IEC and
+    // Davenport coherence: the sampled cross-spectra and zero-lag covariances are the model's
+    let p = TurbulenceParams::low_altitude(
+        Specification::MilF8785C,
+        60.0,
+        25.3,
+        10.0,
+        LengthUnit::Feet,
+    )
+    .unwrap();
+    let (v, dt, n, lanes) = (40.0, 0.05, 1 << 15, 4);
+    let lateral = vec![Point::new("a", [0.0; 3]), Point::new("b", [0.0, 20.0, 0.0])];
+    let mut ahead = lateral.clone();
+    ahead.push(Point::new("c", [30.0, 10.0, 0.0]));
+    for (coherence, points) in [
+        (turb_field::CoherenceModel::Isotropic, lateral.clone()),
+        (turb_field::CoherenceModel::Isotropic, ahead.clone()),
+        (turb_field::CoherenceModel::Iec, lateral),
+        (turb_field::CoherenceModel::Davenport, ahead),
+    ] {
+        let turbulence = ValidTurbulence { model: Model::VonKarman, params: p, airspeed: v };
+        let settings = FieldSettings { coherence, ..FieldSettings::default() };
+        let pts = Points::new(points.clone()).unwrap();
+        let f = ValidField::new(turbulence, pts, (dt, n), NoiseSource::new(2, "cross"), &settings)
+            .unwrap();
+        let c = f.channels();
+        let mut recs = vec![vec![0.0; n * c]; lanes];
+        {
+            let mut refs: Vec<&mut [f64]> = recs.iter_mut().map(|b| b.as_mut_slice()).collect();
+            f.streams(0, lanes).unwrap().fill_lanes(&mut refs).unwrap();
+        }
+        let last = points.len() - 1;
+        for i in 0..3 {
+            let label = format!("{coherence:?} with {} points, component {i}", points.len());
+            check_cross_spectrum(&f, &recs, (i, 3 * last + i), &label);
+        }
+    }
+}
+
+#[test]
+fn whole_records_have_the_isotropic_covariances() {
+    // 64 realizations of a record that fits one block: zero-lag covariances of the three
+    // components at 0.15 L across the flow against the closed forms less the tail, within
+    // five standard errors of the pooled estimate
+    let (sigma, l, v, dt, n, lanes) = (5.0, 200.0, 60.0, 0.1, 1500, 64);
+    let p = TurbulenceParams::isotropic(Specification::MilF8785C, sigma, l, 30.0, LengthUnit::Feet)
+        .unwrap();
+    let points = vec![Point::new("c", [0.0; 3]), Point::new("side", [0.0, 0.15 * l, 0.0])];
+    let f = field(Model::VonKarman, p, points.clone(), v, dt, n);
+    assert!(f.is_whole());
+    let c = f.channels();
+    let mut recs = vec![vec![0.0; n * c]; lanes];
+    {
+        let mut refs: Vec<&mut [f64]> = recs.iter_mut().map(|b| b.as_mut_slice()).collect();
+        f.streams(0, lanes).unwrap().fill_lanes(&mut refs).unwrap();
+    }
+    let iso = f.spectra().components()[0];
+    let mil = Spectra::new(Model::VonKarman, p).with_constant(VonKarmanConstant::Exact);
+    let comps = [Component::U, Component::V, Component::W];
+    let t_total = (n * lanes) as f64 * dt;
+    for (i, comp) in comps.into_iter().enumerate() {
+        let oracle = iso.correlation(points[1].offset)[i][i]
+            - tail(&iso, PI / (dt * v), (0.15 * l, 0.0), (i, i));
+        let sample = recs
+            .iter()
+            .map(|r| (0..n).map(|k| r[k * c + i] * r[k * c + 3 + i]).sum::<f64>())
+            .sum::<f64>()
+            / (n * lanes) as f64;
+        let s2 = |w: f64| (mil.temporal(comp, w, v).unwrap() / 2.0).powi(2);
+        let se = (2.0 * PI / t_total * 2.0 * 2.0 * log_integral(s2, 1e-6, PI / dt)).sqrt();
+        assert!((sample - oracle).abs() < 5.0 * se, "{comp:?}: {sample} vs {oracle} (se {se})");
+    }
+}
+
+#[test]
+fn the_finite_difference_gradient_has_the_closed_form_spectrum() {
+    // (w(+y) - w(-y)) / 2y of the field, y = 0.05 L: its Welch PSD equals
+    // (G_33(k1, 0) - G_33(k1, 2y)) / y^2 / V (one-sided per rad/s) within the Welch bound;
+    // how that compares with the MIL p_g form is in docs/spatial-turbulence.md section 7
+    let (sigma, l, v, dt, n) = (5.0, 200.0, 60.0, 0.1, 1 << 16);
+    let y = 0.05 * l;
+    let p =
+        TurbulenceParams::isotropic(Specification::MilF8785C, sigma, l, 2.0 * y, LengthUnit::Feet)
+            .unwrap();
+    let points = vec![Point::new("left", [0.0, -y, 0.0]), Point::new("right", [0.0, y, 0.0])];
+    let f = field(Model::VonKarman, p, points, v, dt, n);
+    let rec = f.record(0).unwrap();
+    let (left, right) = (rec.channel(0, 2), rec.channel(1, 2));
+    let grad: Vec<f64> = left.iter().zip(&right).map(|(a, b)| (b - a) / (2.0 * y)).collect();
+    let welch = WelchParams::new(1.0 / dt).nperseg(1024).detrend(Detrend::None).check(n).unwrap();
+    let rel_var = welch.psd_relative_variance().unwrap();
+    let est = welch.psd(&grad).unwrap();
+    let iso = f.spectra().components()[0];
+    let closed = |w: f64| {
+        let wn = iso.at(w / v);
+        (wn.tensor((0.0, 0.0))[2][2].re - wn.tensor((2.0 * y, 0.0))[2][2].re) / (y * y) / v
+    };
+    let per_rad: Vec<f64> = est.values.iter().map(|v| v / (2.0 * PI)).collect();
+    let theory: Vec<f64> = est.frequency_hz.iter().map(|f| closed(2.0 * PI * f)).collect();
+    for j in 0..10 {
+        let lo = 0.1 * 10f64.powf(j as f64 / 5.0);
+        let (e, th, m) = band(&est.frequency_hz, &per_rad, &theory, (lo, lo * 10f64.powf(0.2)));
+        let bound = 5.0 * (rel_var / welch.independent_bins(m)).sqrt();
+        assert!(
+            (e / th - 1.0).abs() < bound,
+            "band from {lo:.3} rad/s: {e} vs {th} (bound {bound})"
+        );
+    }
+}

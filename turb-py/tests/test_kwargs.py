@@ -36,6 +36,7 @@ def calls(tmp_path_factory):
         "turbulence": (turb.turbulence, ("dryden",), GUST),
         "gust_config": (turb.gust_config, ("dryden",), {**GUST, "dt": 0.1}),
         "gust": (turb.gust, ("dryden",), {**GUST, "dt": 0.1, "duration": 1.0}),
+        "field": (turb.field, ({"a": (0.0, 0.0, 0.0)}, "dryden"), {**GUST, "dt": 0.1, "duration": 1.0}),
         "spectrum": (turb.spectrum, ("w", [1.0], "dryden"), GUST),
         "predicted_variance": (turb.predicted_variance, ("dryden",), {**GUST, "dt": 0.1}),
         "ensemble": (turb.ensemble, (cfg, 16, 2), {}),

@@ -24,6 +24,7 @@ __all__ = [
     "ceti",
     "coherence",
     "csd",
+    "field",
     "iris_ade",
     "lsim",
     "run_scenario",
