@@ -4,8 +4,7 @@
 
 mod common;
 
-use common::{assert_fails, parse_csv, turb, write_file};
-use turb::analysis::WelchParams;
+use common::{assert_fails, band_coherence, parse_csv, turb, write_file};
 
 const TURB: [&str; 12] = [
     "--model",
@@ -76,23 +75,6 @@ fn a_points_file_over_the_memory_cap_is_refused_before_the_work() {
     let mut b = args(&p, &["--duration", "10"]);
     b.splice(0..0, ["--max-memory", "100kB"]);
     assert_fails(&b, "a fifth of the memory cap");
-}
-
-/// The mean coherence over 0.1-20 Hz of two 100 Hz records and the bound for independent
-/// ones (as `noise_cli.rs` derives it: 1 / K_eff plus five standard deviations of a band
-/// mean of M / 2 independent bins).
-fn band_coherence(x: &[f64], y: &[f64]) -> (f64, f64) {
-    let c = WelchParams::new(100.0).nperseg(1024).check(x.len()).unwrap().coherence(x, y).unwrap();
-    let v: Vec<f64> = c
-        .frequency_hz
-        .iter()
-        .zip(&c.values)
-        .filter(|(f, _)| (0.1..=20.0).contains(*f))
-        .map(|(_, v)| *v)
-        .collect();
-    let k_eff = c.n_segments as f64 / (1.0 + 2.0 * 0.167f64.powi(2));
-    let bound = (1.0 / k_eff) * (1.0 + 5.0 / (v.len() as f64 / 2.0).sqrt());
-    (v.iter().sum::<f64>() / v.len() as f64, bound)
 }
 
 #[test]

@@ -6,8 +6,7 @@
 
 mod common;
 
-use common::{parse_csv, turb, write_file};
-use turb::analysis::WelchParams;
+use common::{band_coherence, parse_csv, turb, write_file};
 
 const TABLE2: [&str; 8] = ["--altitude", "20", "--w20", "15", "--airspeed", "15", "--span", "26"];
 
@@ -19,23 +18,6 @@ fn columns(args: &[&str]) -> (Vec<String>, Vec<Vec<f64>>) {
 
 fn column<'a>(t: &'a (Vec<String>, Vec<Vec<f64>>), name: &str) -> &'a [f64] {
     &t.1[t.0.iter().position(|n| n == name).unwrap()]
-}
-
-/// The mean coherence over 0.1-20 Hz of two 100 Hz records (Welch, nperseg 1024) and the
-/// bound for independent records (as `turb-study/tests/noise_streams.rs` derives it: the
-/// mean 1 / K_eff plus five standard deviations of a band mean of M / 2 independent bins).
-fn band_coherence(x: &[f64], y: &[f64]) -> (f64, f64) {
-    let c = WelchParams::new(100.0).nperseg(1024).check(x.len()).unwrap().coherence(x, y).unwrap();
-    let v: Vec<f64> = c
-        .frequency_hz
-        .iter()
-        .zip(&c.values)
-        .filter(|(f, _)| (0.1..=20.0).contains(*f))
-        .map(|(_, v)| *v)
-        .collect();
-    let k_eff = c.n_segments as f64 / (1.0 + 2.0 * 0.167f64.powi(2));
-    let bound = (1.0 / k_eff) * (1.0 + 5.0 / (v.len() as f64 / 2.0).sqrt());
-    (v.iter().sum::<f64>() / v.len() as f64, bound)
 }
 
 #[test]

@@ -18,7 +18,7 @@
 
 use num_complex::Complex;
 use std::f64::consts::PI;
-use turb_analysis::{Detrend, WelchParams};
+use turb_analysis::{Detrend, ValidWelch, WelchParams};
 use turb_field::synthesis::Diagnostics;
 use turb_field::{FieldSettings, Point, Points, ValidField};
 use turb_lti_sim::NoiseSource;
@@ -57,6 +57,30 @@ fn band(freq_hz: &[f64], est: &[f64], target: &[f64], (lo, hi): (f64, f64)) -> (
     (e, t, idx.len())
 }
 
+/// The Welch PSD of `x` against `target` (one-sided per rad/s) in `bands` 1/5-decade bands
+/// from 0.1 rad/s, each within five standard deviations of its band mean.
+fn assert_psd_bands(
+    welch: &ValidWelch,
+    x: &[f64],
+    target: impl Fn(f64) -> f64,
+    bands: usize,
+    label: &str,
+) {
+    let rel_var = welch.psd_relative_variance().unwrap();
+    let est = welch.psd(x).unwrap();
+    let per_rad: Vec<f64> = est.values.iter().map(|v| v / (2.0 * PI)).collect();
+    let theory: Vec<f64> = est.frequency_hz.iter().map(|f| target(2.0 * PI * f)).collect();
+    for j in 0..bands {
+        let lo = 0.1 * 10f64.powf(j as f64 / 5.0);
+        let (e, th, m) = band(&est.frequency_hz, &per_rad, &theory, (lo, lo * 10f64.powf(0.2)));
+        let bound = 5.0 * (rel_var / welch.independent_bins(m)).sqrt();
+        assert!(
+            (e / th - 1.0).abs() < bound,
+            "{label} band from {lo:.3} rad/s: {e} vs {th} (bound {bound})"
+        );
+    }
+}
+
 /// `int_a^b h(w) dw` on a log grid (the spectra span decades).
 fn log_integral(h: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
     let n = 20_000;
@@ -87,7 +111,6 @@ fn one_point_has_the_mil_spectra_and_variance() {
     let rec = f.record(0).unwrap();
     assert_eq!(rec.diagnostics, Diagnostics::default(), "one point is positive definite");
     let welch = WelchParams::new(1.0 / dt).nperseg(2048).detrend(Detrend::None).check(n).unwrap();
-    let rel_var = welch.psd_relative_variance().unwrap();
     let nyquist = PI / dt;
     for (i, comp) in [Component::U, Component::V, Component::W].into_iter().enumerate() {
         let x = rec.channel(0, i);
@@ -110,18 +133,7 @@ fn one_point_has_the_mil_spectra_and_variance() {
             "{comp:?}: variance {sample} vs {predicted} (se {se})"
         );
         // the Welch PSD in 1/5-decade bands, 0.1 to 40 rad/s
-        let est = welch.psd(&x).unwrap();
-        let per_rad: Vec<f64> = est.values.iter().map(|v| v / (2.0 * PI)).collect();
-        let theory: Vec<f64> = est.frequency_hz.iter().map(|f| target(2.0 * PI * f)).collect();
-        for j in 0..14 {
-            let lo = 0.1 * 10f64.powf(j as f64 / 5.0);
-            let (e, th, m) = band(&est.frequency_hz, &per_rad, &theory, (lo, lo * 10f64.powf(0.2)));
-            let bound = 5.0 * (rel_var / welch.independent_bins(m)).sqrt();
-            assert!(
-                (e / th - 1.0).abs() < bound,
-                "{comp:?} band from {lo:.3} rad/s: {e} vs {th} (bound {bound})"
-            );
-        }
+        assert_psd_bands(&welch, &x, target, 14, &format!("{comp:?}"));
     }
 }
 
@@ -414,22 +426,10 @@ fn the_finite_difference_gradient_has_the_closed_form_spectrum() {
     let (left, right) = (rec.channel(0, 2), rec.channel(1, 2));
     let grad: Vec<f64> = left.iter().zip(&right).map(|(a, b)| (b - a) / (2.0 * y)).collect();
     let welch = WelchParams::new(1.0 / dt).nperseg(1024).detrend(Detrend::None).check(n).unwrap();
-    let rel_var = welch.psd_relative_variance().unwrap();
-    let est = welch.psd(&grad).unwrap();
     let iso = f.spectra().components()[0];
     let closed = |w: f64| {
         let wn = iso.at(w / v);
         (wn.tensor((0.0, 0.0))[2][2].re - wn.tensor((2.0 * y, 0.0))[2][2].re) / (y * y) / v
     };
-    let per_rad: Vec<f64> = est.values.iter().map(|v| v / (2.0 * PI)).collect();
-    let theory: Vec<f64> = est.frequency_hz.iter().map(|f| closed(2.0 * PI * f)).collect();
-    for j in 0..10 {
-        let lo = 0.1 * 10f64.powf(j as f64 / 5.0);
-        let (e, th, m) = band(&est.frequency_hz, &per_rad, &theory, (lo, lo * 10f64.powf(0.2)));
-        let bound = 5.0 * (rel_var / welch.independent_bins(m)).sqrt();
-        assert!(
-            (e / th - 1.0).abs() < bound,
-            "band from {lo:.3} rad/s: {e} vs {th} (bound {bound})"
-        );
-    }
+    assert_psd_bands(&welch, &grad, closed, 10, "the gradient");
 }

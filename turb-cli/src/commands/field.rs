@@ -3,7 +3,6 @@
 
 use crate::error::{CliError, Result};
 use clap::Args;
-use std::io::IsTerminal;
 use turb::field::{FieldOptions, Point, ValidField};
 use turb::output::limits::{Limits, TEXT_BYTES_PER_VALUE, quoted, read_text};
 use turb::output::number::number;
@@ -74,26 +73,15 @@ fn stream(field: &ValidField, names: &[String], output: &Output) -> Result<()> {
     let mut s = field.stream(0)?;
     let mut frames = vec![0.0; FRAMES_PER_WRITE.min(n) * c];
     let mut row = vec![0.0; c + 1];
-    let bar = (std::io::stderr().is_terminal() && n > 10 * FRAMES_PER_WRITE)
-        .then(|| indicatif::ProgressBar::new(n as u64));
-    let mut k = 0;
-    while k < n {
-        crate::interrupt::check()?;
-        let len = FRAMES_PER_WRITE.min(n - k);
+    super::progress::in_blocks(n, FRAMES_PER_WRITE, |first, len| {
         s.fill(&mut frames[..len * c])?;
-        for frame in frames[..len * c].chunks(c) {
-            row[0] = k as f64 * field.dt();
+        for (k, frame) in frames[..len * c].chunks(c).enumerate() {
+            row[0] = (first + k) as f64 * field.dt();
             row[1..].copy_from_slice(frame);
             w.row(&row)?;
-            k += 1;
         }
-        if let Some(b) = &bar {
-            b.inc(len as u64);
-        }
-    }
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
+        Ok(())
+    })?;
     Ok(w.finish()?)
 }
 

@@ -3,7 +3,6 @@
 
 use crate::error::Result;
 use clap::Args;
-use std::io::IsTerminal;
 use turb::filters::{GustOptions, Method, ValidGustConfig, record_bytes_per_sample};
 use turb::names::Params;
 use turb::output::limits::{Limits, TEXT_BYTES_PER_VALUE};
@@ -61,25 +60,14 @@ fn stream(cfg: &ValidGustConfig, n: usize, dt: f64, output: &Output) -> Result<(
     let mut g = cfg.generator(0)?;
     let mut w = RecordWriter::new(output, &NAMES, n)?;
     let mut block = vec![[0.0; 6]; BLOCK_STEPS.min(n)];
-    let bar = (std::io::stderr().is_terminal() && n > 10 * BLOCK_STEPS)
-        .then(|| indicatif::ProgressBar::new(n as u64));
-    let mut k = 0;
-    while k < n {
-        crate::interrupt::check()?;
-        let len = BLOCK_STEPS.min(n - k);
+    super::progress::in_blocks(n, BLOCK_STEPS, |first, len| {
         g.fill(&mut block[..len]);
-        for s in &block[..len] {
-            let t = k as f64 * dt;
+        for (k, s) in block[..len].iter().enumerate() {
+            let t = (first + k) as f64 * dt;
             w.row(&[t, s[0], s[1], s[2], s[3], s[4], s[5]])?;
-            k += 1;
         }
-        if let Some(b) = &bar {
-            b.inc(len as u64);
-        }
-    }
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
+        Ok(())
+    })?;
     Ok(w.finish()?)
 }
 

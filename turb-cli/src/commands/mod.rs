@@ -6,6 +6,7 @@ pub mod coherence;
 pub mod field;
 pub mod gust;
 pub mod lsim;
+pub mod progress;
 pub mod psd;
 pub mod run;
 pub mod simulate;

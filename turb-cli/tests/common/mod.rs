@@ -134,3 +134,25 @@ pub const SMALL_SPECTRUM: [&str; 13] = [
 /// The coherence of columns u and w of `log.csv` (`turb coherence`), segments of 64.
 pub const LOG_COHERENCE: [&str; 9] =
     ["coherence", "--input", "log.csv", "--x", "u", "--y", "w", "--nperseg", "64"];
+
+/// The mean coherence over 0.1-20 Hz of two 100 Hz records (Welch, nperseg 1024) and the
+/// bound for independent records (as `turb-study/tests/noise_streams.rs` derives it: the
+/// mean 1 / K_eff plus five standard deviations of a band mean of M / 2 independent bins).
+pub fn band_coherence(x: &[f64], y: &[f64]) -> (f64, f64) {
+    let c = turb::analysis::WelchParams::new(100.0)
+        .nperseg(1024)
+        .check(x.len())
+        .unwrap()
+        .coherence(x, y)
+        .unwrap();
+    let v: Vec<f64> = c
+        .frequency_hz
+        .iter()
+        .zip(&c.values)
+        .filter(|(f, _)| (0.1..=20.0).contains(*f))
+        .map(|(_, v)| *v)
+        .collect();
+    let k_eff = c.n_segments as f64 / (1.0 + 2.0 * 0.167f64.powi(2));
+    let bound = (1.0 / k_eff) * (1.0 + 5.0 / (v.len() as f64 / 2.0).sqrt());
+    (v.iter().sum::<f64>() / v.len() as f64, bound)
+}
