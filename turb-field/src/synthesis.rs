@@ -101,6 +101,7 @@ pub fn factors(spectra: &CrossSpectra, (n_b, dt): (usize, f64)) -> Result<Vec<Bi
     let groups = spectra.groups();
     (0..n_b / 2)
         .into_par_iter()
+        .with_min_len(64)
         .map_init(|| mats(&groups), |m, k| factor_bin(spectra, &groups, k as f64 * dw, m))
         .collect()
 }
@@ -166,6 +167,7 @@ pub fn blocks(
     let notes: Vec<Result<Option<f64>>> = xi
         .par_chunks_mut(width.max(1))
         .enumerate()
+        .with_min_len(64)
         .map_init(
             || (mats(&groups), vec![c64::new(0.0, 0.0); big]),
             |(m, scratch), (k, row)| {
