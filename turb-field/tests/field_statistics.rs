@@ -368,6 +368,23 @@ fn low_altitude_fields_have_their_cross_spectra_for_each_coherence() {
             f.streams(0, lanes).unwrap().fill_lanes(&mut refs).unwrap();
         }
         let last = points.len() - 1;
+        if coherence == turb_field::CoherenceModel::Iec {
+            // the IEC formula written out: exp(-12 sqrt((f r / V)^2 + (0.12 r / L_u)^2)), r = 20 ft
+            for w in [0.1, 1.0, 10.0] {
+                let (r, f_hz) = (20.0, w / (2.0 * PI));
+                let iec = (-12.0
+                    * ((f_hz * r / v).powi(2) + (0.12 * r / p.length()[0]).powi(2)).sqrt())
+                .exp();
+                for i in 0..3 {
+                    let coh =
+                        f.spectra().spectrum((0, i), (1, i), w).re / f.spectra().one_point(i, w);
+                    assert!(
+                        (coh - iec).abs() < 1e-12,
+                        "IEC coherence at {w} rad/s: {coh} vs {iec}"
+                    );
+                }
+            }
+        }
         for i in 0..3 {
             let label = format!("{coherence:?} with {} points, component {i}", points.len());
             check_cross_spectrum(&f, &recs, (i, 3 * last + i), &label);
