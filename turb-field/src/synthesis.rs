@@ -236,33 +236,63 @@ fn apply(
     }
 }
 
+/// A Cholesky pivot below this fraction of the largest diagonal entry (squared factor
+/// diagonal against the matrix's) sends the matrix to the square root: a decision that a
+/// rescaling of the matrix (another length unit) or roundoff does not flip.
+pub const PIVOT_FLOOR: f64 = 1e-10;
+
 /// `H` with `H H^H = m` (real when `real`: the real part of `m`, whose imaginary part is
-/// then zero): the Cholesky factor, or where `m` is not positive definite to it
-/// `U sqrt(max(lambda, 0))` and the most negative eigenvalue relative to the largest.
+/// then zero): the Cholesky factor where every pivot is above [`PIVOT_FLOOR`], else the
+/// principal square root `U sqrt(lambda) U^H` of the eigendecomposition (eigenvalues below
+/// [`EIGEN_FLOOR`] of the largest set to zero), with the
+/// most negative eigenvalue relative to the largest. The square root is unique, whatever
+/// eigenvectors the solver returns, so points on one streamline (fully coherent with a delay)
+/// or coincident get the same numbers for the same matrix up to scale.
 fn factor(m: &Mat<c64>, real: bool, w: f64) -> Result<(Factor, Option<f64>)> {
+    let n = m.nrows();
+    let floor = PIVOT_FLOOR * (0..n).map(|i| m[(i, i)].re).fold(0.0, f64::max);
+    let firm = |diag: &dyn Fn(usize) -> f64| (0..n).all(|i| diag(i).powi(2) > floor);
     if real {
-        let re = Mat::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)].re);
-        if re.nrows() <= SMALL {
-            if let Some(l) = small_cholesky(&re) {
-                return Ok((Factor::Real(l, true), None));
-            }
-        } else if let Ok(llt) = re.llt(Side::Lower) {
-            return Ok((Factor::Real(llt.L().to_owned(), true), None));
+        let re = Mat::from_fn(n, n, |i, j| m[(i, j)].re);
+        let l = if n <= SMALL {
+            small_cholesky(&re)
+        } else {
+            re.llt(Side::Lower).ok().map(|f| f.L().to_owned())
+        };
+        if let Some(l) = l.filter(|l| firm(&|i| l[(i, i)])) {
+            return Ok((Factor::Real(l, true), None));
         }
         let evd = re.self_adjoint_eigen(Side::Lower).map_err(|_| FieldError::NoConvergence(w))?;
         let (u, s) = (evd.U(), evd.S());
-        let lambda: Vec<f64> = (0..re.nrows()).map(|i| s[i]).collect();
-        let h = Mat::from_fn(re.nrows(), re.nrows(), |i, j| u[(i, j)] * lambda[j].max(0.0).sqrt());
-        return Ok((Factor::Real(h, false), Some(most_negative(&lambda))));
+        let lambda: Vec<f64> = (0..n).map(|i| s[i]).collect();
+        let root = kept_roots(&lambda);
+        let us = Mat::from_fn(n, n, |i, j| u[(i, j)] * root[j]);
+        return Ok((Factor::Real(&us * u.transpose(), false), Some(most_negative(&lambda))));
     }
     if let Ok(llt) = m.llt(Side::Lower) {
-        return Ok((Factor::Complex(llt.L().to_owned(), true), None));
+        let l = llt.L().to_owned();
+        if firm(&|i| l[(i, i)].re) {
+            return Ok((Factor::Complex(l, true), None));
+        }
     }
     let evd = m.self_adjoint_eigen(Side::Lower).map_err(|_| FieldError::NoConvergence(w))?;
     let (u, s) = (evd.U(), evd.S());
-    let lambda: Vec<f64> = (0..m.nrows()).map(|i| s[i].re).collect();
-    let h = Mat::from_fn(m.nrows(), m.nrows(), |i, j| u[(i, j)] * lambda[j].max(0.0).sqrt());
-    Ok((Factor::Complex(h, false), Some(most_negative(&lambda))))
+    let lambda: Vec<f64> = (0..n).map(|i| s[i].re).collect();
+    let root = kept_roots(&lambda);
+    let us = Mat::from_fn(n, n, |i, j| u[(i, j)] * root[j]);
+    Ok((Factor::Complex(&us * u.adjoint(), false), Some(most_negative(&lambda))))
+}
+
+/// Eigenvalues below this fraction of the largest are roundoff of a null direction and set
+/// to zero (the covariance changes by at most that fraction per direction), so their
+/// square roots (1e-8 of the largest for a roundoff of 1e-16) do not carry roundoff into the
+/// record.
+pub const EIGEN_FLOOR: f64 = 1e-12;
+
+/// `sqrt(lambda)` where `lambda > EIGEN_FLOOR max lambda`, else 0.
+fn kept_roots(lambda: &[f64]) -> Vec<f64> {
+    let big = lambda.iter().fold(0.0f64, |m, &l| m.max(l));
+    lambda.iter().map(|&l| if l > EIGEN_FLOOR * big { l.sqrt() } else { 0.0 }).collect()
 }
 
 /// Up to this size a real matrix is factored by [`small_cholesky`].

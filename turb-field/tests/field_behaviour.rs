@@ -138,3 +138,38 @@ fn a_short_record_is_one_block_and_a_point_ahead_is_the_delayed_signal() {
     let e = s.fill(&mut buf).unwrap_err().to_string();
     assert!(e.starts_with("frames must be at most the record's 1000 samples"), "{e}");
 }
+
+#[test]
+fn a_field_in_metres_is_the_field_in_feet_scaled() {
+    // every length and speed in metres (sigma, L, span, airspeed, offsets): the same noise
+    // gives the same record times 0.3048, to roundoff
+    let ft = TurbulenceParams::low_altitude(
+        Specification::MilF8785C,
+        60.0,
+        25.3,
+        10.0,
+        LengthUnit::Feet,
+    )
+    .unwrap();
+    let m = ft.in_units(LengthUnit::Meters);
+    let pts = |k: f64| -> Points {
+        Points::new(
+            quad_points()
+                .into_iter()
+                .map(|p| Point::new(p.name, p.offset.map(|x| x * k)))
+                .collect(),
+        )
+        .unwrap()
+    };
+    let noise = NoiseSource::new(9, "units");
+    let settings = FieldSettings::default();
+    let make = |params, v: f64, k: f64| {
+        let t = ValidTurbulence { model: Model::VonKarman, params, airspeed: v };
+        ValidField::new(t, pts(k), (0.02, 4000), noise, &settings).unwrap().record(0).unwrap()
+    };
+    let (a, b) = (make(ft, 40.0, 1.0), make(m, 40.0 * 0.3048, 0.3048));
+    let rms = (a.values.iter().map(|x| x * x).sum::<f64>() / a.values.len() as f64).sqrt();
+    let worst =
+        a.values.iter().zip(&b.values).map(|(x, y)| (x * 0.3048 - y).abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-9 * rms, "metres against feet x 0.3048: {worst} (rms {rms} ft/s)");
+}
