@@ -47,6 +47,14 @@ fn field(
     .unwrap()
 }
 
+/// Realizations `0 .. lanes` of `f`'s whole record, each `samples x channels` (row-major).
+fn lanes_of(f: &ValidField, lanes: usize) -> Vec<Vec<f64>> {
+    let mut recs = vec![vec![0.0; f.samples() * f.channels()]; lanes];
+    let mut refs: Vec<&mut [f64]> = recs.iter_mut().map(|b| b.as_mut_slice()).collect();
+    f.streams(0, lanes).unwrap().fill_lanes(&mut refs).unwrap();
+    recs
+}
+
 /// Band means of `est` and `target` over bins with `lo <= w < hi` rad/s, and the count.
 fn band(freq_hz: &[f64], est: &[f64], target: &[f64], (lo, hi): (f64, f64)) -> (f64, f64, usize) {
     let idx: Vec<usize> =
@@ -161,12 +169,7 @@ fn two_points_have_the_isotropic_correlations_and_cross_spectra() {
     let f = field(Model::VonKarman, p, points.clone(), v, dt, n);
     let iso = f.spectra().components()[0];
     let c = f.channels();
-    let mut bufs = vec![vec![0.0; n * c]; lanes];
-    {
-        let mut stream = f.streams(0, lanes).unwrap();
-        let mut refs: Vec<&mut [f64]> = bufs.iter_mut().map(|b| b.as_mut_slice()).collect();
-        stream.fill_lanes(&mut refs).unwrap();
-    }
+    let bufs = lanes_of(&f, lanes);
     let chan = |lane: usize, ch: usize| -> Vec<f64> {
         bufs[lane].iter().skip(ch).step_by(c).copied().collect()
     };
@@ -210,36 +213,9 @@ fn two_points_have_the_isotropic_correlations_and_cross_spectra() {
             );
         }
     }
-    // cross-spectra of c and y0.5 (w with w, v with v) against S = G / V, by Welch
-    let welch = WelchParams::new(1.0 / dt).nperseg(1024).detrend(Detrend::None).check(n).unwrap();
-    let rel_var = welch.psd_relative_variance().unwrap();
+    // cross-spectra of c and y0.5 against S = G / V, by Welch
     for i in [0, 1, 2] {
-        let mut est = vec![Complex::new(0.0, 0.0); 513];
-        let mut freq = vec![];
-        for r in 0..lanes {
-            let s = welch.csd(&chan(r, i), &chan(r, 3 * 2 + i)).unwrap();
-            est.iter_mut().zip(&s.values).for_each(|(e, v)| *e += v / lanes as f64);
-            freq = s.frequency_hz;
-        }
-        let per_hz = |w: f64| 2.0 * 2.0 * PI * f.spectra().spectrum((0, i), (2, i), w);
-        let auto = |w: f64| 2.0 * 2.0 * PI * two_sided(comps[i], w);
-        for j in 0..10 {
-            let lo = 0.05 * 10f64.powf(j as f64 / 4.0);
-            let hi = lo * 10f64.powf(0.25);
-            let sel: Vec<usize> =
-                (0..freq.len()).filter(|&k| (lo..hi).contains(&(2.0 * PI * freq[k]))).collect();
-            let m = sel.len() as f64;
-            let e: Complex<f64> = sel.iter().map(|&k| est[k]).sum::<Complex<f64>>() / m;
-            let t: Complex<f64> =
-                sel.iter().map(|&k| per_hz(2.0 * PI * freq[k])).sum::<Complex<f64>>() / m;
-            let scale = sel.iter().map(|&k| auto(2.0 * PI * freq[k])).sum::<f64>() / m;
-            let bound =
-                5.0 * scale * (rel_var / (lanes as f64 * welch.independent_bins(sel.len()))).sqrt();
-            assert!(
-                (e - t).norm() < bound,
-                "S_(c {i}),(y0.5 {i}) from {lo:.3} rad/s: {e} vs {t} (bound {bound})"
-            );
-        }
+        check_cross_spectrum(&f, &bufs, (i, 3 * 2 + i), &format!("S_(c {i}),(y0.5 {i})"));
     }
     // along the path: the point ahead leads by d_x / V = 1 s = 10 samples
     let ahead = points.len() - 1;
@@ -361,12 +337,7 @@ fn low_altitude_fields_have_their_cross_spectra_for_each_coherence() {
         let pts = Points::new(points.clone()).unwrap();
         let f = ValidField::new(turbulence, pts, (dt, n), NoiseSource::new(2, "cross"), &settings)
             .unwrap();
-        let c = f.channels();
-        let mut recs = vec![vec![0.0; n * c]; lanes];
-        {
-            let mut refs: Vec<&mut [f64]> = recs.iter_mut().map(|b| b.as_mut_slice()).collect();
-            f.streams(0, lanes).unwrap().fill_lanes(&mut refs).unwrap();
-        }
+        let recs = lanes_of(&f, lanes);
         let last = points.len() - 1;
         if coherence == turb_field::CoherenceModel::Iec {
             // the IEC formula written out: exp(-12 sqrt((f r / V)^2 + (0.12 r / L_u)^2)), r = 20 ft
@@ -404,11 +375,7 @@ fn whole_records_have_the_isotropic_covariances() {
     let f = field(Model::VonKarman, p, points.clone(), v, dt, n);
     assert!(f.is_whole());
     let c = f.channels();
-    let mut recs = vec![vec![0.0; n * c]; lanes];
-    {
-        let mut refs: Vec<&mut [f64]> = recs.iter_mut().map(|b| b.as_mut_slice()).collect();
-        f.streams(0, lanes).unwrap().fill_lanes(&mut refs).unwrap();
-    }
+    let recs = lanes_of(&f, lanes);
     let iso = f.spectra().components()[0];
     let mil = Spectra::new(Model::VonKarman, p).with_constant(VonKarmanConstant::Exact);
     let comps = [Component::U, Component::V, Component::W];
