@@ -3,7 +3,7 @@
 //!
 //! A [`NoiseSource`] is the user's seed and the source's identity: the 64-bit SipHash-2-4
 //! (keys 0, 0) of its name's UTF-8 bytes, the name being a scenario source's key, or on the
-//! command line the command's own tag (`gust`, `ceti`, `wind`, `hybrid`). The generator of
+//! command line the command's own tag (`gust`, `field`, `ceti`, `wind`, `hybrid`). The generator of
 //! realization `r`, noise channel `c` is `Pcg64::new(state, stream)` where
 //!
 //! ```text
@@ -40,7 +40,7 @@ pub struct NoiseOptions {
     #[cfg_attr(feature = "clap", arg(long, default_value_t = 0, allow_hyphen_values = true))]
     pub seed: u64,
     /// Draw the noise of this stream instead of the command's own: another command's tag
-    /// (gust, ceti, wind, hybrid) or a scenario source's sources.NAME, for a paired comparison
+    /// (gust, field, ceti, wind, hybrid) or a scenario source's sources.NAME, for a paired comparison
     /// with common random numbers [default: the command's tag]
     #[cfg_attr(feature = "clap", arg(long, value_name = "STREAM"))]
     pub common_noise: Option<String>,

@@ -30,8 +30,9 @@ pub struct FieldSettings {
     /// Decay C of the Davenport coherence exp(-C f r / V)
     #[cfg_attr(feature = "clap", arg(long, default_value_t = 7.0, allow_hyphen_values = true))]
     pub decay: f64,
-    /// Block length of the synthesis, s [default: 32 correlation times (a_max + x extent) / V,
-    /// as a power of two of samples]
+    /// Block length of the synthesis, s; the record is then the overlap-add of such blocks
+    /// [default: one block when the record and 8 correlation times (a_max + x extent) / V
+    /// fit 32 of them, else blocks of 32 correlation times; powers of two of samples]
     #[cfg_attr(feature = "clap", arg(long, allow_hyphen_values = true))]
     pub block: Option<f64>,
 }
