@@ -40,6 +40,11 @@ fn bad_points_exit_2_with_one_line_and_write_nothing() {
         ("text.csv", "name,x,y,z\na,0,one,0\n", "line 2, column 'y': 'one' is not a number"),
         ("nocol.csv", "name,x,y\na,0,0\n", "no 'z' column (need name,x,y,z)"),
         ("ragged.csv", "name,x,y,z\na,0,0\n", "ragged.csv"),
+        (
+            "far.csv",
+            "name,x,y,z\na,0,0,0\nb,0,1e200,0\n",
+            "points[1].y must be at most 1e9 in magnitude, got 1e200",
+        ),
     ];
     for (file, text, needle) in cases {
         let p = write_file(dir.path(), file, text);
@@ -55,7 +60,17 @@ fn bad_points_exit_2_with_one_line_and_write_nothing() {
         &args(&good, &["--duration", "10", "--block", "0.02"]),
         "--block must be between 8 steps",
     );
+    // a default block beyond 2^40 steps (a correlation time of 17 s at dt 1e-10 s)
+    let mut tiny = args(&good, &["--duration", "1e-9"]);
+    tiny[14] = "1e-10"; // --dt
+    let need = "block (default: 32 correlation times (a_max + x extent) / V) must be at most 2^40 steps of dt 1e-10 s";
+    assert_fails(&tiny, need);
     assert!(!out.exists());
+    // an output that exists is left as it was by a failed run
+    std::fs::write(&out, "precious\n").unwrap();
+    let dup = write_file(dir.path(), "dup2.csv", "name,x,y,z\na,0,0,0\na,1,0,0\n");
+    assert_fails(&args(&dup, &["--duration", "10", "-o", o]), "appears twice");
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "precious\n");
 }
 
 #[test]

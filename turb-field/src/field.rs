@@ -10,11 +10,16 @@ use rand_pcg::Pcg64;
 use turb_lti_sim::{NoiseOptions, NoiseSource};
 use turb_names::{InvalidParameter, Params, positive};
 use turb_output::RecordOptions;
+use turb_output::number::number;
 use turb_spectra::{Specification, TurbulenceOptions, ValidTurbulence};
 
 /// The largest factor cache a stream keeps (bytes): below it the factors of every
 /// frequency are computed once and every block after the first only applies them.
 pub const FACTOR_CACHE_BYTES: f64 = 256.0 * 1024.0 * 1024.0;
+
+/// The longest block, samples (2^40): a default block longer than that means a correlation
+/// time no record can resolve, and is refused.
+const MAX_BLOCK: usize = 1 << 40;
 
 /// The noise stream tag of `turb field`.
 pub const FIELD_STREAM: &str = "field";
@@ -116,12 +121,20 @@ impl ValidField {
         let a_max = components.iter().map(Isotropic::a).fold(0.0, f64::max);
         let correlation_s = (a_max + points.longitudinal_extent()) / airspeed;
         let (block, whole) = match settings.block {
-            None => Self::default_grid(correlation_s, dt, samples),
+            None => {
+                let (block, whole) = Self::default_grid(correlation_s, dt, samples);
+                if block > MAX_BLOCK {
+                    let name = "block (default: 32 correlation times (a_max + x extent) / V)";
+                    let need = format!("at most 2^40 steps of dt {} s", number(dt));
+                    return Err(InvalidParameter::new(name, need, block).into());
+                }
+                (block, whole)
+            }
             Some(b) => {
                 let steps = positive("block", b)? / dt;
-                if !(8.0..=(1u64 << 40) as f64).contains(&steps) {
-                    let need = format!("between 8 steps and 2^40 steps of dt {dt} s");
-                    return Err(InvalidParameter::new("block", need, b).into());
+                if !(8.0..=MAX_BLOCK as f64).contains(&steps) {
+                    let need = format!("between 8 steps and 2^40 steps of dt {} s", number(dt));
+                    return Err(InvalidParameter::new("block", need, number(b)).into());
                 }
                 ((steps.round() as usize).next_power_of_two(), false)
             }
@@ -203,7 +216,7 @@ impl ValidField {
         !self.whole && factor_bytes(&self.spectra, self.block) <= FACTOR_CACHE_BYTES
     }
 
-    /// Bytes a stream holds: two blocks and the one being made (8 B per sample and
+    /// Bytes a stream of one lane holds: two blocks and the one being made (8 B per sample and
     /// channel), its noise and coefficients (8 B per sample and channel), the FFT scratch,
     /// per thread a frequency's matrices and factors (16 B per entry, twice), and the factor
     /// cache where kept.

@@ -36,7 +36,8 @@
 //! (the `K_5/6`, `K_1/6` forms of Kristensen and Jensen 1979 for von Karman). At `rho = 0`
 //! `G_11 = sigma^2 (L / pi) / (1 + (a k1)^2)^(5/6)`, half the one-sided MIL-F-8785C `Phi_u`,
 //! and `G_22 = G_33` half its `Phi_v`: one point of the field is today's spectra. The tests
-//! check `G` against a 2-D quadrature of `Phi_ij` and `f`, `g` against their integrals.
+//! check `G` against a Fourier quadrature of `R_ij` (built from `f` and `g` alone), `f`,
+//! `g` against their integrals, and `E` and `Phi_ij` against `3 sigma^2 / 2` and `E / (2 pi k^2)`.
 
 use crate::bessel::{KTable, bessel_k_orders, gamma};
 use num_complex::Complex;
@@ -47,6 +48,10 @@ use turb_spectra::Model;
 /// `c = Gamma(1/2) Gamma(5/6) / Gamma(1/3) = 0.746834`: the von Karman `a = L / c`, the
 /// inverse of turb-spectra's exact constant.
 pub const VON_KARMAN_C: f64 = 1.0 / turb_spectra::VON_KARMAN_A_EXACT;
+
+/// `c rho` beyond which `G` is zero to working precision (`K_nu` below `e^-700`, where
+/// `rho^mu` could overflow for separations far beyond a vehicle's).
+const FAR: f64 = 700.0;
 
 /// The Bessel tables of the two models' orders `mu, mu - 1, mu - 2`.
 static DRYDEN: OnceLock<KTable> = OnceLock::new();
@@ -72,6 +77,9 @@ impl Wavenumber<'_> {
         // Psi_mu, Psi_(mu-1), and c^2 Psi_(mu-2) (the last multiplies separations squared)
         let (p0, p1, p2) = if rho2 == 0.0 {
             (self.zero.0, self.zero.1, 0.0)
+        } else if c * rho2.sqrt() > FAR {
+            // K below e^-700 of its scale: the points are uncorrelated to working precision
+            return [[Complex::new(0.0, 0.0); 3]; 3];
         } else {
             let rho = rho2.sqrt();
             let [k0, k1b, k2] = self.table.eval(c * rho);

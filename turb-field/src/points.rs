@@ -22,8 +22,12 @@ impl Point {
     }
 }
 
-/// Points checked: at least one, every coordinate finite, names non-empty, of letters,
-/// digits, `_`, `-` or `.`, and unique.
+/// The largest coordinate magnitude a point may have, length (ft or m): room for any
+/// vehicle, and far below where a separation's powers in the cross-spectrum overflow.
+pub const MAX_OFFSET: f64 = 1e9;
+
+/// Points checked: at least one, every coordinate finite and at most [`MAX_OFFSET`] in
+/// magnitude, names non-empty, of letters, digits, `_`, `-` or `.`, and unique.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Points(Vec<Point>);
 
@@ -43,7 +47,14 @@ impl Points {
                 );
             }
             for (axis, v) in ["x", "y", "z"].iter().zip(p.offset) {
-                turb_names::finite(format!("points[{i}].{axis}"), v)?;
+                let name = format!("points[{i}].{axis}");
+                turb_names::finite(name.clone(), v)?;
+                if v.abs() > MAX_OFFSET {
+                    let value = turb_output::number::number(v);
+                    return Err(
+                        InvalidParameter::new(name, "at most 1e9 in magnitude", value).into()
+                    );
+                }
             }
             if let Some(&first) = seen.get(p.name.as_str()) {
                 return Err(FieldError::DuplicateName { name: p.name.clone(), index: i, first });

@@ -7,8 +7,8 @@
 //! (realfft) of its coefficients. Then `E x_p(t) x_q(t + tau) = sum_k dw [S_pq(w_k)
 //! e^{i w_k tau} + c.c.]` (the DC term once): the Riemann sum of the cross-covariance over
 //! `|w| < pi / dt`, periodic in the block length `T_b = n_b dt`. `H` is the Cholesky factor;
-//! where the matrix is only semi-definite (points that nearly coincide) the factor is
-//! `U sqrt(max(lambda, 0))` of its eigendecomposition, and the bin is counted in
+//! where the matrix is only semi-definite (points that coincide, or lie on one streamline)
+//! the factor is its principal square root (see `factor`), and the bin is counted in
 //! [`Diagnostics`]: coincident points then get the same signal, as they should. Factors
 //! are computed per frequency in parallel (rayon) and shared by the realizations of a batch;
 //! the noise is drawn first, in order, so the numbers do not depend on the thread count.
@@ -152,7 +152,8 @@ pub fn blocks(
     let bins = n_b / 2;
     let width = lanes * c;
     // the noise first, in order: bin k, realization r, channel ch at xi[k width + r c + ch]
-    let mut xi = filled(bins * width, c64::new(0.0, 0.0), "field noise (block x channels)")?;
+    let what = "field noise (block x channels)";
+    let mut xi = filled(product(bins, width, what)?, c64::new(0.0, 0.0), what)?;
     for (r, lane) in rngs.iter_mut().enumerate() {
         for (ch, rng) in lane.iter_mut().enumerate() {
             for k in 0..bins {
@@ -194,6 +195,15 @@ pub fn blocks(
         .map(|r| inverse(&xi, (r, c, width), n_b))
         .collect::<Result<_>>()?;
     Ok((out, diag))
+}
+
+/// `a b`, or [`FieldError::Allocation`] where the count overflows.
+fn product(a: usize, b: usize, what: &'static str) -> Result<usize> {
+    a.checked_mul(b).ok_or(FieldError::Allocation {
+        what,
+        count: usize::MAX,
+        bytes: a as u128 * b as u128,
+    })
 }
 
 /// One bin: each group's `H` applied to every realization's noise in `row` (`[r c + ch]`),
@@ -336,7 +346,8 @@ fn most_negative(lambda: &[f64]) -> f64 {
 fn inverse(xi: &[c64], (r, c, width): (usize, usize, usize), n_b: usize) -> Result<Vec<f64>> {
     let c2r = RealFftPlanner::<f64>::new().plan_fft_inverse(n_b);
     let mut spectrum = c2r.make_input_vec();
-    let mut out = filled(c * n_b, 0.0, "field block (channels x block)")?;
+    let what = "field block (channels x block)";
+    let mut out = filled(product(c, n_b, what)?, 0.0, what)?;
     for (ch, samples) in out.chunks_mut(n_b).enumerate() {
         for (k, s) in spectrum.iter_mut().enumerate() {
             *s = if k < n_b / 2 { xi[k * width + r * c + ch] } else { c64::new(0.0, 0.0) };

@@ -144,3 +144,36 @@ fn cross_spectrum_is_the_fourier_transform_of_the_correlation_tensor() {
         }
     }
 }
+
+#[test]
+fn the_energy_spectrum_and_the_tensor_carry_the_variance() {
+    // int E dk = 3 sigma^2 / 2 (trapezoid in ln k), and the trace of Phi_ij is E / (2 pi k^2)
+    for model in [Model::Dryden, Model::VonKarman] {
+        let field = Isotropic::new(model, 1.7, 3.0);
+        let (lo, hi, n) = ((1e-6f64).ln(), (1e6f64).ln(), 200_000);
+        let d = (hi - lo) / n as f64;
+        let int: f64 = (0..=n)
+            .map(|k| {
+                let kk = (lo + k as f64 * d).exp();
+                (if k == 0 || k == n { 0.5 } else { 1.0 }) * field.energy(kk) * kk
+            })
+            .sum::<f64>()
+            * d;
+        // and the power-law tail beyond k = 1e6: E ~ k^-p, p = 5/3 (von Karman) or 2
+        // (Dryden), so int_K^inf E = E(K) K / (p - 1) (to order (a K)^-2)
+        let p = if model == Model::VonKarman { 5.0 / 3.0 } else { 2.0 };
+        let total = int + field.energy(1e6) * 1e6 / (p - 1.0);
+        assert!((total / (1.5 * 1.7f64.powi(2)) - 1.0).abs() < 1e-6, "{model:?}: int E = {total}");
+        let k = [0.3, -0.2, 0.5];
+        let t = field.tensor(k);
+        let k2: f64 = k.iter().map(|x| x * x).sum();
+        let trace = t[0][0] + t[1][1] + t[2][2];
+        let expected = field.energy(k2.sqrt()) / (2.0 * std::f64::consts::PI * k2);
+        assert!((trace / expected - 1.0).abs() < 1e-12, "{model:?}: trace {trace} vs {expected}");
+        // incompressible: Phi_ij k_j = 0
+        for row in t {
+            let s: f64 = row.iter().zip(k).map(|(a, b)| a * b).sum();
+            assert!(s.abs() < 1e-14 * expected, "{model:?}: Phi k = {s}");
+        }
+    }
+}

@@ -173,3 +173,14 @@ fn a_field_in_metres_is_the_field_in_feet_scaled() {
         a.values.iter().zip(&b.values).map(|(x, y)| (x * 0.3048 - y).abs()).fold(0.0, f64::max);
     assert!(worst < 1e-9 * rms, "metres against feet x 0.3048: {worst} (rms {rms} ft/s)");
 }
+
+#[test]
+fn points_far_apart_are_finite_and_points_beyond_1e9_are_refused() {
+    // 1e8 ft across the flow: the cross-spectrum is zero to working precision, the record finite
+    let far = vec![Point::new("a", [0.0; 3]), Point::new("b", [0.0, 1e8, 0.0])];
+    let rec = field(far, &FieldSettings::default(), 500).record(0).unwrap();
+    assert!(rec.values.iter().all(|v| v.is_finite()));
+    let beyond = vec![Point::new("a", [0.0; 3]), Point::new("b", [-2e9, 0.0, 0.0])];
+    let e = Points::new(beyond).unwrap_err().to_string();
+    assert_eq!(e, "points[1].x must be at most 1e9 in magnitude, got -2000000000");
+}

@@ -55,6 +55,19 @@ fn lanes_of(f: &ValidField, lanes: usize) -> Vec<Vec<f64>> {
     recs
 }
 
+/// The MIL-F-8785C low-altitude turbulence at `altitude_ft` with W20 = 25.3 ft/s (15 kt)
+/// and span `span_ft`.
+fn low_altitude(altitude_ft: f64, span_ft: f64) -> TurbulenceParams {
+    TurbulenceParams::low_altitude(
+        Specification::MilF8785C,
+        altitude_ft,
+        25.3,
+        span_ft,
+        LengthUnit::Feet,
+    )
+    .unwrap()
+}
+
 /// Band means of `est` and `target` over bins with `lo <= w < hi` rad/s, and the count.
 fn band(freq_hz: &[f64], est: &[f64], target: &[f64], (lo, hi): (f64, f64)) -> (f64, f64, usize) {
     let idx: Vec<usize> =
@@ -106,14 +119,7 @@ fn log_integral(h: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
 #[test]
 fn one_point_has_the_mil_spectra_and_variance() {
     let (v, dt, n) = (50.0, 0.05, 1 << 17);
-    let p = TurbulenceParams::low_altitude(
-        Specification::MilF8785C,
-        100.0,
-        25.3,
-        30.0,
-        LengthUnit::Feet,
-    )
-    .unwrap();
+    let p = low_altitude(100.0, 30.0);
     let mil = Spectra::new(Model::VonKarman, p).with_constant(VonKarmanConstant::Exact);
     let f = field(Model::VonKarman, p, vec![Point::new("hub", [0.0; 3])], v, dt, n);
     let rec = f.record(0).unwrap();
@@ -243,14 +249,7 @@ fn one_point_predicts_the_variance_turb_gust_fft_predicts() {
     // both Riemann sums of one spectrum below Nyquist (the field's with a = L / c exactly, the
     // gust's with the specification's 1.339: 1e-4 apart) on different grids; the gust's FFT
     // leaves out the DC bin, [0, dw / 2) of the one-sided spectrum, which the field keeps
-    let p = TurbulenceParams::low_altitude(
-        Specification::MilF8785C,
-        100.0,
-        25.3,
-        30.0,
-        LengthUnit::Feet,
-    )
-    .unwrap();
+    let p = low_altitude(100.0, 30.0);
     let (v, dt, n) = (50.0, 0.05, 1 << 16);
     for model in [Model::Dryden, Model::VonKarman] {
         let f = field(model, p, vec![Point::new("hub", [0.0; 3])], v, dt, 10);
@@ -314,14 +313,7 @@ fn check_cross_spectrum(f: &ValidField, recs: &[Vec<f64>], (p, q): (usize, usize
 fn low_altitude_fields_have_their_cross_spectra_for_each_coherence() {
     // per component (real matrices without delays, complex with one), shared IEC and
     // Davenport coherence: the sampled cross-spectra and zero-lag covariances are the model's
-    let p = TurbulenceParams::low_altitude(
-        Specification::MilF8785C,
-        60.0,
-        25.3,
-        10.0,
-        LengthUnit::Feet,
-    )
-    .unwrap();
+    let p = low_altitude(60.0, 10.0);
     let (v, dt, n, lanes) = (40.0, 0.05, 1 << 15, 4);
     let lateral = vec![Point::new("a", [0.0; 3]), Point::new("b", [0.0, 20.0, 0.0])];
     let mut ahead = lateral.clone();

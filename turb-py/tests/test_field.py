@@ -75,6 +75,7 @@ def test_points_draw_their_own_noise_and_the_seed_decides():
         ([("a", 0, 0, 0), ("a", 1, 0, 0)], "points[1].name 'a' appears twice (first at points[0])"),
         ([("a", 0, float("nan"), 0)], "points[0].y must be finite, got NaN"),
         ([("a b", 0, 0, 0)], "points[0].name must be non-empty, of letters, digits, _ - ., got a b"),
+        ([("a", 0, 0, 0), ("b", 0, 1e200, 0)], "points[1].y must be at most 1e9 in magnitude, got 1e200"),
     ],
 )
 def test_bad_points_raise_value_error_naming_them(points, message):

@@ -34,7 +34,7 @@ pub fn run(args: &FieldArgs, limits: &Limits) -> Result<()> {
     let field = args.field.check(points)?;
     let (n, columns) = (field.samples(), 1 + field.channels());
     let what = format!("{} points at block {} samples", field.points().len(), field.block());
-    let stream_bytes = field.stream_bytes() + (FRAMES_PER_WRITE * columns * 8) as f64;
+    let stream_bytes = field.stream_bytes() + FRAMES_PER_WRITE as f64 * columns as f64 * 8.0;
     check_streamed(limits, &what, stream_bytes)?;
     let names = column_names(&field);
     if output.format() == Format::Json {
