@@ -2,7 +2,8 @@
 //! linear forms, and their singular-perturbation reduction.
 //!
 //! A [`Form`] is a linear combination of the states, their derivatives, the controls and
-//! the six gust inputs. An equation `c x_i' = f` becomes row i of the descriptor with
+//! the gust inputs (the six point-model inputs `u_g v_g w_g p_g q_g r_g`, then, in a model
+//! built with per-rotor inputs, `u v w` at each rotor's hub: [`Shape::gusts`]). An equation `c x_i' = f` becomes row i of the descriptor with
 //! `E(i, i) = c`, `E(i, j) -= f.xd(j)`, `A(i, :) = f.x`, `B(i, :) = f.u`, `G(i, :) = f.g`.
 //! Rotor equations carry body accelerations (`pbar*`, `qbar*`, `wdot_hub`), hence E; it is
 //! factored once when the model is made explicit ([`Descriptor::explicit`]).
@@ -20,42 +21,53 @@ use crate::error::{Result, VehicleError};
 use faer::Mat;
 use turb_lti_sim::Matrix;
 
-/// A linear form over `[x (n) | x' (n) | u (m) | x_g (6)]`.
+/// The sizes of a form's parts: states, controls and gust inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shape {
+    /// Number of states n.
+    pub states: usize,
+    /// Number of controls m.
+    pub controls: usize,
+    /// Number of gust inputs (6, or `6 + 3 N` with per-rotor inputs).
+    pub gusts: usize,
+}
+
+/// A linear form over `[x (n) | x' (n) | u (m) | x_g (gusts)]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Form {
-    n: usize,
-    m: usize,
+    shape: Shape,
     c: Vec<f64>,
 }
 
 impl Form {
-    /// The zero form for n states and m controls.
-    pub fn zero(n: usize, m: usize) -> Self {
-        Form { n, m, c: vec![0.0; 2 * n + m + 6] }
+    /// The zero form of `shape`.
+    pub fn zero(shape: Shape) -> Self {
+        Form { shape, c: vec![0.0; 2 * shape.states + shape.controls + shape.gusts] }
     }
-    fn unit(n: usize, m: usize, k: usize, value: f64) -> Self {
-        let mut f = Form::zero(n, m);
+    fn unit(shape: Shape, k: usize, value: f64) -> Self {
+        let mut f = Form::zero(shape);
         f.c[k] = value;
         f
     }
     /// `k x_i`.
-    pub fn state(n: usize, m: usize, i: usize, k: f64) -> Self {
-        Form::unit(n, m, i, k)
+    pub fn state(shape: Shape, i: usize, k: f64) -> Self {
+        Form::unit(shape, i, k)
     }
     /// `k x_i'`.
-    pub fn rate(n: usize, m: usize, i: usize, k: f64) -> Self {
-        Form::unit(n, m, n + i, k)
+    pub fn rate(shape: Shape, i: usize, k: f64) -> Self {
+        Form::unit(shape, shape.states + i, k)
     }
     /// `k u_j`.
-    pub fn input(n: usize, m: usize, j: usize, k: f64) -> Self {
-        Form::unit(n, m, 2 * n + j, k)
+    pub fn input(shape: Shape, j: usize, k: f64) -> Self {
+        Form::unit(shape, 2 * shape.states + j, k)
     }
     /// `k x_g,j`.
-    pub fn gust(n: usize, m: usize, j: usize, k: f64) -> Self {
-        Form::unit(n, m, 2 * n + m + j, k)
+    pub fn gust(shape: Shape, j: usize, k: f64) -> Self {
+        Form::unit(shape, 2 * shape.states + shape.controls + j, k)
     }
     /// `self + k other`.
     pub fn plus(mut self, k: f64, other: &Form) -> Self {
+        debug_assert_eq!(self.shape, other.shape, "forms of one model");
         for (a, b) in self.c.iter_mut().zip(&other.c) {
             *a += k * b;
         }
@@ -67,12 +79,12 @@ impl Form {
         self
     }
     /// `sum_k coef_k forms_k`.
-    pub fn combination(n: usize, m: usize, terms: &[(f64, &Form)]) -> Self {
-        terms.iter().fold(Form::zero(n, m), |acc, (k, f)| acc.plus(*k, f))
+    pub fn combination(shape: Shape, terms: &[(f64, &Form)]) -> Self {
+        terms.iter().fold(Form::zero(shape), |acc, (k, f)| acc.plus(*k, f))
     }
     /// The coefficient of `x'_j`.
     pub fn rate_coefficient(&self, j: usize) -> f64 {
-        self.c[self.n + j]
+        self.c[self.shape.states + j]
     }
 }
 
@@ -81,9 +93,9 @@ pub type Vec3 = [Form; 3];
 
 /// `sum_j m[i][j] v[j]` for a 3x3 matrix of numbers and a vector of forms.
 pub fn apply(m: &[[f64; 3]; 3], v: &Vec3) -> Vec3 {
-    let (n, mm) = (v[0].n, v[0].m);
+    let shape = v[0].shape;
     [0, 1, 2]
-        .map(|i| Form::combination(n, mm, &[(m[i][0], &v[0]), (m[i][1], &v[1]), (m[i][2], &v[2])]))
+        .map(|i| Form::combination(shape, &[(m[i][0], &v[0]), (m[i][1], &v[1]), (m[i][2], &v[2])]))
 }
 
 /// `sum_i m[i][j] v[i]` (the transpose of `m` applied).
@@ -94,11 +106,11 @@ pub fn apply_transpose(m: &[[f64; 3]; 3], v: &Vec3) -> Vec3 {
 
 /// `w x r` for a vector of forms w and a constant vector r.
 pub fn cross_const(w: &Vec3, r: [f64; 3]) -> Vec3 {
-    let (n, m) = (w[0].n, w[0].m);
+    let shape = w[0].shape;
     [
-        Form::combination(n, m, &[(r[2], &w[1]), (-r[1], &w[2])]),
-        Form::combination(n, m, &[(r[0], &w[2]), (-r[2], &w[0])]),
-        Form::combination(n, m, &[(r[1], &w[0]), (-r[0], &w[1])]),
+        Form::combination(shape, &[(r[2], &w[1]), (-r[1], &w[2])]),
+        Form::combination(shape, &[(r[0], &w[2]), (-r[2], &w[0])]),
+        Form::combination(shape, &[(r[1], &w[0]), (-r[0], &w[1])]),
     ]
 }
 
@@ -116,19 +128,20 @@ pub struct Descriptor {
     pub a: Matrix,
     /// B (n x m).
     pub b: Matrix,
-    /// G (n x 6), the gust matrix.
+    /// G (n x gusts), the gust matrix: the point-model columns `u_g .. r_g` first.
     pub g: Matrix,
 }
 
 impl Descriptor {
     /// Builds the descriptor from one equation per state: `rows[i] = (c_i, f_i)` for
     /// `c_i x_i' = f_i` (the builder writes exactly one per state).
-    pub(crate) fn from_rows(n: usize, m: usize, rows: &[(f64, Form)]) -> Self {
+    pub(crate) fn from_rows(shape: Shape, rows: &[(f64, Form)]) -> Self {
+        let Shape { states: n, controls: m, gusts: ng } = shape;
         assert_eq!(rows.len(), n, "one equation per state");
         let mut e = Matrix::zeros(n, n);
         let mut a = Matrix::zeros(n, n);
         let mut b = Matrix::zeros(n, m);
-        let mut g = Matrix::zeros(n, 6);
+        let mut g = Matrix::zeros(n, ng);
         for (i, (c, f)) in rows.iter().enumerate() {
             e[(i, i)] = *c;
             for j in 0..n {
@@ -138,7 +151,7 @@ impl Descriptor {
             for j in 0..m {
                 b[(i, j)] = f.c[2 * n + j];
             }
-            for j in 0..6 {
+            for j in 0..ng {
                 g[(i, j)] = f.c[2 * n + m + j];
             }
         }
@@ -148,16 +161,16 @@ impl Descriptor {
     /// `(A, B, G)` of the explicit system `x' = E^-1 A x + E^-1 B u + E^-1 G x_g`.
     pub fn explicit(&self) -> Result<(Matrix, Matrix, Matrix)> {
         let n = self.e.nrows();
-        let m = self.b.ncols();
-        let mut rhs = Mat::zeros(n, n + m + 6);
+        let (m, ng) = (self.b.ncols(), self.g.ncols());
+        let mut rhs = Mat::zeros(n, n + m + ng);
         rhs.as_mut().submatrix_mut(0, 0, n, n).copy_from(&self.a);
         rhs.as_mut().submatrix_mut(0, n, n, m).copy_from(&self.b);
-        rhs.as_mut().submatrix_mut(0, n + m, n, 6).copy_from(&self.g);
+        rhs.as_mut().submatrix_mut(0, n + m, n, ng).copy_from(&self.g);
         let x = solve(&self.e, &rhs, "the mass matrix E of the rotor equations")?;
         Ok((
             x.as_ref().submatrix(0, 0, n, n).to_owned(),
             x.as_ref().submatrix(0, n, n, m).to_owned(),
-            x.as_ref().submatrix(0, n + m, n, 6).to_owned(),
+            x.as_ref().submatrix(0, n + m, n, ng).to_owned(),
         ))
     }
 
@@ -171,7 +184,7 @@ impl Descriptor {
                 problem: format!("{} fast-state flags for {n} states", fast.len()),
             });
         }
-        let m = self.b.ncols();
+        let (m, ng) = (self.b.ncols(), self.g.ncols());
         let slow_idx: Vec<usize> = (0..n).filter(|&i| !fast[i]).collect();
         let fast_idx: Vec<usize> = (0..n).filter(|&i| fast[i]).collect();
         let (ns, nf) = (slow_idx.len(), fast_idx.len());
@@ -179,7 +192,7 @@ impl Descriptor {
             Matrix::from_fn(rows.len(), cols.len(), |i, j| mat[(rows[i], cols[j])])
         };
         let all_m: Vec<usize> = (0..m).collect();
-        let all_g: Vec<usize> = (0..6).collect();
+        let all_g: Vec<usize> = (0..ng).collect();
         let e_sf = pick(&self.e, &slow_idx, &fast_idx);
         if (0..ns).any(|i| (0..nf).any(|j| e_sf[(i, j)] != 0.0)) {
             return Err(VehicleError::Field {
@@ -189,13 +202,13 @@ impl Descriptor {
         }
         let a_ff = pick(&self.a, &fast_idx, &fast_idx);
         // rhs = [A_fs, B_f, G_f, E_fs]
-        let mut rhs = Matrix::zeros(nf, ns + m + 6 + ns);
+        let mut rhs = Matrix::zeros(nf, ns + m + ng + ns);
         rhs.as_mut().submatrix_mut(0, 0, nf, ns).copy_from(pick(&self.a, &fast_idx, &slow_idx));
         rhs.as_mut().submatrix_mut(0, ns, nf, m).copy_from(pick(&self.b, &fast_idx, &all_m));
-        rhs.as_mut().submatrix_mut(0, ns + m, nf, 6).copy_from(pick(&self.g, &fast_idx, &all_g));
+        rhs.as_mut().submatrix_mut(0, ns + m, nf, ng).copy_from(pick(&self.g, &fast_idx, &all_g));
         if mass_coupling {
             rhs.as_mut()
-                .submatrix_mut(0, ns + m + 6, nf, ns)
+                .submatrix_mut(0, ns + m + ng, nf, ns)
                 .copy_from(pick(&self.e, &fast_idx, &slow_idx));
         }
         let sol = solve(&a_ff, &rhs, "A_ff of the residualized states")?;
@@ -203,10 +216,10 @@ impl Descriptor {
         let corr = &a_sf * &sol; // A_sf A_ff^-1 [A_fs, B_f, G_f, E_fs]
         let sub = |k0: usize, w: usize| corr.as_ref().submatrix(0, k0, ns, w).to_owned();
         Ok(Descriptor {
-            e: &pick(&self.e, &slow_idx, &slow_idx) - &sub(ns + m + 6, ns),
+            e: &pick(&self.e, &slow_idx, &slow_idx) - &sub(ns + m + ng, ns),
             a: &pick(&self.a, &slow_idx, &slow_idx) - &sub(0, ns),
             b: &pick(&self.b, &slow_idx, &all_m) - &sub(ns, m),
-            g: &pick(&self.g, &slow_idx, &all_g) - &sub(ns + m, 6),
+            g: &pick(&self.g, &slow_idx, &all_g) - &sub(ns + m, ng),
         })
     }
 }

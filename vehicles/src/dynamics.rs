@@ -46,7 +46,9 @@
 //! `quasi-static` is [`crate::rotor`]'s closed form, which equals the residualization of
 //! every level (tested).
 
-use crate::descriptor::{Descriptor, Form, Vec3, apply, apply_transpose, const_cross, cross_const};
+use crate::descriptor::{
+    Descriptor, Form, Shape, Vec3, apply, apply_transpose, const_cross, cross_const,
+};
 use crate::error::{Result, VehicleError, positive};
 use crate::fidelity::{Fidelity, StateKind};
 use crate::rotor::{ApparentMass, G_FT_S2, Inflow, M22, RotorInput, RotorTrim};
@@ -178,15 +180,19 @@ pub(crate) fn assemble_full(spec: &VehicleSpec) -> Result<FullModel> {
     let rotor_states: Vec<RotorStates> =
         spec.rotors.iter().map(|r| rotor_layout(&mut lay, r, spec)).collect::<Result<_>>()?;
     let channels = channel_layout(&mut lay, spec);
-    let (n, m) = (lay.names.len(), spec.inputs.len());
-    let mut rows: Vec<Option<(f64, Form)>> = vec![None; n];
-    let signals = channel_rows(&mut rows, &channels, spec, n, m);
-    let ctx = Ctx::new(n, m);
-    let mut force: Vec3 = [0, 1, 2].map(|_| Form::zero(n, m));
-    let mut moment: Vec3 = [0, 1, 2].map(|_| Form::zero(n, m));
-    for (r, st) in spec.rotors.iter().zip(&rotor_states) {
+    let shape = Shape {
+        states: lay.names.len(),
+        controls: spec.inputs.len(),
+        gusts: POINT_GUSTS + 3 * spec.rotors.len(),
+    };
+    let mut rows: Vec<Option<(f64, Form)>> = vec![None; shape.states];
+    let signals = channel_rows(&mut rows, &channels, spec, shape);
+    let ctx = Ctx { shape };
+    let mut force: Vec3 = [0, 1, 2].map(|_| ctx.zero());
+    let mut moment: Vec3 = [0, 1, 2].map(|_| ctx.zero());
+    for (i, (r, st)) in spec.rotors.iter().zip(&rotor_states).enumerate() {
         let cmd = rotor_command(&ctx, r, &signals, st, &mut rows, spec);
-        let (f, mo) = rotor_rows(&ctx, r, st, &cmd, &mut rows);
+        let (f, mo) = rotor_rows(&ctx, (i, r), st, &cmd, &mut rows);
         for i in 0..3 {
             force[i] = force[i].clone().plus(1.0, &f[i]);
             moment[i] = moment[i].clone().plus(1.0, &mo[i]);
@@ -196,7 +202,7 @@ pub(crate) fn assemble_full(spec: &VehicleSpec) -> Result<FullModel> {
     let rows: Vec<(f64, Form)> =
         rows.into_iter().map(|r| r.expect("one equation per state")).collect();
     Ok(FullModel {
-        descriptor: Descriptor::from_rows(n, m, &rows),
+        descriptor: Descriptor::from_rows(shape, &rows),
         names: lay.names,
         units: lay.units,
         kinds: lay.kinds,
@@ -278,25 +284,24 @@ fn channel_rows(
     rows: &mut [Option<(f64, Form)>],
     channels: &[Channel],
     spec: &VehicleSpec,
-    n: usize,
-    m: usize,
+    shape: Shape,
 ) -> Vec<Form> {
     let a = spec.actuation;
     channels
         .iter()
         .enumerate()
         .map(|(k, ch)| {
-            let mut sig = Form::input(n, m, k, 1.0);
+            let mut sig = Form::input(shape, k, 1.0);
             if let (Some(tau), false) = (a.input_delay_s, ch.delay.is_empty()) {
-                sig = pade(rows, &ch.delay, tau, sig, n, m);
+                sig = pade(rows, &ch.delay, tau, sig, shape);
             }
             if let (Some(tau), Some((i, rate))) = (a.servo_time_constant_s, ch.servo) {
-                let x = Form::state(n, m, i, 1.0);
+                let x = Form::state(shape, i, 1.0);
                 match (rate, a.servo_damping_ratio) {
                     (Some(r), Some(zeta)) => {
                         // delta'' = w^2 (delta_cmd - delta) - 2 zeta w delta', w = 1/tau
                         let w = 1.0 / tau;
-                        let v = Form::state(n, m, r, 1.0);
+                        let v = Form::state(shape, r, 1.0);
                         rows[i] = Some((1.0, v.clone()));
                         let acc = sig.plus(-1.0, &x).times(w * w).plus(-2.0 * zeta * w, &v);
                         rows[r] = Some((1.0, acc));
@@ -311,15 +316,8 @@ fn channel_rows(
 }
 
 /// Pade equations for states `x`, input form `u`; returns the output form.
-fn pade(
-    rows: &mut [Option<(f64, Form)>],
-    x: &[usize],
-    tau: f64,
-    u: Form,
-    n: usize,
-    m: usize,
-) -> Form {
-    let st = |i: usize, k: f64| Form::state(n, m, x[i], k);
+fn pade(rows: &mut [Option<(f64, Form)>], x: &[usize], tau: f64, u: Form, shape: Shape) -> Form {
+    let st = |i: usize, k: f64| Form::state(shape, x[i], k);
     if x.len() == 1 {
         // x' = (2/tau)(u - x), y = 2 x - u
         rows[x[0]] = Some((tau / 2.0, u.clone().plus(-1.0, &st(0, 1.0))));
@@ -354,7 +352,7 @@ fn rotor_command(
     let sum = |f: &dyn Fn(&RotorInput) -> f64| {
         let terms: Vec<(f64, &Form)> =
             r.per_input.iter().zip(signals).map(|(ri, s)| (f(ri), s)).collect();
-        Form::combination(ctx.n, ctx.m, &terms)
+        Form::combination(ctx.shape, &terms)
     };
     let om = r.trim.params.omega_rad_s;
     let speed = sum(&|ri| ri.omega_rad_s);
@@ -373,31 +371,36 @@ fn rotor_command(
     }
 }
 
-/// Form constructors for a model with n states and m inputs.
+/// The point-model gust inputs `u_g v_g w_g p_g q_g r_g`: the first columns of the full
+/// model's gust matrix, before each rotor's own `u v w`.
+pub(crate) const POINT_GUSTS: usize = 6;
+
+/// Form constructors for a model of one shape.
 struct Ctx {
-    n: usize,
-    m: usize,
+    shape: Shape,
 }
 
 impl Ctx {
-    fn new(n: usize, m: usize) -> Self {
-        Ctx { n, m }
-    }
     fn x(&self, i: usize, k: f64) -> Form {
-        Form::state(self.n, self.m, i, k)
+        Form::state(self.shape, i, k)
     }
     fn xd(&self, i: usize, k: f64) -> Form {
-        Form::rate(self.n, self.m, i, k)
+        Form::rate(self.shape, i, k)
     }
     fn zero(&self) -> Form {
-        Form::zero(self.n, self.m)
+        Form::zero(self.shape)
     }
     fn sum(&self, terms: &[(f64, &Form)]) -> Form {
-        Form::combination(self.n, self.m, terms)
+        Form::combination(self.shape, terms)
     }
-    /// Body velocity or rate relative to the air: `x_j - x_g,j` (j = 0..6).
+    /// Body velocity or rate relative to the air of the point model: `x_j - x_g,j`
+    /// (j = 0..6).
     fn air(&self, j: usize) -> Form {
-        self.x(j, 1.0).plus(-1.0, &Form::gust(self.n, self.m, j, 1.0))
+        self.x(j, 1.0).plus(-1.0, &Form::gust(self.shape, j, 1.0))
+    }
+    /// Rotor `rotor`'s own gust component `j` (0..3, body axes) at its hub.
+    fn rotor_gust(&self, rotor: usize, j: usize) -> Form {
+        Form::gust(self.shape, POINT_GUSTS + 3 * rotor + j, 1.0)
     }
 }
 
@@ -415,11 +418,15 @@ struct HubMotion {
     wdot_hub: Form,
 }
 
-fn hub_motion(ctx: &Ctx, t: &RotorTrim) -> HubMotion {
+/// The hub kinematics of rotor `index`: its hub moves through the air at
+/// `v - v_g + (omega - omega_g) x r_hub - v_i`, with `(v_g, omega_g)` the point-model gust and
+/// `v_i` the rotor's own gust at its hub (per-rotor inputs); the air-relative rates take
+/// `omega_g` only.
+fn hub_motion(ctx: &Ctx, (index, t): (usize, &RotorTrim)) -> HubMotion {
     let p = &t.params;
     let (om, r) = (p.omega_rad_s, p.hub_ft);
     let s = p.spin.sign();
-    let v_air: Vec3 = [0, 1, 2].map(|j| ctx.air(j));
+    let v_air: Vec3 = [0, 1, 2].map(|j| ctx.air(j).plus(-1.0, &ctx.rotor_gust(index, j)));
     let w_air: Vec3 = [0, 1, 2].map(|j| ctx.air(3 + j));
     let w_in: Vec3 = [0, 1, 2].map(|j| ctx.x(3 + j, 1.0));
     let vdot: Vec3 = [0, 1, 2].map(|j| ctx.xd(j, 1.0));
@@ -447,14 +454,14 @@ fn hub_motion(ctx: &Ctx, t: &RotorTrim) -> HubMotion {
 /// The rotor's flap, inflow and load equations; returns its body force and moment forms.
 fn rotor_rows(
     ctx: &Ctx,
-    r: &RotorSpec,
+    (index, r): (usize, &RotorSpec),
     st: &RotorStates,
     cmd: &Command,
     rows: &mut [Option<(f64, Form)>],
 ) -> (Vec3, Vec3) {
     let t = &r.trim;
     let p = &t.params;
-    let hm = hub_motion(ctx, t);
+    let hm = hub_motion(ctx, (index, t));
     let om = p.omega_rad_s;
     let lh = t.lambda0;
     let sa = p.solidity * p.lift_slope_per_rad;

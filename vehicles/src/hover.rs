@@ -16,11 +16,12 @@
 //! columns of A with and without the kinematic rows) are `turb_ade::crude_bt`'s.
 
 use crate::descriptor::Descriptor;
-use crate::dynamics::{Actuation, FullModel, RotorSpec, VehicleSpec};
+use crate::dynamics::{Actuation, FullModel, POINT_GUSTS, RotorSpec, VehicleSpec};
 use crate::error::{Result, VehicleError, positive};
 use crate::fidelity::{FIDELITY_MARK, Fidelity, StateKind};
 use crate::model::{BODY_STATE_UNITS as STATES, LinearVehicle};
 use crate::rotor::{G_FT_S2, Part, RotorInput, RotorParams};
+use crate::rotor_gusts::{Hub, RotorGusts};
 use crate::vehicle_file::VehicleFile;
 use std::collections::BTreeMap;
 use turb_lti_sim::Matrix;
@@ -123,9 +124,38 @@ impl HoverParts {
         self.vehicle(&full, Fidelity::QuasiStatic, a, b, g, &kept)
     }
 
+    /// The per-rotor gust inputs of the model at `level`: each rotor's `u v w` (ft/s, body
+    /// axes) at its hub, entering its own thrust, flapping and inflow equations in place of
+    /// the point model's `v_g + omega_g x r_hub` (module docs of [`crate::rotor_gusts`]). The
+    /// quasi-static level is the closed form of [`RotorTrim::response`] per rotor
+    /// (equal to the residualized full model, tested), the others the full model's per-rotor
+    /// columns with the level's states residualized, as [`HoverParts::at`] does for `Bt`.
+    ///
+    /// [`RotorTrim::response`]: crate::rotor::RotorTrim::response
+    pub fn rotor_gusts(&self, level: Fidelity) -> Result<RotorGusts> {
+        let (states, matrix) = if level == Fidelity::QuasiStatic {
+            let states = STATES.iter().map(|(n, u)| (n.to_string(), u.to_string())).collect();
+            (states, quasi_static_rotor_gusts(self)?)
+        } else {
+            let full = self.full(level != Fidelity::Tpp)?;
+            let (_, _, g, kept) = crate::dynamics::at_level(&full, level)?;
+            let states =
+                kept.iter().map(|&i| (full.names[i].clone(), full.units[i].clone())).collect();
+            let w = g.ncols() - POINT_GUSTS;
+            (states, g.as_ref().subcols(POINT_GUSTS, w).to_owned())
+        };
+        let hubs = self
+            .rotors
+            .iter()
+            .map(|r| Hub { label: r.label.clone(), position_ft: r.trim.params.hub_ft })
+            .collect();
+        RotorGusts::new(hubs, states, matrix, level)
+    }
+
     /// The descriptor model `E x' = A x + B u + G x_g` at `level` (before E is factored),
     /// with state names and units: for hub-fixed and frequency-response checks of the rotor
-    /// equations. `QuasiStatic` gives the full model reduced to the body states.
+    /// equations. `QuasiStatic` gives the full model reduced to the body states. `G` has the
+    /// point-model columns `u_g .. r_g` and then each rotor's `u v w` ([`crate::rotor_gusts`]).
     pub fn descriptor(&self, level: Fidelity) -> Result<(Descriptor, Vec<String>, Vec<String>)> {
         let full = self.full(level != Fidelity::Tpp)?;
         let fast: Vec<bool> = full.kinds.iter().map(|&k| !level.keeps(k)).collect();
@@ -178,7 +208,7 @@ impl HoverParts {
             b: rows(&b),
             c: (0..6).map(|i| (0..n).map(|j| f64::from(i == j)).collect()).collect(),
             d: vec![vec![0.0; m]; 6],
-            bt: rows(&g),
+            bt: rows(&g.as_ref().subcols(0, POINT_GUSTS).to_owned()),
             state_names: kept.iter().map(|&i| full.names[i].clone()).collect(),
             state_units: kept.iter().map(|&i| full.units[i].clone()).collect(),
             input_names: self.inputs.iter().map(|s| s.0.to_string()).collect(),
@@ -197,9 +227,8 @@ fn assemble(parts: &HoverParts) -> Result<LinearVehicle> {
     let (name, airframe, rotors, inputs) =
         (&parts.name, &parts.airframe, &parts.rotors, &parts.inputs);
     airframe.validate()?;
-    let m = airframe.mass_slug();
-    let ii = airframe.inverse_inertia();
     let n_in = inputs.len();
+    let to_accel = |col: [f64; 6]| body_accelerations(airframe, col);
     // 6 x k derivative blocks of force/moment
     let derivs = |part: Part| -> [[f64; 6]; 6] {
         let mut d = [[0.0; 6]; 6];
@@ -220,14 +249,6 @@ fn assemble(parts: &HoverParts) -> Result<LinearVehicle> {
             }
         }
         d
-    };
-    let to_accel = |col: [f64; 6]| -> [f64; 6] {
-        let mut out = [0.0; 6];
-        for i in 0..3 {
-            out[i] = col[i] / m;
-            out[i + 3] = (0..3).map(|k| ii[i][k] * col[k + 3]).sum();
-        }
-        out
     };
     let d_all = derivs(Part::All);
     let d_aero = derivs(Part::Aerodynamic);
@@ -282,6 +303,40 @@ fn assemble(parts: &HoverParts) -> Result<LinearVehicle> {
         ),
     };
     Ok(LinearVehicle::try_from(file)?.with_fidelity(Fidelity::QuasiStatic))
+}
+
+/// The body accelerations `(F / m, I^-1 M)` of a force and moment `col = (F, M)` (lb, ft lb).
+fn body_accelerations(airframe: &Airframe, col: [f64; 6]) -> [f64; 6] {
+    let (m, ii) = (airframe.mass_slug(), airframe.inverse_inertia());
+    let mut out = [0.0; 6];
+    for i in 0..3 {
+        out[i] = col[i] / m;
+        out[i + 3] = (0..3).map(|k| ii[i][k] * col[k + 3]).sum();
+    }
+    out
+}
+
+/// The closed-form quasi-static per-rotor gust matrix (9 x 3N): column `3 i + j` is minus
+/// the body accelerations of rotor i's aerodynamic response to a unit hub velocity along
+/// body axis j ([`RotorTrim::response`](crate::rotor::RotorTrim::response)); the kinematic
+/// rows take none.
+fn quasi_static_rotor_gusts(parts: &HoverParts) -> Result<Matrix> {
+    parts.airframe.validate()?;
+    let mut g = Matrix::zeros(9, 3 * parts.rotors.len());
+    for (i, r) in parts.rotors.iter().enumerate() {
+        for j in 0..3 {
+            let mut v = [0.0; 3];
+            v[j] = 1.0;
+            let fm = r.trim.response(v, [0.0; 3], RotorInput::default(), Part::Aerodynamic);
+            let f = fm.force;
+            let mo = fm.moment;
+            let acc = body_accelerations(&parts.airframe, [f[0], f[1], f[2], mo[0], mo[1], mo[2]]);
+            for (k, a) in acc.into_iter().enumerate() {
+                g[(k, 3 * i + j)] = -a;
+            }
+        }
+    }
+    Ok(g)
 }
 
 /// How multirotor rotors are controlled.

@@ -24,6 +24,7 @@ pub mod hover;
 pub mod model;
 pub mod presets;
 pub mod rotor;
+pub mod rotor_gusts;
 pub mod stabilize;
 pub mod vehicle_file;
 
@@ -39,5 +40,6 @@ pub use hover::{Airframe, Gearing, Helicopter, HoverParts, Multirotor, RotorCont
 pub use model::{BODY_STATE_UNITS, BODY_STATES, GUST_NAMES, GUST_SIGNALS, LinearVehicle};
 pub use presets::Preset;
 pub use rotor::{RotorParams, Spin};
+pub use rotor_gusts::{Hub, RotorGusts};
 pub use stabilize::{Mode, Stabilization, modes, stabilize_mirror};
 pub use vehicle_file::VehicleFile;
