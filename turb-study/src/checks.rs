@@ -82,6 +82,13 @@ pub fn check_study_sizes(s: &Scenario) -> std::result::Result<(), String> {
                 ));
             }
             Study::CetiExtraction(_) => {}
+            Study::RotorField(f) if f.realizations > MAX_REALIZATIONS => {
+                return Err(format!(
+                    "key 'studies.{k}.realizations': {} is above {MAX_REALIZATIONS}",
+                    f.realizations
+                ));
+            }
+            Study::RotorField(_) => {}
             Study::IrisFrequencyResponse(f) => {
                 let [lo, hi] = f.omega_rad_s;
                 if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {

@@ -64,6 +64,9 @@ pub enum StudyError {
     /// A CETI-model error.
     #[error(transparent)]
     Ceti(#[from] turb_ceti::CetiError),
+    /// From the correlated field (points, its options, its synthesis).
+    #[error(transparent)]
+    Field(#[from] turb_field::FieldError),
 }
 
 impl StudyError {

@@ -60,6 +60,9 @@ pub fn memory_estimate(s: &Scenario, states_of: &dyn Fn(&str) -> usize) -> (f64,
                 crate::sensitivity::memory_bytes(f, n, s.analysis.welch.nperseg, threads)
             }
             Study::CetiExtraction(e) => crate::extraction::memory_bytes(e, n, threads),
+            Study::RotorField(f) => {
+                crate::rotor_field::memory_bytes(f, f.duration_s / s.scenario.dt_s, threads)
+            }
             _ => 4.0 * 48.0 * n,
         })
         .fold(0.0, f64::max);

@@ -52,7 +52,7 @@ impl Kinded for Source {
 impl Kinded for Study {
     const TABLE: &'static str = "studies";
     const KINDS: &'static [&'static str] =
-        &["variance-vs-dt", "method-psd", "ceti-fit", "iris-frequency-response"];
+        &["variance-vs-dt", "method-psd", "ceti-fit", "iris-frequency-response", "rotor-field"];
     fn from_kind(kind: &str, v: toml::Value) -> Option<Result<Self, VariantError>> {
         Some(match kind {
             "variance-vs-dt" => variant(v).map(Study::VarianceVsDt),
@@ -62,6 +62,7 @@ impl Kinded for Study {
             "ceti-ade-fidelity" => variant(v).map(Study::CetiAdeFidelity),
             "ceti-ade-sensitivity" => variant(v).map(Study::CetiAdeSensitivity),
             "ceti-extraction" => variant(v).map(Study::CetiExtraction),
+            "rotor-field" => variant(v).map(Study::RotorField),
             _ => return None,
         })
     }
@@ -155,6 +156,7 @@ impl Scenario {
                     v.realizations = 1;
                 }
                 Study::MethodPsd(m) => m.duration_s = m.duration_s.min(max_duration_s),
+                Study::RotorField(r) => r.duration_s = r.duration_s.min(max_duration_s),
                 Study::CetiFit(_)
                 | Study::IrisFrequencyResponse(_)
                 | Study::CetiAdeFidelity(_)
@@ -631,6 +633,40 @@ pub enum Study {
     CetiAdeSensitivity(SensitivityStudy),
     /// `kind = "ceti-extraction"`.
     CetiExtraction(ExtractionStudy),
+    /// `kind = "rotor-field"`.
+    RotorField(RotorFieldStudy),
+}
+
+/// `kind = "rotor-field"`: a multirotor preset flown through the correlated field at its
+/// hubs (per-rotor gusts) against the point model with `p_g q_g r_g`, at each altitude
+/// ([`crate::rotor_field`]).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RotorFieldStudy {
+    /// The theoretical source (model, spec, W20 or severity, airspeed, method of the point
+    /// gusts, signs, seed); its altitude is replaced by each of `altitudes_ft` and its span
+    /// by `span_ft`.
+    pub source: String,
+    /// The vehicle preset (one with a rotor model).
+    pub preset: String,
+    /// The fidelity level (default `quasi-static`).
+    #[serde(default)]
+    pub level: turb_vehicles::Fidelity,
+    /// How the loop is closed: `mirror` (default) or `acah`.
+    #[serde(default = "default_stabilize", deserialize_with = "named")]
+    pub control_law: Stabilization,
+    /// Altitudes above ground, ft (each finite, > 0, once).
+    pub altitudes_ft: Vec<f64>,
+    /// The point model's span b, ft (default: the lateral distance between the hubs on the
+    /// right and on the left).
+    pub span_ft: Option<f64>,
+    /// The field's coherence: `isotropic` (default), `iec` or `davenport`.
+    #[serde(default, deserialize_with = "named")]
+    pub coherence: turb_field::CoherenceModel,
+    /// Length of each realization, s.
+    pub duration_s: f64,
+    /// Independent realizations of each model at each altitude (>= 2).
+    pub realizations: usize,
 }
 
 /// `kind = "variance-vs-dt"`.

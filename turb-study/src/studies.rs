@@ -58,6 +58,7 @@ pub fn run_study(
         Study::CetiExtraction(e) => {
             crate::extraction::ceti_extraction(k, e, (s, &resolved.cetis[&e.ceti]))
         }
+        Study::RotorField(f) => crate::rotor_field::rotor_field(k, f, s, stop),
     }
 }
 

@@ -355,6 +355,83 @@ pub enum StudyRecord {
     CetiAdeSensitivity(SensitivityRecord),
     /// A `ceti-extraction` study.
     CetiExtraction(ExtractionRecord),
+    /// A `rotor-field` study.
+    RotorField(RotorFieldRecord),
+}
+
+/// A multirotor flown through the field at its hubs against the point model
+/// (`rotor-field`, [`crate::rotor_field`]).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct RotorFieldRecord {
+    /// The vehicle preset.
+    pub preset: String,
+    /// Its fidelity level.
+    pub level: String,
+    /// How the loop is closed.
+    pub control_law: String,
+    /// The field's coherence model.
+    pub coherence: String,
+    /// States of the closed loop.
+    pub states: usize,
+    /// Rotors (per-rotor inputs `3 hubs`).
+    pub hubs: usize,
+    /// Lateral distance between the right and left hubs, ft.
+    pub lateral_spacing_ft: f64,
+    /// Longitudinal distance between the front and rear hubs, ft.
+    pub longitudinal_spacing_ft: f64,
+    /// The point model's span b, ft.
+    pub point_span_ft: f64,
+    /// Independent realizations per model and altitude.
+    pub realizations: usize,
+    /// Length of each realization, s.
+    pub duration_s: f64,
+    /// Samples skipped at the start of each response (ten slowest time constants), s.
+    pub settle_s: f64,
+    /// The band power ratio within which the point model is called adequate, dB.
+    pub adequate_db: f64,
+    /// One entry per altitude, in the study's order.
+    pub cases: Vec<RotorFieldCase>,
+}
+
+/// One altitude of a `rotor-field` study.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct RotorFieldCase {
+    /// Altitude above ground, ft.
+    pub altitude_ft: f64,
+    /// `sigma_u, sigma_v, sigma_w`, ft/s.
+    pub sigma_ft_s: [f64; 3],
+    /// `L_u, L_v, L_w` (MIL-F-8785C), ft.
+    pub length_ft: [f64; 3],
+    /// The lateral hub spacing over `L_w`.
+    pub lateral_spacing_over_lw: f64,
+    /// The longitudinal hub spacing over `L_w`.
+    pub longitudinal_spacing_over_lw: f64,
+    /// Per response axis (`p`, `q`, `w`).
+    pub axes: BTreeMap<String, RotorFieldAxis>,
+}
+
+/// One response axis of one altitude.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct RotorFieldAxis {
+    /// The response's unit.
+    pub unit: String,
+    /// RMS of the per-rotor response from the analytic PSD (to the Nyquist frequency).
+    pub analytic_rms_rotors: f64,
+    /// RMS of the point-model response from the analytic PSD.
+    pub analytic_rms_point: f64,
+    /// `analytic_rms_rotors / analytic_rms_point`.
+    pub rms_ratio: f64,
+    /// Simulated RMS of the per-rotor response, over the realizations.
+    pub simulated_rms_rotors: MeanSe,
+    /// Simulated RMS of the point-model response.
+    pub simulated_rms_point: MeanSe,
+    /// `(simulated - analytic) / standard error`, per-rotor.
+    pub z_rotors: f64,
+    /// The same for the point model.
+    pub z_point: f64,
+    /// Per decade of [`crate::rotor_field::BANDS_HZ`] (by its key, e.g. `0p1_1_hz`), the
+    /// power ratio per-rotor over point, `10 log10(int S_rot / int S_point)`, dB.
+    pub band_ratio_db: BTreeMap<String, f64>,
 }
 
 /// A mean over independent realizations and its standard error (`sd / sqrt(R)`, sd with

@@ -348,6 +348,7 @@ fn studies(s: &Scenario, r: &Refs) -> Check {
             schema::Study::CetiAdeFidelity(f) => fidelity_study(k, f, s)?,
             schema::Study::CetiAdeSensitivity(f) => sensitivity_study(k, f, s)?,
             schema::Study::CetiExtraction(e) => extraction_study(k, e, s)?,
+            schema::Study::RotorField(f) => rotor_field_study(k, f, s)?,
         }
     }
     Ok(())
@@ -412,6 +413,52 @@ fn extraction_study(k: &str, e: &schema::ExtractionStudy, s: &Scenario) -> Check
         ));
     }
     flown(k, e.realizations.unwrap_or(2), e.control_law)
+}
+
+fn rotor_field_study(k: &str, f: &schema::RotorFieldStudy, s: &Scenario) -> Check {
+    match s.sources.get(&f.source) {
+        Some(schema::Source::Theoretical(t)) if t.units() == Ok(turb_spectra::LengthUnit::Feet) => {
+        }
+        Some(schema::Source::Theoretical(_)) => {
+            return Err(format!(
+                "key 'studies.{k}.source': '{}' is given in metres; the study's altitudes are \
+                 in ft, so give the source in ft",
+                f.source
+            ));
+        }
+        _ => {
+            return Err(format!(
+                "key 'studies.{k}.source': '{}' is not a theoretical source",
+                f.source
+            ));
+        }
+    }
+    let preset = f.preset.parse::<turb_vehicles::Preset>().ok().filter(|p| p.parts().is_some());
+    if preset.is_none() {
+        return Err(format!(
+            "key 'studies.{k}.preset': '{}' is not a preset with a rotor model ({})",
+            turb_output::limits::quoted(&f.preset),
+            turb_vehicles::Preset::NAMES.join(", ")
+        ));
+    }
+    if f.altitudes_ft.is_empty() {
+        return Err(format!("key 'studies.{k}.altitudes_ft': empty (list at least one)"));
+    }
+    let bad = f.altitudes_ft.iter().enumerate().find(|(_, h)| !(h.is_finite() && **h > 0.0));
+    if let Some((i, h)) = bad {
+        return Err(format!(
+            "key 'studies.{k}.altitudes_ft': item {i} must be finite and > 0, got {h}"
+        ));
+    }
+    let twice = f.altitudes_ft.iter().enumerate().find(|(i, h)| f.altitudes_ft[..*i].contains(h));
+    if let Some((i, h)) = twice {
+        return Err(format!("key 'studies.{k}.altitudes_ft': {h} appears twice (item {i})"));
+    }
+    if let Some(b) = f.span_ft.filter(|b| !(b.is_finite() && *b > 0.0)) {
+        return Err(format!("key 'studies.{k}.span_ft': must be finite and > 0, got {b}"));
+    }
+    finite_positive(&format!("studies.{k}.duration_s"), f.duration_s)?;
+    flown(k, f.realizations, f.control_law)
 }
 
 fn sensitivity_study(k: &str, f: &schema::SensitivityStudy, s: &Scenario) -> Check {
