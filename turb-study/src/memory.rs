@@ -15,6 +15,8 @@ pub fn memory_estimate(s: &Scenario, states_of: &dyn Fn(&str) -> usize) -> (f64,
             Source::Ceti(_) => 4.0,
             // the body-axis wind, its conditions, and the environment's samples (20 values)
             Source::Wind(_) => 6.0 + 13.0 + 20.0,
+            // u v w at up to 8 rotors, and the synthesis's two blocks per channel
+            Source::Field(_) => 3.0 * 8.0 * 3.0,
             _ => 6.0,
         }
     };

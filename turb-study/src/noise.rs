@@ -22,6 +22,7 @@ impl Source {
             Source::Wind(w) => w.seed,
             Source::Ceti(c) => c.seed,
             Source::Hybrid(h) => h.seed,
+            Source::Field(f) => f.seed,
             Source::Ade(_) | Source::IrisAde(_) => None,
         }
     }
@@ -33,6 +34,7 @@ impl Source {
             Source::Wind(w) => w.common_noise.as_deref(),
             Source::Ceti(c) => c.common_noise.as_deref(),
             Source::Hybrid(h) => h.common_noise.as_deref(),
+            Source::Field(f) => f.common_noise.as_deref(),
             Source::Ade(_) | Source::IrisAde(_) => None,
         }
     }

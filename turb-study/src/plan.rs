@@ -273,6 +273,12 @@ impl Plan {
                     });
                     sources::hybrid(k, h, target, (dt, n, noise))
                 }
+                Source::Field(f) => {
+                    let Source::Theoretical(t) = &s.sources[&f.turbulence] else {
+                        unreachable!("validated")
+                    };
+                    sources::field(f, &resolved.fields[k], t)
+                }
                 Source::Ade(_) | Source::IrisAde(_) => continue,
             };
             let (ser, i) = made.context(|| format!("key 'sources.{k}'"))?;
@@ -313,10 +319,13 @@ impl Plan {
         let s = &self.scenario;
         for (k, sim) in &s.simulations {
             stop.check()?;
-            let is_ceti = matches!(s.sources[&sim.source], Source::Ceti(_));
-            let out =
-                simulate::simulate(k, sim, &series[&sim.source], is_ceti, &vehicles[&sim.vehicle])
-                    .context(|| format!("key 'simulations.{k}'"))?;
+            let veh = &vehicles[&sim.vehicle];
+            let input = &series[&sim.source];
+            let out = match &s.sources[&sim.source] {
+                Source::Field(_) => simulate::per_rotor(k, input, (&s.vehicles[&sim.vehicle], veh)),
+                src => simulate::simulate(k, sim, input, matches!(src, Source::Ceti(_)), veh),
+            }
+            .context(|| format!("key 'simulations.{k}'"))?;
             series.insert(k.clone(), out);
         }
         Ok(())

@@ -35,7 +35,7 @@ fn variant<T: serde::de::DeserializeOwned>(v: toml::Value) -> Result<T, VariantE
 impl Kinded for Source {
     const TABLE: &'static str = "sources";
     const KINDS: &'static [&'static str] =
-        &["theoretical", "wind", "ceti", "ade", "iris-ade", "hybrid"];
+        &["theoretical", "wind", "ceti", "ade", "iris-ade", "hybrid", "field"];
     fn from_kind(kind: &str, v: toml::Value) -> Option<Result<Self, VariantError>> {
         Some(match kind {
             "theoretical" => variant(v).map(Source::Theoretical),
@@ -44,6 +44,7 @@ impl Kinded for Source {
             "ade" => variant(v).map(Source::Ade),
             "iris-ade" => variant(v).map(Source::IrisAde),
             "hybrid" => variant(v).map(Source::Hybrid),
+            "field" => variant(v).map(Source::Field),
             _ => return None,
         })
     }
@@ -205,6 +206,34 @@ pub enum Source {
     IrisAde(IrisAdeSource),
     /// The thesis's Hybrid model.
     Hybrid(HybridSource),
+    /// The correlated field at a multirotor's hubs: `u v w` per rotor (ft/s).
+    Field(FieldSource),
+}
+
+/// `kind = "field"`: the correlated field ([`turb_field`]) at the rotor hubs of a vehicle,
+/// channels `u_LABEL v_LABEL w_LABEL` per rotor (ft/s, body axes; the labels are the
+/// preset's, `rotor1` ..). A simulation of that vehicle flies it through its per-rotor
+/// inputs ([`turb_vehicles::rotor_gusts`]).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FieldSource {
+    /// A theoretical source, in ft, whose turbulence the field has: its model, spec,
+    /// intensities, lengths and airspeed (its method, span and signs do not apply; its noise
+    /// is its own, not this source's).
+    pub turbulence: String,
+    /// A vehicle of the scenario, a preset with a rotor model: the points are its hubs.
+    pub vehicle: String,
+    /// `isotropic` (default: the exact coherence of the model), `iec` or `davenport`.
+    #[serde(default, deserialize_with = "named")]
+    pub coherence: turb_field::CoherenceModel,
+    /// The Davenport decay constant (default 7).
+    pub decay: Option<f64>,
+    /// The synthesis block, s (default: the field's choice, `turb_field::ValidField::new`).
+    pub block_s: Option<f64>,
+    /// Seed (default: the scenario's).
+    pub seed: Option<u64>,
+    /// Draw the noise of the source of this name instead of this source's own.
+    pub common_noise: Option<String>,
 }
 
 /// `kind = "theoretical"`.
@@ -543,7 +572,8 @@ fn default_stabilize() -> Stabilization {
 }
 
 /// A simulation: a vehicle driven by a source. CETI sources drive the control inputs (their
-/// channels must be the vehicle's inputs); gust sources drive the gust matrix.
+/// channels must be the vehicle's inputs); a field source the per-rotor inputs of its
+/// vehicle; the other gust sources drive the gust matrix.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Simulation {

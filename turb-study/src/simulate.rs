@@ -37,3 +37,17 @@ pub fn simulate(
     let v = veh.closed.with_gust_matrix(bt).context(|| k.into())?;
     v.gust_response(input).context(|| k.into())
 }
+
+/// The outputs of vehicle `veh` (closed loop) driven by a field source's record at its hubs
+/// (channels `u_LABEL v_LABEL w_LABEL`, ft/s) through its per-rotor inputs
+/// ([`turb_vehicles::rotor_gusts`]; `spec` is the vehicle's preset and level), inputs linear
+/// between samples.
+pub fn per_rotor(
+    k: &str,
+    input: &Signals,
+    (spec, veh): (&crate::schema::VehicleSpec, &StudyVehicle),
+) -> Result<Signals> {
+    let gusts = crate::sources::rotor_gusts(spec)?;
+    let sys = gusts.gust_system(&veh.closed).context(|| k.into())?;
+    Ok(turb_lti_sim::lsim_signals(&sys, input, None, turb_lti_sim::Interpolation::Foh)?)
+}

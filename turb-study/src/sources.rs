@@ -10,6 +10,7 @@ use crate::summary::{
     CetiRecord, EnsembleComponent, EnsembleRecord, HybridRecord, NormalizedEnsemble, SourceRecord,
     TheoreticalRecord, WindRecord,
 };
+use std::collections::BTreeMap;
 use std::path::Path;
 use turb_ade::records::{AdeRecord, IrisAdeRecord};
 use turb_ceti::{CetiModel, FirstOrderCeti, Uh60Ceti, Uh60Coefficients, ValidCeti};
@@ -18,7 +19,7 @@ use turb_filters::{NoiseSource, ValidGustConfig};
 use turb_output::Table;
 use turb_output::limits::Limits;
 use turb_spectra::{Component, IntensityOptions, LengthUnit, TurbulenceParams};
-use turb_vehicles::LinearVehicle;
+use turb_vehicles::{LinearVehicle, RotorGusts};
 use turb_wind::{
     DiscreteGust, FlightState, TRAJECTORY_COLUMNS, Trajectory, ValidWindConfig, WindConfig,
     WindOptions, WindSample,
@@ -441,4 +442,67 @@ fn normalized_ensemble(
         (ss / (rf - 1.0) / rf).sqrt()
     });
     Ok(NormalizedEnsemble { realizations: r, mean_square: mean, mean_square_standard_error: se })
+}
+
+/// The per-rotor gust inputs of a scenario vehicle (a preset with a rotor model, at its
+/// fidelity level).
+pub fn rotor_gusts(spec: &crate::schema::VehicleSpec) -> Result<RotorGusts> {
+    let name = spec.preset.as_deref().ok_or_else(|| {
+        StudyError::Invalid("a field needs a preset vehicle (its rotor hubs), not a file".into())
+    })?;
+    let parts = turb_vehicles::presets::preset_parts(name).ok_or_else(|| {
+        StudyError::Invalid(format!("'{name}' has no rotor model (no hubs for a field)"))
+    })??;
+    Ok(parts.rotor_gusts(spec.fidelity.unwrap_or_default())?)
+}
+
+/// The rotor hubs of a scenario vehicle as field points (ft, body axes), named by label.
+pub fn field_hubs(spec: &crate::schema::VehicleSpec) -> Result<Vec<turb_field::Point>> {
+    let gusts = rotor_gusts(spec)?;
+    Ok(gusts
+        .hubs()
+        .iter()
+        .map(|h| turb_field::Point::new(h.label.clone(), h.position_ft))
+        .collect())
+}
+
+/// A field source's record: realization 0 of the field at the hubs, channels
+/// `u_LABEL v_LABEL w_LABEL` (ft/s).
+pub fn field(
+    f: &crate::schema::FieldSource,
+    valid: &turb_field::ValidField,
+    t: &TheoreticalSource,
+) -> Result<(Signals, SourceRecord)> {
+    let record = valid.record(0)?;
+    let points = valid.points().as_slice();
+    let names: Vec<String> =
+        points.iter().flat_map(|p| ["u", "v", "w"].map(|c| format!("{c}_{}", p.name))).collect();
+    let units = vec!["ft/s".to_string(); names.len()];
+    let frames: Vec<&[f64]> = record.values.chunks(names.len()).collect();
+    let series = Signals::from_frames(valid.dt(), names.clone(), units, &frames)
+        .map_err(turb_lti_sim::LtiError::from)?;
+    let mut rms = BTreeMap::new();
+    for (c, name) in names.iter().enumerate() {
+        let x = record.channel(c / 3, c % 3);
+        rms.insert(name.clone(), turb_analysis::rms(&x)?);
+    }
+    let p = TurbulenceParams::try_from(t)?;
+    let info = crate::summary::FieldSourceRecord {
+        model: t.model.name().into(),
+        turbulence: f.turbulence.clone(),
+        coherence: f.coherence.to_string(),
+        layout: match valid.spectra().layout() {
+            turb_field::Layout::Tensor => "tensor".into(),
+            turb_field::Layout::PerComponent => "per-component".into(),
+        },
+        sigma_ft_s: p.sigma(),
+        length_ft: p.length(),
+        airspeed_ft_s: crate::convert::airspeed_ft_s(t)?,
+        points: points.iter().map(|p| (p.name.clone(), p.offset)).collect(),
+        block_s: valid.block() as f64 * valid.dt(),
+        whole: valid.is_whole(),
+        semidefinite_bins: record.diagnostics.semidefinite_bins,
+        rms_ft_s: rms,
+    };
+    Ok((series, SourceRecord::Field(info)))
 }

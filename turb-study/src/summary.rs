@@ -151,6 +151,38 @@ pub enum SourceRecord {
     Ade(AdeRecord),
     /// The Iris longitudinal ADE of a CETI source.
     IrisAde(IrisAdeRecord),
+    /// The correlated field at a vehicle's hubs.
+    Field(FieldSourceRecord),
+}
+
+/// A field source: its turbulence, its points and what the synthesis met.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FieldSourceRecord {
+    /// Spectrum form (`dryden`, `von-karman`).
+    pub model: String,
+    /// The theoretical source whose turbulence it has.
+    pub turbulence: String,
+    /// The coherence model.
+    pub coherence: String,
+    /// `tensor` (the full 3N x 3N isotropic tensor) or `per-component`.
+    pub layout: String,
+    /// Intensities `[sigma_u, sigma_v, sigma_w]`, ft/s.
+    pub sigma_ft_s: [f64; 3],
+    /// Scale lengths `[L_u, L_v, L_w]` (MIL-F-8785C), ft.
+    pub length_ft: [f64; 3],
+    /// Airspeed, ft/s.
+    pub airspeed_ft_s: f64,
+    /// The points: each hub's label and position, ft (body axes).
+    pub points: BTreeMap<String, [f64; 3]>,
+    /// The synthesis block, s, and whether the record is one block (not the overlap-add
+    /// stream).
+    pub block_s: f64,
+    /// Whether the record is made whole from one block.
+    pub whole: bool,
+    /// Frequency bins factored by eigendecomposition (not positive definite to Cholesky).
+    pub semidefinite_bins: usize,
+    /// The realized RMS of each channel, ft/s, beside the analytic sigma of its component.
+    pub rms_ft_s: BTreeMap<String, f64>,
 }
 
 /// A theoretical source: its parameters, the analytic sigmas and the sampling error of a

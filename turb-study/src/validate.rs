@@ -36,6 +36,8 @@ pub struct Resolved {
     pub winds: BTreeMap<String, ValidWindConfig>,
     /// The model, grid and noise of each CETI source.
     pub cetis: BTreeMap<String, ValidCeti>,
+    /// The checked field of each field source, at its vehicle's hubs.
+    pub fields: BTreeMap<String, turb_field::ValidField>,
 }
 
 /// [`validate`], keeping the checked values of the sources ([`Resolved`]).
@@ -221,6 +223,10 @@ fn sources(s: &Scenario, r: &Refs) -> std::result::Result<Resolved, String> {
                     .map_err(|e| format!("key 'sources.{k}': {} CETI: {e}", c.model))?;
                 resolved.cetis.insert(k.clone(), valid);
             }
+            schema::Source::Field(f) => {
+                let field = field_source(s, r, (k, f))?;
+                resolved.fields.insert(k.clone(), field);
+            }
             schema::Source::Ade(a) => {
                 r.source(format!("sources.{k}.ceti"), &a.ceti)?;
                 r.vehicle(format!("sources.{k}.vehicle"), &a.vehicle)?;
@@ -277,6 +283,37 @@ fn realizations(
     Ok(())
 }
 
+/// A field source: its turbulence (a theoretical source in ft), its vehicle (a preset with
+/// a rotor model, whose hubs are the points) and the checked field on the scenario's grid.
+fn field_source(
+    s: &Scenario,
+    r: &Refs,
+    (k, f): (&str, &schema::FieldSource),
+) -> std::result::Result<turb_field::ValidField, String> {
+    r.theoretical(format!("sources.{k}.turbulence"), &f.turbulence)?;
+    let schema::Source::Theoretical(t) = &s.sources[&f.turbulence] else { unreachable!() };
+    if t.units() != Ok(turb_spectra::LengthUnit::Feet) {
+        return Err(format!(
+            "key 'sources.{k}.turbulence': '{}' is not given in ft (the hubs are in ft)",
+            f.turbulence
+        ));
+    }
+    r.vehicle(format!("sources.{k}.vehicle"), &f.vehicle)?;
+    let hubs = crate::sources::field_hubs(&s.vehicles[&f.vehicle])
+        .map_err(|e| format!("key 'sources.{k}.vehicle': {e}"))?;
+    let settings = turb_field::FieldSettings {
+        coherence: f.coherence,
+        decay: f.decay.unwrap_or(turb_field::FieldSettings::default().decay),
+        block: f.block_s,
+    };
+    let turbulence =
+        crate::convert::turbulence(t).map_err(|e| format!("key 'sources.{k}': {e}"))?;
+    let grid = (s.scenario.dt_s, checks::samples(s)?);
+    turb_field::Points::new(hubs)
+        .and_then(|p| turb_field::ValidField::new(turbulence, p, grid, s.noise_of(k), &settings))
+        .map_err(|e| format!("key 'sources.{k}': {e}"))
+}
+
 fn vehicles(s: &Scenario) -> Check {
     for (k, v) in &s.vehicles {
         match (&v.preset, &v.file) {
@@ -296,6 +333,21 @@ fn simulations(s: &Scenario, r: &Refs) -> Check {
     for (k, sim) in &s.simulations {
         r.vehicle(format!("simulations.{k}.vehicle"), &sim.vehicle)?;
         r.source(format!("simulations.{k}.source"), &sim.source)?;
+        if let schema::Source::Field(f) = &s.sources[&sim.source] {
+            if f.vehicle != sim.vehicle {
+                return Err(format!(
+                    "key 'simulations.{k}.vehicle': the field source '{}' is at the hubs of \
+                     vehicle '{}', not '{}'",
+                    sim.source, f.vehicle, sim.vehicle
+                ));
+            }
+            if sim.bt.is_some() {
+                return Err(format!(
+                    "key 'simulations.{k}.bt': a field source drives the per-rotor inputs, \
+                     not a gust matrix"
+                ));
+            }
+        }
     }
     Ok(())
 }
