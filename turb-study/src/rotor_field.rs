@@ -41,6 +41,11 @@
 //! ratio leaves 1 dB: the PSDs have notches, at the front-to-rear delay's half period among
 //! others, where a ratio of small numbers swings without weight in the response.)
 //!
+//! The gradient limit beside it (`docs/spatial-turbulence.md` section 7): the one-sided
+//! spectrum of the two-point lateral gradient `(w(+b/2) - w(-b/2)) / b` of the field's `w`
+//! component, `(G_33(Omega, 0) - G_33(Omega, b)) / (b/2)^2`, over the MIL `Phi_p(Omega)` of the
+//! same b, at the spatial frequencies `Omega L_w` of [`GRADIENT_OMEGA_L`].
+//!
 //! Noise: realization `r` of the streams `studies.KEY.field.H` (the hubs),
 //! `studies.KEY.cg.H` (the point model's `u v w`) and `studies.KEY.roll.H` (its `p`), H the
 //! altitude in ft, of the source's seed: every altitude and model draws its own.
@@ -74,6 +79,9 @@ pub const POINTS_PER_DECADE: f64 = 40.0;
 
 /// The power ratio within which the point model is called adequate, dB.
 pub const ADEQUATE_DB: f64 = 1.0;
+
+/// The spatial frequencies `Omega L_w` of the gradient ratio, with their keys.
+pub const GRADIENT_OMEGA_L: [(&str, f64); 3] = [("0p01", 0.01), ("1", 1.0), ("10", 10.0)];
 
 /// The decades of the band power ratios, Hz, with their keys in the summary.
 pub const BANDS_HZ: [(&str, [f64; 2]); 4] = [
@@ -481,6 +489,7 @@ fn record(
                 );
             }
             Ok(RotorFieldCase {
+                gradient_over_p_g: gradient_ratios(c, span_ft),
                 altitude_ft: c.altitude_ft,
                 sigma_ft_s: p.sigma(),
                 length_ft: p.length(),
@@ -506,6 +515,24 @@ fn record(
         adequate_db: ADEQUATE_DB,
         cases: case_records,
     })
+}
+
+/// The two-point gradient spectrum over the MIL `Phi_p` at [`GRADIENT_OMEGA_L`] (module
+/// docs), for the `w` component's isotropic field and the point model's span `b`.
+fn gradient_ratios(c: &CaseModel, b: f64) -> BTreeMap<String, f64> {
+    let p = c.turbulence.params.to_spec(turb_spectra::Specification::MilF8785C);
+    let iso =
+        turb_field::isotropic::Isotropic::new(c.turbulence.model, p.sigma()[2], p.length()[2]);
+    GRADIENT_OMEGA_L
+        .iter()
+        .map(|(key, omega_l)| {
+            let omega = omega_l / p.length()[2];
+            let wn = iso.at(omega);
+            let g = |d: f64| wn.tensor((d, 0.0))[2][2].re;
+            let gradient = (g(0.0) - g(b)) / (b / 2.0).powi(2);
+            (key.to_string(), gradient / c.spectra.spatial(Component::P, omega))
+        })
+        .collect()
 }
 
 /// `frequency_hz`, then per altitude and axis the one-sided PSDs per Hz of both models

@@ -438,6 +438,9 @@ pub struct RotorFieldCase {
     pub lateral_spacing_over_lw: f64,
     /// The longitudinal hub spacing over `L_w`.
     pub longitudinal_spacing_over_lw: f64,
+    /// The field's two-point lateral gradient spectrum over the MIL `Phi_p` (span b), per
+    /// `Omega L_w` of [`crate::rotor_field::GRADIENT_OMEGA_L`] (by key, e.g. `0p01`).
+    pub gradient_over_p_g: BTreeMap<String, f64>,
     /// Per response axis (`p`, `q`, `w`).
     pub axes: BTreeMap<String, RotorFieldAxis>,
 }
