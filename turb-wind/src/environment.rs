@@ -118,13 +118,14 @@ impl WindConfig {
             }
             _ => {}
         }
-        let w20 = self
-            .mean_wind_20ft_ft_s
-            .or(self.turbulence.w20)
-            .or(self.turbulence.severity.map(|s| s.w20_ft_s()))
-            .unwrap_or(0.0);
+        // the mean wind at 20 ft, named as given: its own key, or the turbulence's W20
+        let (name, w20) = match (self.mean_wind_20ft_ft_s, self.turbulence.w20) {
+            (Some(m), _) => ("mean_wind_20ft_ft_s", m),
+            (None, Some(w)) => ("w20 (the mean wind's default)", w),
+            (None, None) => ("w20", self.turbulence.severity.map_or(0.0, |s| s.w20_ft_s())),
+        };
         if !(w20.is_finite() && w20 >= 0.0) {
-            return Err(invalid("mean_wind_20ft_ft_s", "finite and >= 0", w20));
+            return Err(invalid(name, "finite and >= 0", w20));
         }
         for (i, g) in self.gusts.iter().enumerate() {
             positive(format!("gusts[{i}].length_ft"), g.length_ft)?;

@@ -1,0 +1,264 @@
+//! # turb-capi: the wind environment through a C ABI
+//!
+//! For simulators written in C and C++ (JSBSim, FlightGear, Gazebo with PX4, ArduPilot
+//! SITL): an opaque handle [`TurbWind`] made from a configuration, stepped once per time
+//! step with the flight state, giving the body-axis wind `u v w` (ft/s) and the rotational
+//! gusts `p q r` (rad/s) of [`turb_wind::WindEnvironment::step`]. The header is
+//! `include/turb_capi.h` (cbindgen; `tests/header.rs` checks it is current), the example
+//! `examples/c/wind.c`.
+//!
+//! - Create: [`turb_wind_new_json`] (a JSON object with the keys of a scenario's `wind`
+//!   source, no trajectory, plus `dt_s`) or [`turb_wind_new`] (the C struct
+//!   [`TurbWindSettings`]). The noise is the `wind` stream of the seed, so a handle gives
+//!   what `turb wind` gives for the same options, seed and flight states.
+//! - Step: [`turb_wind_step`]; the first step after creation or a reset starts the
+//!   turbulence in the stationary law of that step's state.
+//! - [`turb_wind_reset`] with a seed starts over; [`turb_wind_free`] frees.
+//! - Errors: every function returns a status ([`TURB_OK`] or an error code) and never
+//!   unwinds into C: a panic is caught and returned as [`TURB_ERR_PANIC`]. Null and
+//!   misaligned pointers and short buffers are errors. [`turb_last_error`] gives the message
+//!   of the last error on the calling thread.
+//! - Threads: a handle is not shared; use one per thread (a handle may move between threads
+//!   between calls). The messages are per thread.
+
+#![warn(missing_docs)]
+// Every entry point checks its pointers before dereferencing them (null, alignment); the
+// lint cannot see that and would ask for `unsafe fn`, which C callers cannot honour anyway.
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
+
+pub mod config;
+
+pub use config::{TURB_DRYDEN, TURB_VON_KARMAN, TurbWindSettings};
+
+use std::cell::RefCell;
+use std::ffi::{CStr, CString, c_char};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use turb_wind::{FlightState, ValidWindConfig, WIND_STREAM, WindEnvironment, WindOptions};
+
+/// Success.
+pub const TURB_OK: i32 = 0;
+/// A pointer argument is null.
+pub const TURB_ERR_NULL: i32 = 1;
+/// A pointer argument is not aligned for its type.
+pub const TURB_ERR_ALIGN: i32 = 2;
+/// A buffer is shorter than the function writes.
+pub const TURB_ERR_LENGTH: i32 = 3;
+/// The configuration is invalid (the message names the key or parameter).
+pub const TURB_ERR_CONFIG: i32 = 4;
+/// A flight state is invalid (the message names the quantity and the step).
+pub const TURB_ERR_STATE: i32 = 5;
+/// An internal error (a caught panic); the handle should be freed.
+pub const TURB_ERR_PANIC: i32 = 6;
+/// The JSON text is not valid UTF-8.
+pub const TURB_ERR_UTF8: i32 = 7;
+
+/// Values [`turb_wind_step`] writes: `u v w` (ft/s) and `p q r` (rad/s), body axes.
+pub const TURB_WIND_OUTPUTS: usize = 6;
+
+/// The flight state of one step.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TurbFlightState {
+    /// Height above ground, ft (> 0).
+    pub height_ft: f64,
+    /// True airspeed relative to the air mass, ft/s (>= 0; the turbulence takes at least the
+    /// configuration's floor, 1 ft/s by default).
+    pub airspeed_ft_s: f64,
+    /// Roll angle, rad (3-2-1 Euler angles, body from north-east-down).
+    pub phi_rad: f64,
+    /// Pitch angle, rad.
+    pub theta_rad: f64,
+    /// Heading, rad.
+    pub psi_rad: f64,
+}
+
+/// A wind environment (opaque to C).
+pub struct TurbWind {
+    options: WindOptions,
+    dt_s: f64,
+    config: ValidWindConfig,
+    environment: Option<WindEnvironment>,
+}
+
+/// An error of an entry point: its code and message.
+struct Failure(i32, String);
+
+impl TurbWind {
+    fn new((options, dt_s): (WindOptions, f64)) -> Result<Self, Failure> {
+        let config = options
+            .config(dt_s, WIND_STREAM)
+            .and_then(|c| c.check())
+            .map_err(|e| Failure(TURB_ERR_CONFIG, e.to_string()))?;
+        Ok(Self { options, dt_s, config, environment: None })
+    }
+
+    fn step(&mut self, s: &TurbFlightState) -> Result<[f64; TURB_WIND_OUTPUTS], Failure> {
+        let state = FlightState {
+            height_ft: s.height_ft,
+            airspeed_ft_s: s.airspeed_ft_s,
+            phi_rad: s.phi_rad,
+            theta_rad: s.theta_rad,
+            psi_rad: s.psi_rad,
+        };
+        let env = match &mut self.environment {
+            Some(env) => env,
+            None => {
+                let env = self
+                    .config
+                    .environment(0, &state)
+                    .map_err(|e| Failure(TURB_ERR_STATE, e.to_string()))?;
+                self.environment.insert(env)
+            }
+        };
+        let w = env.step(&state).map_err(|e| Failure(TURB_ERR_STATE, e.to_string()))?;
+        let [u, v, ww] = w.body_ft_s;
+        let [p, q, r] = w.rates_rad_s;
+        Ok([u, v, ww, p, q, r])
+    }
+
+    fn reset(&mut self, seed: u64) -> Result<(), Failure> {
+        let mut options = self.options.clone();
+        options.noise.seed = seed;
+        *self = Self::new((options, self.dt_s))?;
+        Ok(())
+    }
+}
+
+thread_local! {
+    static LAST_ERROR: RefCell<CString> = RefCell::new(CString::default());
+}
+
+fn set_last_error(message: &str) {
+    let text = CString::new(message.replace('\0', " ")).unwrap_or_default();
+    LAST_ERROR.with(|e| *e.borrow_mut() = text);
+}
+
+/// Runs `f`, catching a panic; an error's message becomes the thread's last error.
+fn guard(f: impl FnOnce() -> Result<(), Failure>) -> i32 {
+    match catch_unwind(AssertUnwindSafe(f)) {
+        Ok(Ok(())) => TURB_OK,
+        Ok(Err(Failure(code, message))) => {
+            set_last_error(&message);
+            code
+        }
+        Err(panic) => {
+            let why = panic
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| panic.downcast_ref::<String>().cloned())
+                .unwrap_or_default();
+            set_last_error(&format!("internal error (a panic, caught): {why}"));
+            TURB_ERR_PANIC
+        }
+    }
+}
+
+/// `ptr` as a reference, or the error naming `what` if it is null or misaligned.
+fn checked<'a, T>(ptr: *const T, what: &str) -> Result<&'a T, Failure> {
+    if ptr.is_null() {
+        return Err(Failure(TURB_ERR_NULL, format!("{what} is null")));
+    }
+    if !ptr.cast::<u8>().addr().is_multiple_of(std::mem::align_of::<T>()) {
+        return Err(Failure(TURB_ERR_ALIGN, format!("{what} is not aligned")));
+    }
+    // SAFETY: non-null and aligned; the caller passes a pointer to a live T.
+    Ok(unsafe { &*ptr })
+}
+
+/// Writes a new handle to `*out` (null on error).
+fn create(out: *mut *mut TurbWind, make: impl FnOnce() -> Result<TurbWind, Failure>) -> i32 {
+    guard(|| {
+        checked(out.cast_const(), "out")?;
+        // SAFETY: `out` was checked non-null and aligned.
+        unsafe { *out = std::ptr::null_mut() };
+        let handle = Box::into_raw(Box::new(make()?));
+        // SAFETY: as above.
+        unsafe { *out = handle };
+        Ok(())
+    })
+}
+
+/// Creates an environment from a JSON object (UTF-8, NUL-terminated): the keys of a
+/// scenario's `wind` source (`model`, `spec`, `method`, `w20_ft_s` or `severity`,
+/// `exceedance`, `span_ft`, `mean_wind_ft_s`, `wind_from_deg`, `shear`, `flight_phase`,
+/// `shear_exponent`, `airspeed_floor_ft_s`, `discrete_gusts` as `{axis, amplitude_ft_s,
+/// length_ft, start_s}`, `signs`, `seed`) and `dt_s`, every length and speed in ft. Writes
+/// the handle to `*out` (null on error). Returns [`TURB_OK`], or [`TURB_ERR_NULL`],
+/// [`TURB_ERR_ALIGN`], [`TURB_ERR_UTF8`], [`TURB_ERR_CONFIG`] (the message names the key).
+#[unsafe(no_mangle)]
+pub extern "C" fn turb_wind_new_json(json: *const c_char, out: *mut *mut TurbWind) -> i32 {
+    create(out, || {
+        checked(json, "json")?;
+        // SAFETY: a non-null pointer to a NUL-terminated string (the documented contract).
+        let text = unsafe { CStr::from_ptr(json) };
+        let text = text.to_str().map_err(|e| Failure(TURB_ERR_UTF8, format!("json: {e}")))?;
+        TurbWind::new(config::from_json(text).map_err(|e| Failure(TURB_ERR_CONFIG, e))?)
+    })
+}
+
+/// Creates an environment from [`TurbWindSettings`]. Writes the handle to `*out` (null on
+/// error). Returns [`TURB_OK`], or [`TURB_ERR_NULL`], [`TURB_ERR_ALIGN`], [`TURB_ERR_CONFIG`].
+#[unsafe(no_mangle)]
+pub extern "C" fn turb_wind_new(settings: *const TurbWindSettings, out: *mut *mut TurbWind) -> i32 {
+    create(out, || {
+        let s = checked(settings, "settings")?;
+        TurbWind::new(s.options().map_err(|e| Failure(TURB_ERR_CONFIG, e))?)
+    })
+}
+
+/// One time step: writes `u v w` (ft/s) and `p q r` (rad/s), body axes, to `out[0..6]`
+/// (`len` >= [`TURB_WIND_OUTPUTS`]). The first step after creation or a reset starts the
+/// turbulence at `state`. Returns [`TURB_OK`], or [`TURB_ERR_NULL`], [`TURB_ERR_ALIGN`],
+/// [`TURB_ERR_LENGTH`], [`TURB_ERR_STATE`] (nothing is written on error).
+#[unsafe(no_mangle)]
+pub extern "C" fn turb_wind_step(
+    wind: *mut TurbWind,
+    state: *const TurbFlightState,
+    out: *mut f64,
+    len: usize,
+) -> i32 {
+    guard(|| {
+        checked(wind.cast_const(), "wind")?;
+        let state = checked(state, "state")?;
+        checked(out.cast_const(), "out")?;
+        if len < TURB_WIND_OUTPUTS {
+            return Err(Failure(
+                TURB_ERR_LENGTH,
+                format!("out has {len} values; step writes {TURB_WIND_OUTPUTS}"),
+            ));
+        }
+        // SAFETY: checked non-null and aligned; one handle per thread (documented).
+        let handle = unsafe { &mut *wind };
+        let values = handle.step(state)?;
+        // SAFETY: `out` is non-null, aligned and holds at least `len` >= 6 values.
+        unsafe { std::slice::from_raw_parts_mut(out, TURB_WIND_OUTPUTS) }.copy_from_slice(&values);
+        Ok(())
+    })
+}
+
+/// Starts over with `seed`: the next step starts the turbulence again, drawing that seed's
+/// noise. Returns [`TURB_OK`], or [`TURB_ERR_NULL`], [`TURB_ERR_ALIGN`].
+#[unsafe(no_mangle)]
+pub extern "C" fn turb_wind_reset(wind: *mut TurbWind, seed: u64) -> i32 {
+    guard(|| {
+        checked(wind.cast_const(), "wind")?;
+        // SAFETY: checked non-null and aligned.
+        unsafe { &mut *wind }.reset(seed)
+    })
+}
+
+/// Frees a handle from [`turb_wind_new`] or [`turb_wind_new_json`]; null is ignored.
+#[unsafe(no_mangle)]
+pub extern "C" fn turb_wind_free(wind: *mut TurbWind) {
+    if !wind.is_null() {
+        // SAFETY: a handle from Box::into_raw, freed once (the caller's contract).
+        let _ = catch_unwind(AssertUnwindSafe(|| drop(unsafe { Box::from_raw(wind) })));
+    }
+}
+
+/// The message of the last error on the calling thread (empty if none), valid until the
+/// next call of a `turb_` function on this thread. Never null.
+#[unsafe(no_mangle)]
+pub extern "C" fn turb_last_error() -> *const c_char {
+    LAST_ERROR.with(|e| e.borrow().as_ptr())
+}
