@@ -73,6 +73,7 @@ pub struct TurbFlightState {
 }
 
 /// A wind environment (opaque to C).
+#[derive(Debug, Clone)]
 pub struct TurbWind {
     options: WindOptions,
     dt_s: f64,
@@ -84,6 +85,17 @@ pub struct TurbWind {
 struct Failure(i32, String);
 
 impl TurbWind {
+    /// A handle from the JSON configuration of [`turb_wind_new_json`], for Rust front ends
+    /// over this ABI (the FMU); the error is the message.
+    pub fn from_json(text: &str) -> Result<Self, String> {
+        config::from_json(text).and_then(|o| Self::new(o).map_err(|Failure(_, m)| m))
+    }
+
+    /// [`turb_wind_step`] from Rust: `u v w` (ft/s) and `p q r` (rad/s), body axes.
+    pub fn step_state(&mut self, s: &TurbFlightState) -> Result<[f64; TURB_WIND_OUTPUTS], String> {
+        self.step(s).map_err(|Failure(_, m)| m)
+    }
+
     fn new((options, dt_s): (WindOptions, f64)) -> Result<Self, Failure> {
         let config = options
             .config(dt_s, WIND_STREAM)

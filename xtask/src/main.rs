@@ -4,9 +4,12 @@
 //!   `scenarios/thesis/` into `results/` (figures, CSV, JSON, `summary.json`,
 //!   `timings.json`, `REPORT.md`). The reproduction is timed, so an unoptimized xtask runs
 //!   itself again in release.
+//! - `cargo xtask fmu [--out FILE] [--profile dev|release]`: the FMI 2.0 co-simulation FMU
+//!   of the wind environment, `target/turb-wind.fmu` by default (release).
 //! - `cargo xtask ci`: the Rust part of `.ci/run` (rustfmt check, clippy with warnings as errors,
 //!   the workspace tests), from the dev-profile xtask: nothing is built in release first.
 
+mod fmu;
 mod report;
 mod reproduce;
 
@@ -26,7 +29,7 @@ const CI_STEPS: &[&[&str]] = &[
     &["test", "--workspace"],
 ];
 
-const USAGE: &str = "usage: cargo xtask reproduce [--out DIR] [--scenarios DIR] [--quick S]   (the thesis study)\n       cargo xtask ci                                         (fmt check, clippy -D warnings, tests)";
+const USAGE: &str = "usage: cargo xtask reproduce [--out DIR] [--scenarios DIR] [--quick S]   (the thesis study)\n       cargo xtask fmu [--out FILE] [--profile dev|release]   (turb-wind.fmu, FMI 2.0)\n       cargo xtask ci                                         (fmt check, clippy -D warnings, tests)";
 
 /// The workspace root (xtask lives one folder below it).
 fn root() -> PathBuf {
@@ -54,6 +57,31 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("reproduce") if cfg!(debug_assertions) => rerun_in_release(&args),
+        Some("fmu") => {
+            let mut out = root().join("target").join("turb-wind.fmu");
+            let mut profile = "release".to_string();
+            let mut it = args[1..].iter();
+            while let Some(a) = it.next() {
+                match (a.as_str(), it.next()) {
+                    ("--out", Some(v)) => out = PathBuf::from(v),
+                    ("--profile", Some(v)) => profile = v.clone(),
+                    _ => {
+                        eprintln!("xtask: unknown or incomplete option '{a}'\n{USAGE}");
+                        return ExitCode::from(2);
+                    }
+                }
+            }
+            match fmu::fmu(&out, &profile) {
+                Ok(p) => {
+                    eprintln!("fmu: wrote {}", p.display());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("xtask: {e}");
+                    ExitCode::from(2)
+                }
+            }
+        }
         Some("ci") => {
             for step in CI_STEPS {
                 if !cargo(step) {
