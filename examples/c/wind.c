@@ -81,5 +81,27 @@ int main(void) {
         return 1;
     }
     fprintf(stderr, "expected error: %s\n", turb_last_error());
+
+    /* the correlated field at four rotor hubs (ft, body axes), streamed in frames */
+    static const double hubs[12] = {8.8, 8.8, 0.0, 8.8, -8.8, 0.0, -8.8, -8.8, 0.0, -8.8, 8.8, 0.0};
+    TurbField *field = NULL;
+    code = turb_field_new_json(
+        "{\"model\": \"von-karman\", \"altitude_ft\": 30.0, \"w20_ft_s\": 15.0, "
+        "\"airspeed_ft_s\": 15.0, \"span_ft\": 17.6, \"seed\": 2, \"dt_s\": 0.01}",
+        hubs, 4, &field);
+    if (code != TURB_OK) return fail("turb_field_new_json", code);
+    size_t channels = turb_field_channels(field);
+    double *frames = malloc(100 * channels * sizeof(double));
+    if (frames == NULL) return 1;
+    double sum2 = 0.0;
+    for (int block = 0; block < 20; block++) {
+        code = turb_field_fill(field, frames, 100, 100 * channels);
+        if (code != TURB_OK) return fail("turb_field_fill", code);
+        for (size_t i = 0; i < 100 * channels; i++) sum2 += frames[i] * frames[i];
+    }
+    fprintf(stderr, "field: %zu channels, rms over 2000 frames %.3f ft/s\n", channels,
+            sqrt(sum2 / (2000.0 * channels)));
+    free(frames);
+    turb_field_free(field);
     return 0;
 }

@@ -65,6 +65,11 @@
 #define TURB_VON_KARMAN 1
 
 /*
+ The correlated field at n body-axis points (opaque to C; [`field`]).
+ */
+typedef struct TurbField TurbField;
+
+/*
  A wind environment (opaque to C).
  */
 typedef struct TurbWind TurbWind;
@@ -176,6 +181,42 @@ void turb_wind_free(TurbWind *wind);
  next call of a `turb_` function on this thread. Never null.
  */
 const char *turb_last_error(void);
+
+/*
+ Creates a field from a JSON object (the keys of [`field`]: a theoretical source's
+ turbulence keys in ft, `coherence`, `decay`, `block_s`, `seed`, `dt_s`) at the
+ `n_points` points `points_ft` (x, y, z per point, ft, body axes: `3 n_points` values).
+ Writes the handle to `*out` (null on error). Returns [`TURB_OK`], or [`TURB_ERR_NULL`],
+ [`TURB_ERR_ALIGN`], [`TURB_ERR_LENGTH`] (no points, or too many), [`TURB_ERR_UTF8`],
+ [`TURB_ERR_CONFIG`].
+ */
+int32_t turb_field_new_json(const char *json,
+                            const double *points_ft,
+                            size_t n_points,
+                            TurbField **out);
+
+/*
+ Values per frame of a field: `3 n_points` (`u v w` per point); 0 for null.
+ */
+size_t turb_field_channels(const TurbField *field);
+
+/*
+ The next `frames` frames of the field: `frames x 3 n_points` values (`u v w` per point,
+ ft/s) into `out` (`len` at least that). Returns [`TURB_OK`], or [`TURB_ERR_NULL`],
+ [`TURB_ERR_ALIGN`], [`TURB_ERR_LENGTH`], [`TURB_ERR_CONFIG`].
+ */
+int32_t turb_field_fill(TurbField *field, double *out, size_t frames, size_t len);
+
+/*
+ Starts the field over with `seed`. Returns [`TURB_OK`], or [`TURB_ERR_NULL`],
+ [`TURB_ERR_ALIGN`], [`TURB_ERR_CONFIG`].
+ */
+int32_t turb_field_reset(TurbField *field, uint64_t seed);
+
+/*
+ Frees a field handle; null is ignored.
+ */
+void turb_field_free(TurbField *field);
 
 #ifdef __cplusplus
 }  // extern "C"

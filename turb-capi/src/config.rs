@@ -114,10 +114,7 @@ struct WindKeys {
 /// The options and step of a JSON configuration; errors name the key.
 pub(crate) fn from_json(text: &str) -> Result<(WindOptions, f64), String> {
     let de = &mut serde_json::Deserializer::from_str(text);
-    let keys: WindKeys = serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        if path == "." { e.inner().to_string() } else { format!("key '{path}': {}", e.inner()) }
-    })?;
+    let keys: WindKeys = serde_path_to_error::deserialize(de).map_err(|e| key_error(&e))?;
     let intensity = IntensityOptions {
         spec: keys.spec.unwrap_or(Specification::MilF8785C),
         w20: keys.w20_ft_s,
@@ -149,12 +146,20 @@ pub(crate) fn from_json(text: &str) -> Result<(WindOptions, f64), String> {
     Ok((options, keys.dt_s))
 }
 
-fn named<'de, D: Deserializer<'de>, T: FromStr<Err = ParseNameError>>(d: D) -> Result<T, D::Error> {
+/// A JSON error with the key it is about.
+pub(crate) fn key_error(e: &serde_path_to_error::Error<serde_json::Error>) -> String {
+    let path = e.path().to_string();
+    if path == "." { e.inner().to_string() } else { format!("key '{path}': {}", e.inner()) }
+}
+
+pub(crate) fn named<'de, D: Deserializer<'de>, T: FromStr<Err = ParseNameError>>(
+    d: D,
+) -> Result<T, D::Error> {
     let s = String::deserialize(d)?;
     s.parse().map_err(serde::de::Error::custom)
 }
 
-fn named_opt<'de, D: Deserializer<'de>, T: FromStr<Err = ParseNameError>>(
+pub(crate) fn named_opt<'de, D: Deserializer<'de>, T: FromStr<Err = ParseNameError>>(
     d: D,
 ) -> Result<Option<T>, D::Error> {
     Option::<String>::deserialize(d)?

@@ -18,6 +18,9 @@
 //!   unwinds into C: a panic is caught and returned as [`TURB_ERR_PANIC`]. Null and
 //!   misaligned pointers and short buffers are errors. [`turb_last_error`] gives the message
 //!   of the last error on the calling thread.
+//! - The correlated field at n body-axis points ([`field`]): [`turb_field_new_json`],
+//!   [`turb_field_fill`] (frames of `u v w` per point), [`turb_field_reset`],
+//!   [`turb_field_free`].
 //! - Threads: a handle is not shared; use one per thread (a handle may move between threads
 //!   between calls). The messages are per thread.
 
@@ -27,6 +30,7 @@
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 pub mod config;
+pub mod field;
 
 pub use config::{TURB_DRYDEN, TURB_VON_KARMAN, TurbWindSettings};
 
@@ -273,4 +277,108 @@ pub extern "C" fn turb_wind_free(wind: *mut TurbWind) {
 #[unsafe(no_mangle)]
 pub extern "C" fn turb_last_error() -> *const c_char {
     LAST_ERROR.with(|e| e.borrow().as_ptr())
+}
+
+/// The correlated field at n body-axis points (opaque to C; [`field`]).
+pub struct TurbField(field::FieldHandle);
+
+/// Creates a field from a JSON object (the keys of [`field`]: a theoretical source's
+/// turbulence keys in ft, `coherence`, `decay`, `block_s`, `seed`, `dt_s`) at the
+/// `n_points` points `points_ft` (x, y, z per point, ft, body axes: `3 n_points` values).
+/// Writes the handle to `*out` (null on error). Returns [`TURB_OK`], or [`TURB_ERR_NULL`],
+/// [`TURB_ERR_ALIGN`], [`TURB_ERR_LENGTH`] (no points, or too many), [`TURB_ERR_UTF8`],
+/// [`TURB_ERR_CONFIG`].
+#[unsafe(no_mangle)]
+pub extern "C" fn turb_field_new_json(
+    json: *const c_char,
+    points_ft: *const f64,
+    n_points: usize,
+    out: *mut *mut TurbField,
+) -> i32 {
+    guard(|| {
+        checked(out.cast_const(), "out")?;
+        // SAFETY: `out` was checked non-null and aligned.
+        unsafe { *out = std::ptr::null_mut() };
+        checked(json, "json")?;
+        checked(points_ft, "points_ft")?;
+        let values = n_points
+            .checked_mul(3)
+            .filter(|&v| n_points > 0 && v <= isize::MAX as usize / 8)
+            .ok_or_else(|| {
+                Failure(TURB_ERR_LENGTH, format!("n_points: {n_points} (need at least 1)"))
+            })?;
+        // SAFETY: a NUL-terminated string; `3 n_points` doubles at `points_ft` (the contract).
+        let (text, flat) =
+            unsafe { (CStr::from_ptr(json), std::slice::from_raw_parts(points_ft, values)) };
+        let text = text.to_str().map_err(|e| Failure(TURB_ERR_UTF8, format!("json: {e}")))?;
+        let points: Vec<[f64; 3]> = flat.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
+        let config = |e: String| Failure(TURB_ERR_CONFIG, e);
+        let valid = field::field(text, &points, None).map_err(config)?;
+        let handle = field::FieldHandle::new(valid, text.to_string(), points).map_err(config)?;
+        // SAFETY: as above.
+        unsafe { *out = Box::into_raw(Box::new(TurbField(handle))) };
+        Ok(())
+    })
+}
+
+/// Values per frame of a field: `3 n_points` (`u v w` per point); 0 for null.
+#[unsafe(no_mangle)]
+pub extern "C" fn turb_field_channels(field: *const TurbField) -> usize {
+    catch_unwind(AssertUnwindSafe(|| checked(field, "field").map_or(0, |f| f.0.channels())))
+        .unwrap_or(0)
+}
+
+/// The next `frames` frames of the field: `frames x 3 n_points` values (`u v w` per point,
+/// ft/s) into `out` (`len` at least that). Returns [`TURB_OK`], or [`TURB_ERR_NULL`],
+/// [`TURB_ERR_ALIGN`], [`TURB_ERR_LENGTH`], [`TURB_ERR_CONFIG`].
+#[unsafe(no_mangle)]
+pub extern "C" fn turb_field_fill(
+    field: *mut TurbField,
+    out: *mut f64,
+    frames: usize,
+    len: usize,
+) -> i32 {
+    guard(|| {
+        checked(field.cast_const(), "field")?;
+        // SAFETY: checked non-null and aligned; one handle per thread.
+        let handle = unsafe { &mut *field };
+        let need = frames.checked_mul(handle.0.channels()).ok_or_else(|| {
+            Failure(TURB_ERR_LENGTH, format!("frames: {frames} frames overflow a buffer"))
+        })?;
+        if need == 0 {
+            return Ok(());
+        }
+        checked(out.cast_const(), "out")?;
+        if len < need {
+            return Err(Failure(
+                TURB_ERR_LENGTH,
+                format!("out has {len} values; {frames} frames need {need}"),
+            ));
+        }
+        // SAFETY: non-null, aligned, at least `need` values (the contract).
+        let buffer = unsafe { std::slice::from_raw_parts_mut(out, need) };
+        handle.0.fill(buffer).map_err(|e| Failure(TURB_ERR_CONFIG, e))
+    })
+}
+
+/// Starts the field over with `seed`. Returns [`TURB_OK`], or [`TURB_ERR_NULL`],
+/// [`TURB_ERR_ALIGN`], [`TURB_ERR_CONFIG`].
+#[unsafe(no_mangle)]
+pub extern "C" fn turb_field_reset(field: *mut TurbField, seed: u64) -> i32 {
+    guard(|| {
+        checked(field.cast_const(), "field")?;
+        // SAFETY: checked non-null and aligned.
+        let handle = unsafe { &mut *field };
+        handle.0 = handle.0.reseeded(seed).map_err(|e| Failure(TURB_ERR_CONFIG, e))?;
+        Ok(())
+    })
+}
+
+/// Frees a field handle; null is ignored.
+#[unsafe(no_mangle)]
+pub extern "C" fn turb_field_free(field: *mut TurbField) {
+    if !field.is_null() {
+        // SAFETY: a handle from Box::into_raw, freed once (the caller's contract).
+        let _ = catch_unwind(AssertUnwindSafe(|| drop(unsafe { Box::from_raw(field) })));
+    }
 }
