@@ -390,6 +390,71 @@ pub extern "C" fn fmi2Reset(c: *mut c_void) -> Fmi2Status {
     })
 }
 
+/// Reads the `n` variables at `vr` of the kind `want` into `value` with `read`.
+fn get<T>(
+    c: *mut c_void,
+    (vr, n, value): (*const u32, usize, *mut T),
+    want: fn(&Kind) -> bool,
+    read: fn(&Instance, usize) -> T,
+) -> Fmi2Status {
+    with(c, |i| {
+        let Some(vr) = refs(vr, n) else { return i.error("null value references") };
+        let idx = match indices(i, vr, want) {
+            Ok(x) => x,
+            Err(s) => return s,
+        };
+        if n > 0 && (value.is_null() || !value.is_aligned()) {
+            return i.error("null or misaligned values");
+        }
+        for (k, &j) in idx.iter().enumerate() {
+            // SAFETY: an array of n values (FMI contract), checked non-null and aligned.
+            unsafe { *value.add(k) = read(i, j) };
+        }
+        FMI2_OK
+    })
+}
+
+/// Writes the `n` values at `value` to the variables at `vr` of the kind `want` with
+/// `write`, each if it may be set now.
+fn set<T: Copy>(
+    c: *mut c_void,
+    (vr, n, value): (*const u32, usize, *const T),
+    want: fn(&Kind) -> bool,
+    write: fn(&mut Instance, usize, T) -> Result<(), String>,
+) -> Fmi2Status {
+    with(c, |i| {
+        let Some(vr) = refs(vr, n) else { return i.error("null value references") };
+        let idx = match indices(i, vr, want) {
+            Ok(x) => x,
+            Err(s) => return s,
+        };
+        if n > 0 && (value.is_null() || !value.is_aligned()) {
+            return i.error("null or misaligned values");
+        }
+        for (k, &j) in idx.iter().enumerate() {
+            if !i.settable(j) {
+                return i.error(&format!("{} cannot be set now", VARIABLES[j].name));
+            }
+            // SAFETY: an array of n values (FMI contract), checked non-null and aligned.
+            let v = unsafe { *value.add(k) };
+            if let Err(e) = write(i, j, v) {
+                return i.error(&e);
+            }
+        }
+        FMI2_OK
+    })
+}
+
+fn is_real(k: &Kind) -> bool {
+    matches!(k, Kind::Real(_))
+}
+fn is_integer(k: &Kind) -> bool {
+    matches!(k, Kind::Integer(_))
+}
+fn is_string(k: &Kind) -> bool {
+    matches!(k, Kind::Str(_))
+}
+
 /// `fmi2GetReal`.
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi2GetReal(
@@ -398,21 +463,7 @@ pub extern "C" fn fmi2GetReal(
     n: usize,
     value: *mut f64,
 ) -> Fmi2Status {
-    with(c, |i| {
-        let Some(vr) = refs(vr, n) else { return i.error("fmi2GetReal: null references") };
-        let idx = match indices(i, vr, |k| matches!(k, Kind::Real(_))) {
-            Ok(x) => x,
-            Err(s) => return s,
-        };
-        if n > 0 && (value.is_null() || !value.is_aligned()) {
-            return i.error("fmi2GetReal: null values");
-        }
-        for (k, &j) in idx.iter().enumerate() {
-            // SAFETY: an array of n values (FMI contract), checked non-null.
-            unsafe { *value.add(k) = i.reals[j] };
-        }
-        FMI2_OK
-    })
+    get(c, (vr, n, value), is_real, |i, j| i.reals[j])
 }
 
 /// `fmi2SetReal`.
@@ -423,23 +474,9 @@ pub extern "C" fn fmi2SetReal(
     n: usize,
     value: *const f64,
 ) -> Fmi2Status {
-    with(c, |i| {
-        let Some(vr) = refs(vr, n) else { return i.error("fmi2SetReal: null references") };
-        let idx = match indices(i, vr, |k| matches!(k, Kind::Real(_))) {
-            Ok(x) => x,
-            Err(s) => return s,
-        };
-        if n > 0 && (value.is_null() || !value.is_aligned()) {
-            return i.error("fmi2SetReal: null values");
-        }
-        for (k, &j) in idx.iter().enumerate() {
-            if !i.settable(j) {
-                return i.error(&format!("{} cannot be set now", VARIABLES[j].name));
-            }
-            // SAFETY: an array of n values (FMI contract), checked non-null.
-            i.reals[j] = unsafe { *value.add(k) };
-        }
-        FMI2_OK
+    set(c, (vr, n, value), is_real, |i, j, v| {
+        i.reals[j] = v;
+        Ok(())
     })
 }
 
@@ -451,21 +488,7 @@ pub extern "C" fn fmi2GetInteger(
     n: usize,
     value: *mut c_int,
 ) -> Fmi2Status {
-    with(c, |i| {
-        let Some(vr) = refs(vr, n) else { return i.error("fmi2GetInteger: null references") };
-        let idx = match indices(i, vr, |k| matches!(k, Kind::Integer(_))) {
-            Ok(x) => x,
-            Err(s) => return s,
-        };
-        if n > 0 && (value.is_null() || !value.is_aligned()) {
-            return i.error("fmi2GetInteger: null values");
-        }
-        for (k, &j) in idx.iter().enumerate() {
-            // SAFETY: as fmi2GetReal.
-            unsafe { *value.add(k) = i.integers[j] };
-        }
-        FMI2_OK
-    })
+    get(c, (vr, n, value), is_integer, |i, j| i.integers[j])
 }
 
 /// `fmi2SetInteger`.
@@ -476,23 +499,9 @@ pub extern "C" fn fmi2SetInteger(
     n: usize,
     value: *const c_int,
 ) -> Fmi2Status {
-    with(c, |i| {
-        let Some(vr) = refs(vr, n) else { return i.error("fmi2SetInteger: null references") };
-        let idx = match indices(i, vr, |k| matches!(k, Kind::Integer(_))) {
-            Ok(x) => x,
-            Err(s) => return s,
-        };
-        if n > 0 && (value.is_null() || !value.is_aligned()) {
-            return i.error("fmi2SetInteger: null values");
-        }
-        for (k, &j) in idx.iter().enumerate() {
-            if !i.settable(j) {
-                return i.error(&format!("{} cannot be set now", VARIABLES[j].name));
-            }
-            // SAFETY: as fmi2SetReal.
-            i.integers[j] = unsafe { *value.add(k) };
-        }
-        FMI2_OK
+    set(c, (vr, n, value), is_integer, |i, j, v| {
+        i.integers[j] = v;
+        Ok(())
     })
 }
 
@@ -504,21 +513,7 @@ pub extern "C" fn fmi2GetString(
     n: usize,
     value: *mut *const c_char,
 ) -> Fmi2Status {
-    with(c, |i| {
-        let Some(vr) = refs(vr, n) else { return i.error("fmi2GetString: null references") };
-        let idx = match indices(i, vr, |k| matches!(k, Kind::Str(_))) {
-            Ok(x) => x,
-            Err(s) => return s,
-        };
-        if n > 0 && (value.is_null() || !value.is_aligned()) {
-            return i.error("fmi2GetString: null values");
-        }
-        for (k, &j) in idx.iter().enumerate() {
-            // SAFETY: as fmi2GetReal.
-            unsafe { *value.add(k) = i.strings[j].as_ptr() };
-        }
-        FMI2_OK
-    })
+    get(c, (vr, n, value), is_string, |i, j| i.strings[j].as_ptr())
 }
 
 /// `fmi2SetString`.
@@ -529,28 +524,13 @@ pub extern "C" fn fmi2SetString(
     n: usize,
     value: *const *const c_char,
 ) -> Fmi2Status {
-    with(c, |i| {
-        let Some(vr) = refs(vr, n) else { return i.error("fmi2SetString: null references") };
-        let idx = match indices(i, vr, |k| matches!(k, Kind::Str(_))) {
-            Ok(x) => x,
-            Err(s) => return s,
-        };
-        if n > 0 && (value.is_null() || !value.is_aligned()) {
-            return i.error("fmi2SetString: null values");
+    set(c, (vr, n, value), is_string, |i, j, p| {
+        if p.is_null() {
+            return Err(format!("{}: null string", VARIABLES[j].name));
         }
-        for (k, &j) in idx.iter().enumerate() {
-            if !i.settable(j) {
-                return i.error(&format!("{} cannot be set now", VARIABLES[j].name));
-            }
-            // SAFETY: an array of n strings (FMI contract).
-            let p = unsafe { *value.add(k) };
-            if p.is_null() {
-                return i.error(&format!("{}: null string", VARIABLES[j].name));
-            }
-            // SAFETY: a NUL-terminated string.
-            i.strings[j] = unsafe { CStr::from_ptr(p) }.to_owned();
-        }
-        FMI2_OK
+        // SAFETY: a NUL-terminated string from the importer.
+        i.strings[j] = unsafe { CStr::from_ptr(p) }.to_owned();
+        Ok(())
     })
 }
 
