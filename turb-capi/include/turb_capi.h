@@ -172,6 +172,13 @@ int32_t turb_wind_step(TurbWind *wind, const TurbFlightState *state, double *out
 int32_t turb_wind_reset(TurbWind *wind, uint64_t seed);
 
 /*
+ Sets the mean wind at 20 ft, ft/s (finite, >= 0), from the next step on (the profile
+ and direction stay the configuration's; a reset returns to the configuration's mean
+ wind). Returns [`TURB_OK`], or [`TURB_ERR_NULL`], [`TURB_ERR_ALIGN`], [`TURB_ERR_CONFIG`].
+ */
+int32_t turb_wind_set_mean_wind(TurbWind *wind, double mean_wind_ft_s);
+
+/*
  Frees a handle from [`turb_wind_new`] or [`turb_wind_new_json`]; null is ignored.
  */
 void turb_wind_free(TurbWind *wind);

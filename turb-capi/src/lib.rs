@@ -83,6 +83,8 @@ pub struct TurbWind {
     dt_s: f64,
     config: ValidWindConfig,
     environment: Option<WindEnvironment>,
+    /// The mean wind at 20 ft set through [`turb_wind_set_mean_wind`], ft/s.
+    mean_wind_ft_s: Option<f64>,
 }
 
 /// An error of an entry point: its code and message.
@@ -105,7 +107,7 @@ impl TurbWind {
             .config(dt_s, WIND_STREAM)
             .and_then(|c| c.check())
             .map_err(|e| Failure(TURB_ERR_CONFIG, e.to_string()))?;
-        Ok(Self { options, dt_s, config, environment: None })
+        Ok(Self { options, dt_s, config, environment: None, mean_wind_ft_s: None })
     }
 
     fn step(&mut self, s: &TurbFlightState) -> Result<[f64; TURB_WIND_OUTPUTS], Failure> {
@@ -119,10 +121,14 @@ impl TurbWind {
         let env = match &mut self.environment {
             Some(env) => env,
             None => {
-                let env = self
+                let mut env = self
                     .config
                     .environment(0, &state)
                     .map_err(|e| Failure(TURB_ERR_STATE, e.to_string()))?;
+                if let Some(w) = self.mean_wind_ft_s {
+                    env.set_mean_wind_20ft_ft_s(w)
+                        .map_err(|e| Failure(TURB_ERR_CONFIG, e.to_string()))?;
+                }
                 self.environment.insert(env)
             }
         };
@@ -130,6 +136,18 @@ impl TurbWind {
         let [u, v, ww] = w.body_ft_s;
         let [p, q, r] = w.rates_rad_s;
         Ok([u, v, ww, p, q, r])
+    }
+
+    /// [`turb_wind_set_mean_wind`] from Rust.
+    pub fn set_mean_wind(&mut self, w20_ft_s: f64) -> Result<(), String> {
+        if !(w20_ft_s.is_finite() && w20_ft_s >= 0.0) {
+            return Err(format!("mean wind at 20 ft must be finite and >= 0 ft/s, got {w20_ft_s}"));
+        }
+        if let Some(env) = &mut self.environment {
+            env.set_mean_wind_20ft_ft_s(w20_ft_s).map_err(|e| e.to_string())?;
+        }
+        self.mean_wind_ft_s = Some(w20_ft_s);
+        Ok(())
     }
 
     fn reset(&mut self, seed: u64) -> Result<(), Failure> {
@@ -260,6 +278,18 @@ pub extern "C" fn turb_wind_reset(wind: *mut TurbWind, seed: u64) -> i32 {
         checked(wind.cast_const(), "wind")?;
         // SAFETY: checked non-null and aligned.
         unsafe { &mut *wind }.reset(seed)
+    })
+}
+
+/// Sets the mean wind at 20 ft, ft/s (finite, >= 0), from the next step on (the profile
+/// and direction stay the configuration's; a reset returns to the configuration's mean
+/// wind). Returns [`TURB_OK`], or [`TURB_ERR_NULL`], [`TURB_ERR_ALIGN`], [`TURB_ERR_CONFIG`].
+#[unsafe(no_mangle)]
+pub extern "C" fn turb_wind_set_mean_wind(wind: *mut TurbWind, mean_wind_ft_s: f64) -> i32 {
+    guard(|| {
+        checked(wind.cast_const(), "wind")?;
+        // SAFETY: checked non-null and aligned.
+        unsafe { &mut *wind }.set_mean_wind(mean_wind_ft_s).map_err(|e| Failure(TURB_ERR_CONFIG, e))
     })
 }
 

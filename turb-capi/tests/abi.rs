@@ -118,6 +118,33 @@ fn a_handle_gives_the_librarys_wind_and_a_reset_repeats_it() {
     turb_wind_free(h);
 }
 
+/// A mean wind set through the ABI is the configuration's mean wind from that step on: a
+/// handle set to 0 ft/s before its first step gives the record of a handle configured with
+/// 0, and one set at step 1000 the same record until then; a negative mean wind is refused.
+#[test]
+fn a_mean_wind_set_through_the_abi_is_the_configured_one() {
+    let st = states(2000);
+    let zero =
+        new_json(&JSON.replace("\"seed\": 9", "\"seed\": 9, \"mean_wind_ft_s\": 0.0")).unwrap();
+    let expected = run(zero, &st);
+    let set = new_json(JSON).unwrap();
+    assert_eq!(turb_wind_set_mean_wind(set, 0.0), TURB_OK);
+    assert_eq!(run(set, &st), expected);
+    let late = new_json(JSON).unwrap();
+    let default = new_json(JSON).unwrap();
+    let first = run(late, &st[..1000]);
+    assert_eq!(first, run(default, &st[..1000]));
+    assert_eq!(turb_wind_set_mean_wind(late, 0.0), TURB_OK);
+    let rest = run(late, &st[1000..]);
+    assert_ne!(rest, run(default, &st[1000..]), "the mean wind changed the wind");
+    assert_eq!(turb_wind_set_mean_wind(late, -1.0), TURB_ERR_CONFIG);
+    assert!(last_error().contains("mean wind"), "{}", last_error());
+    assert_eq!(turb_wind_set_mean_wind(std::ptr::null_mut(), 1.0), TURB_ERR_NULL);
+    for h in [zero, set, late, default] {
+        turb_wind_free(h);
+    }
+}
+
 #[test]
 fn the_c_struct_is_the_json_of_the_common_case() {
     let settings = TurbWindSettings {

@@ -4,11 +4,12 @@
 //! fmu` packs this library with [`model::model_description`] into `turb-wind.fmu`.
 //!
 //! - Parameters ([`model::VARIABLES`]) are the C ABI's JSON keys (`w20_ft_s` or `severity`,
-//!   `span_ft`, `model`, `spec`, `method`, `mean_wind_ft_s` (negative: the W20),
-//!   `wind_from_deg`, `airspeed_floor_ft_s`, `seed`, `dt_s`), set before
-//!   `fmi2ExitInitializationMode`.
+//!   `span_ft`, `model`, `spec`, `method`, `wind_from_deg`, `airspeed_floor_ft_s`, `seed`,
+//!   `dt_s`), set before `fmi2ExitInitializationMode`.
 //! - Inputs: the flight state (`height_ft`, `airspeed_ft_s`, `phi_rad`, `theta_rad`,
-//!   `psi_rad`). Outputs: the body-axis wind `u v w` (ft/s) and `p q r` (rad/s).
+//!   `psi_rad`) and the mean wind at 20 ft (`mean_wind_ft_s`, start 0; its profile and
+//!   direction are the parameters'). Outputs: the body-axis wind `u v w` (ft/s) and `p q r`
+//!   (rad/s).
 //! - Timing: `fmi2ExitInitializationMode` computes the first sample from the inputs then
 //!   set; each `fmi2DoStep` (its step must equal `dt_s` to 1e-9 relative: the filter step
 //!   is the communication step, no sub-stepping) advances the environment one step with
@@ -166,10 +167,6 @@ impl Instance {
         for name in ["span_ft", "wind_from_deg", "airspeed_floor_ft_s", "dt_s"] {
             keys.insert(name.into(), self.real(name).into());
         }
-        let mean = self.real("mean_wind_ft_s");
-        if mean >= 0.0 {
-            keys.insert("mean_wind_ft_s".into(), mean.into());
-        }
         let seed = VARIABLES.iter().position(|v| v.name == "seed").map_or(0, |i| self.integers[i]);
         keys.insert("seed".into(), seed.into());
         serde_json::Value::Object(keys).to_string()
@@ -188,7 +185,9 @@ impl Instance {
     /// One environment step with the current inputs, written to the outputs.
     fn advance(&mut self) -> Result<(), String> {
         let state = self.state();
+        let mean = self.real("mean_wind_ft_s");
         let wind = self.wind.as_mut().ok_or("not initialized")?;
+        wind.set_mean_wind(mean).map_err(|e| format!("at t = {} s: {e}", self.time_s))?;
         let out = wind.step_state(&state).map_err(|e| format!("at t = {} s: {e}", self.time_s))?;
         for (name, value) in
             ["u_ft_s", "v_ft_s", "w_ft_s", "p_rad_s", "q_rad_s", "r_rad_s"].iter().zip(out)

@@ -16,7 +16,7 @@ from fmpy.validation import validate_fmu  # noqa: E402
 from conftest import REPO  # noqa: E402
 
 OUTPUTS = ["u_ft_s", "v_ft_s", "w_ft_s", "p_rad_s", "q_rad_s", "r_rad_s"]
-INPUTS = ["height_ft", "airspeed_ft_s", "phi_rad", "theta_rad", "psi_rad"]
+INPUTS = ["height_ft", "airspeed_ft_s", "phi_rad", "theta_rad", "psi_rad", "mean_wind_ft_s"]
 DT, N = 0.01, 1500
 
 
@@ -28,9 +28,11 @@ def fmu_path():
 
 
 def climb():
-    """States k = 0 .. N-1: from hover at 10 ft to 300 ft and 50 ft/s, banking and turning."""
+    """States k = 0 .. N-1: from hover at 10 ft to 300 ft and 50 ft/s, banking and turning,
+    with a mean wind at 20 ft of 25 ft/s (the test's W20: `turb wind`'s default mean wind)."""
     x = np.arange(N) / N
-    return np.column_stack([10 + 290 * x, 50 * x, 0.2 * np.sin(4 * x), -0.04 * x, 1.2 * x])
+    return np.column_stack([10 + 290 * x, 50 * x, 0.2 * np.sin(4 * x), -0.04 * x, 1.2 * x,
+                            np.full(N, 25.0)])
 
 
 def test_the_fmu_validates():
@@ -54,7 +56,7 @@ def test_the_fmu_is_turb_wind_and_a_reset_repeats_it(turb_cli, tmp_path):
     held = np.vstack([states[:1], states[:-1]])
     traj = tmp_path / "traj.csv"
     rows = ["time,height,airspeed,phi,theta,psi"]
-    rows += [",".join(repr(float(v)) for v in [k * DT, *held[k]]) for k in range(N)]
+    rows += [",".join(repr(float(v)) for v in [k * DT, *held[k][:5]]) for k in range(N)]
     traj.write_text("\n".join(rows) + "\n")
     out = tmp_path / "wind.csv"
     turb_cli("wind", "--trajectory", traj, "--model", "von-karman", "--w20", 25, "--span", 30,

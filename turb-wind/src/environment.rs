@@ -351,6 +351,20 @@ impl WindEnvironment {
         self.step
     }
 
+    /// Sets the mean wind at 20 ft, ft/s (finite, >= 0), for this step on: the profile
+    /// (shear) and the direction stay the configuration's. A simulator's mean wind that
+    /// changes along the run (an FMU input).
+    pub fn set_mean_wind_20ft_ft_s(&mut self, w20_ft_s: f64) -> Result<()> {
+        if !(w20_ft_s.is_finite() && w20_ft_s >= 0.0) {
+            return Err(invalid("mean_wind_20ft_ft_s", "finite and >= 0", w20_ft_s));
+        }
+        if w20_ft_s != self.cfg.mean_w20_ft_s {
+            self.cfg.mean_w20_ft_s = w20_ft_s;
+            self.last_geometry = None;
+        }
+        Ok(())
+    }
+
     /// The wind at the current step for flight state `s`, then advances one step.
     pub fn step(&mut self, s: &FlightState) -> Result<WindSample> {
         check_state(self.step, s)?;
