@@ -206,6 +206,26 @@ fn bad_arguments_are_error_codes_with_messages() {
     let bad = [0xff_u8, 0xfe, 0];
     assert_eq!(turb_wind_new_json(bad.as_ptr().cast(), &mut h), TURB_ERR_UTF8);
     assert_eq!(turb_wind_new(std::ptr::null(), &mut h), TURB_ERR_NULL);
+    let good = TurbWindSettings {
+        model: TURB_DRYDEN,
+        w20_ft_s: 15.0,
+        span_ft: 26.0,
+        mean_wind_ft_s: f64::NAN,
+        wind_from_deg: 0.0,
+        dt_s: 0.01,
+        seed: 0,
+    };
+    for (bad, needle) in [
+        (TurbWindSettings { model: 7, ..good }, "model"),
+        (TurbWindSettings { w20_ft_s: f64::NAN, ..good }, "w20"),
+        (TurbWindSettings { span_ft: 0.0, ..good }, "span"),
+        (TurbWindSettings { dt_s: f64::INFINITY, ..good }, "dt"),
+        (TurbWindSettings { mean_wind_ft_s: -3.0, ..good }, "mean_wind"),
+    ] {
+        assert_eq!(turb_wind_new(&bad, &mut h), TURB_ERR_CONFIG, "{bad:?}");
+        assert!(h.is_null());
+        assert!(last_error().contains(needle), "{bad:?}: {}", last_error());
+    }
     let c = CString::new(JSON).unwrap();
     assert_eq!(turb_wind_new_json(c.as_ptr(), std::ptr::null_mut()), TURB_ERR_NULL);
 

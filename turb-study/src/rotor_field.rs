@@ -117,7 +117,7 @@ pub fn memory_bytes(f: &RotorFieldStudy, n: f64, threads: f64) -> f64 {
 pub fn rotor_field(k: &str, f: &RotorFieldStudy, s: &Scenario, stop: Stop) -> Result<StudyResult> {
     let Source::Theoretical(t) = &s.sources[&f.source] else { unreachable!("validated") };
     let flight = flight(f).context(|| format!("studies.{k}: {} at {}", f.preset, f.level))?;
-    let span_ft = f.span_ft.unwrap_or_else(|| lateral_separation(&flight.rotors));
+    let span_ft = f.span_ft.unwrap_or_else(|| separation(&flight.rotors, 1));
     let dt = s.scenario.dt_s;
     let omega = grid(dt);
     let seed = s.noise_of(&f.source).seed;
@@ -154,29 +154,20 @@ fn flight(f: &RotorFieldStudy) -> Result<Flight> {
     Ok(Flight { closed, rotors, per_rotor, point, outputs, settle_s })
 }
 
-/// The distance between the rotors on the right (y > 0) and on the left, ft: the mean
-/// lateral hub positions' difference (the span the rotors sample).
-fn lateral_separation(rotors: &RotorGusts) -> f64 {
-    let side = |right: bool| {
-        let ys: Vec<f64> = rotors
+/// The distance between the mean hub positions on the positive and the negative side of
+/// body axis `axis`, ft: `1` lateral (right minus left, the span the rotors sample), `0`
+/// longitudinal (front minus rear). A side with no hub counts as 0.
+fn separation(rotors: &RotorGusts, axis: usize) -> f64 {
+    let side = |positive: bool| {
+        let v: Vec<f64> = rotors
             .hubs()
             .iter()
-            .map(|h| h.position_ft[1])
-            .filter(|y| (*y > 0.0) == right && *y != 0.0)
+            .map(|h| h.position_ft[axis])
+            .filter(|x| *x != 0.0 && (*x > 0.0) == positive)
             .collect();
-        ys.iter().sum::<f64>() / ys.len().max(1) as f64
-    };
-    side(true) - side(false)
-}
-
-/// The same for the longitudinal positions (front minus rear), ft.
-fn longitudinal_separation(rotors: &RotorGusts) -> f64 {
-    let xs: Vec<f64> = rotors.hubs().iter().map(|h| h.position_ft[0]).collect();
-    let mean = |front: bool| {
-        let v: Vec<f64> = xs.iter().copied().filter(|x| (*x > 0.0) == front && *x != 0.0).collect();
         v.iter().sum::<f64>() / v.len().max(1) as f64
     };
-    mean(true) - mean(false)
+    side(true) - side(false)
 }
 
 /// The analytic grid, rad/s: [`POINTS_PER_DECADE`] per decade from [`LOWEST_HZ`] to the
@@ -461,8 +452,8 @@ fn record(
     (analytic, simulated): (&[Analytic], &MeanSquares),
     omega: &[f64],
 ) -> Result<RotorFieldRecord> {
-    let lateral = lateral_separation(&flight.rotors);
-    let longitudinal = longitudinal_separation(&flight.rotors);
+    let lateral = separation(&flight.rotors, 1);
+    let longitudinal = separation(&flight.rotors, 0);
     let case_records = cases
         .iter()
         .zip(analytic)

@@ -99,6 +99,8 @@ impl WindConfig {
     pub fn check(&self) -> Result<ValidWindConfig> {
         positive("dt_s", self.dt_s)?;
         positive("airspeed_floor_ft_s", self.airspeed_floor_ft_s)?;
+        // the span is fixed for the whole run: refused here, not at the first step
+        positive("span", self.turbulence.span)?;
         if self.turbulence.units != LengthUnit::Feet {
             return Err(WindError::InvalidParameter(turb_names::InvalidParameter::new(
                 "turbulence.units",

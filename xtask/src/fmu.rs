@@ -1,7 +1,8 @@
 //! `cargo xtask fmu [--out FILE] [--profile dev|release]`: `turb-wind.fmu`, the FMI 2.0
 //! co-simulation FMU of the wind environment: `modelDescription.xml` from
 //! `turb_fmu::model::model_description` and the `turb-fmu` library built in the profile as
-//! `binaries/linux64/turb_wind.so`, in a zip archive (entries stored), written atomically.
+//! `binaries/linux64/turb_wind.so`, in a zip archive (entries stored), written atomically to
+//! a file ending in `.fmu` (checked before anything is built).
 
 use std::io::{Cursor, Write};
 use std::path::{Path, PathBuf};
@@ -12,6 +13,8 @@ pub fn fmu(out: &Path, profile: &str) -> Result<PathBuf, String> {
     if !(cfg!(target_os = "linux") && cfg!(target_arch = "x86_64")) {
         return Err("the FMU is built for linux64 only (binaries/linux64)".into());
     }
+    // the target first (an `.fmu` in an existing folder): nothing is built for a bad one
+    let fmu_file = turb_output::FileTarget::check(out, &["fmu"]).map_err(|e| e.to_string())?;
     let folder = match profile {
         "dev" => "debug",
         "release" => "release",
@@ -38,6 +41,6 @@ pub fn fmu(out: &Path, profile: &str) -> Result<PathBuf, String> {
         zip.write_all(bytes).map_err(|e| e.to_string())?;
     }
     let bytes = zip.finish().map_err(|e| e.to_string())?.into_inner();
-    turb_output::write_file(out, &bytes).map_err(|e| e.to_string())?;
+    turb_output::write_atomic(&fmu_file, &bytes).map_err(|e| e.to_string())?;
     Ok(out.to_path_buf())
 }
