@@ -82,12 +82,14 @@ int main(void) {
     }
     fprintf(stderr, "expected error: %s\n", turb_last_error());
 
-    /* the correlated field at four rotor hubs (ft, body axes), streamed in frames */
+    /* the correlated field at four rotor hubs (ft, body axes), streamed in frames of a
+       20.48 s overlap-add block (short, so the example runs quickly under valgrind) */
     static const double hubs[12] = {8.8, 8.8, 0.0, 8.8, -8.8, 0.0, -8.8, -8.8, 0.0, -8.8, 8.8, 0.0};
     TurbField *field = NULL;
     code = turb_field_new_json(
         "{\"model\": \"von-karman\", \"altitude_ft\": 30.0, \"w20_ft_s\": 15.0, "
-        "\"airspeed_ft_s\": 15.0, \"span_ft\": 17.6, \"seed\": 2, \"dt_s\": 0.01}",
+        "\"airspeed_ft_s\": 15.0, \"span_ft\": 17.6, \"seed\": 2, \"dt_s\": 0.01, "
+        "\"block_s\": 20.48}",
         hubs, 4, &field);
     if (code != TURB_OK) return fail("turb_field_new_json", code);
     size_t channels = turb_field_channels(field);

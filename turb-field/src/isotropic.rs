@@ -220,6 +220,46 @@ impl Isotropic {
         alpha * self.sigma2 * self.a * x.powi(4) / (1.0 + x * x).powf(self.nu)
     }
 
+    /// The longitudinal and transverse space-time correlations `(f, g)` of the field
+    /// swept at rms `sweep` (length/s) per component ([`crate::modes`]): at separation `r`
+    /// (length) and lag `tau` (s), normalized by `sigma^2`,
+    ///
+    /// `(f, g) = (1 / sigma^2) int E(k) (2 j_1(k r) / (k r), j_0(k r) - j_1(k r) / (k r))
+    /// exp(-(k sweep tau)^2 / 2) dk`,
+    ///
+    /// the shell averages of `P_ij cos(k . d)` along and across `d` (`j_n` the spherical
+    /// Bessel functions). Without sweeping or at zero lag it is [`Isotropic::f_g`]; else the
+    /// quadrature: Gauss-Legendre 8-point panels in `k` from `1e-6 / a` to where the
+    /// Gaussian is below `e^-40`, growing by 1.25 and no wider than `1 / r`.
+    pub fn swept_f_g(&self, r: f64, tau: f64, sweep: f64) -> (f64, f64) {
+        let s = (sweep * tau).abs();
+        if s == 0.0 || !s.is_finite() {
+            return self.f_g(r);
+        }
+        let r = r.abs();
+        let k_max = 9.0 / s;
+        let mut lo = 1e-6 / self.a;
+        let (mut f, mut g) = (0.0, 0.0);
+        while lo < k_max {
+            let mut hi = (lo * 1.25).min(k_max);
+            if r > 0.0 {
+                hi = hi.min(lo + 1.0 / r);
+            }
+            let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+            for (x, w) in GAUSS_LEGENDRE_8 {
+                for sign in [-1.0, 1.0] {
+                    let k = mid + sign * x * half;
+                    let weight = w * half * self.energy(k) * (-0.5 * (k * s).powi(2)).exp();
+                    let (long, trans) = shell(k * r);
+                    f += weight * long;
+                    g += weight * trans;
+                }
+            }
+            lo = hi;
+        }
+        (f / self.sigma2, g / self.sigma2)
+    }
+
     /// The spectral tensor `Phi_ij(k)` at the wavenumber vector `k` (rad/length).
     pub fn tensor(&self, k: [f64; 3]) -> [[f64; 3]; 3] {
         let k2 = k[0] * k[0] + k[1] * k[1] + k[2] * k[2];
@@ -236,4 +276,26 @@ impl Isotropic {
         }
         out
     }
+}
+
+/// The positive nodes and weights of 8-point Gauss-Legendre quadrature on `[-1, 1]`
+/// (Abramowitz and Stegun, table 25.4).
+const GAUSS_LEGENDRE_8: [(f64, f64); 4] = [
+    (0.183_434_642_495_649_8, 0.362_683_783_378_362),
+    (0.525_532_409_916_329, 0.313_706_645_877_887_3),
+    (0.796_666_477_413_626_7, 0.222_381_034_453_374_5),
+    (0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
+];
+
+/// The shell averages `(2 j_1(x) / x, j_0(x) - j_1(x) / x)` of `P_ij cos(k . d)` along and
+/// across `d`, `x = k |d|` (series below `x = 0.05`, where the closed forms cancel).
+fn shell(x: f64) -> (f64, f64) {
+    let x2 = x * x;
+    let (j0, j1_x) = if x < 0.05 {
+        (1.0 - x2 / 6.0 + x2 * x2 / 120.0, 1.0 / 3.0 - x2 / 30.0 + x2 * x2 / 840.0)
+    } else {
+        let (s, c) = x.sin_cos();
+        (s / x, (s - x * c) / (x2 * x))
+    };
+    (2.0 * j1_x, j0 - j1_x)
 }

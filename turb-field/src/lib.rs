@@ -11,6 +11,8 @@
 //! - [`synthesis`]: Veers synthesis per block (Cholesky per frequency, eigendecomposition
 //!   where the matrix is only semi-definite, reported) and the overlap-add that streams.
 //! - [`field`]: the options, checked once into [`ValidField`], and its records.
+//! - [`modes`]: the field as random Fourier modes, at points that move (blade stations of
+//!   [`stations`]) and evolving in time by random sweeping (hover without airspeed).
 //!
 //! A crate of its own, beside `turb-filters` (the point models): the field needs the
 //! tensor, the Bessel functions and the per-frequency factorizations, none of which the
@@ -34,11 +36,15 @@ pub mod cross;
 pub mod error;
 pub mod field;
 pub mod isotropic;
+pub mod modes;
 pub mod points;
+pub mod stations;
 pub mod synthesis;
 
 pub use cross::{CoherenceModel, CrossSpectra, Layout};
 pub use error::{FieldError, Result};
 pub use field::{FIELD_STREAM, FieldOptions, FieldRecord, FieldSettings, FieldStream, ValidField};
+pub use modes::{MODAL_STREAM, ModalSettings, ModalStream, ValidModalField};
 pub use points::{Point, Points};
+pub use stations::{Motion, Rotor, Station};
 pub use synthesis::Diagnostics;

@@ -1,9 +1,12 @@
 //! `turb field`: correlated turbulence at the points of a CSV `name,x,y,z`; its options are
-//! [`turb::field::FieldOptions`].
+//! [`turb::field::FieldOptions`]. With a rotor (`--rotor-radius --blades --rpm --stations`),
+//! a sweeping velocity or a number of modes it is the modal field
+//! ([`turb::field::modes`]): at blade stations of a rotor at each point (one rotor at the
+//! origin without `--points`), or at the points, frozen or swept.
 
 use crate::error::{CliError, Result};
 use clap::Args;
-use turb::field::{FieldOptions, Point, ValidField};
+use turb::field::{FieldOptions, ModalSettings, Point, Rotor, Station, ValidModalField};
 use turb::output::limits::{Limits, TEXT_BYTES_PER_VALUE, quoted, read_text};
 use turb::output::number::number;
 use turb::output::{Format, Output, RecordWriter, TABLE_EXTENSIONS, Table, check_streamed};
@@ -13,14 +16,94 @@ use turb::output::{Format, Output, RecordWriter, TABLE_EXTENSIONS, Table, check_
 pub struct FieldArgs {
     /// Points CSV with columns name,x,y,z: body axes (x forward, y right, z down) from the
     /// reference point, in the length unit of --units
-    #[arg(long)]
-    pub points: String,
+    #[arg(long, required_unless_present = "rotor_radius")]
+    pub points: Option<String>,
     #[allow(missing_docs)] // flattened: documented on its own type
     #[command(flatten)]
     pub field: FieldOptions,
+    #[allow(missing_docs)] // flattened: documented on its own type
+    #[command(flatten)]
+    pub modal: ModalArgs,
     /// Output file (.csv, .npy, .json); CSV on stdout if absent
     #[arg(short = 'o', long)]
     pub output: Option<String>,
+}
+
+/// The modal field's options: blade stations, modes and sweeping.
+#[derive(Debug, Args)]
+pub struct ModalArgs {
+    /// Rotor radius R (length unit of --units): the field at blade stations of a rotor at
+    /// each point of --points (one at the origin without it), disk in the body x-y plane;
+    /// columns u (radial), v (along the blade's motion), w (body z) of blade k, station j:
+    /// u_b{k}_s{j} (u_NAME_b{k}_s{j} with --points)
+    #[arg(long, allow_hyphen_values = true, requires_all = ["blades", "rpm", "stations"])]
+    pub rotor_radius: Option<f64>,
+    /// Blades of the rotor, 1 to 64; blade k at azimuth 2 pi k / N at t = 0
+    #[arg(long, requires = "rotor_radius")]
+    pub blades: Option<usize>,
+    /// Rotor speed, rev/min, signed: > 0 turns from +x towards +y (clockwise seen from
+    /// above; a UH-60 main rotor is < 0)
+    #[arg(long, allow_hyphen_values = true, requires = "rotor_radius")]
+    pub rpm: Option<f64>,
+    /// Blade stations as fractions r / R in (0, 1], comma-separated (station j is the j-th)
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        requires = "rotor_radius",
+        action = clap::ArgAction::Set
+    )]
+    pub stations: Option<Vec<f64>>,
+    /// Fourier modes per field of the modal synthesis, each 1 / M of the energy
+    /// [default: 256]
+    #[arg(long)]
+    pub modes: Option<usize>,
+    /// Random-sweeping velocity V_s, length/s rms per component: the field evolves in time
+    /// (each mode decorrelates as exp(-(k V_s tau)^2 / 2)), so hover (--airspeed 0) sees
+    /// turbulence; 0 is the frozen field [default: 0]
+    #[arg(long, allow_hyphen_values = true)]
+    pub sweep_velocity: Option<f64>,
+}
+
+impl ModalArgs {
+    /// Whether the modal field is asked for.
+    fn asked(&self) -> bool {
+        self.rotor_radius.is_some() || self.modes.is_some() || self.sweep_velocity.is_some()
+    }
+
+    fn settings(&self) -> ModalSettings {
+        let d = ModalSettings::default();
+        ModalSettings {
+            modes: self.modes.unwrap_or(d.modes),
+            sweep: self.sweep_velocity.unwrap_or(d.sweep),
+        }
+    }
+
+    /// The stations: the points, or a rotor at each (at the origin without points).
+    fn stations(&self, points: Option<Vec<Point>>) -> Result<Vec<Station>> {
+        let Some(radius) = self.rotor_radius else {
+            let points = points.expect("clap requires --points without --rotor-radius");
+            return Ok(Station::fixed(points)?);
+        };
+        let rotor = |name: Option<String>, hub: [f64; 3]| Rotor {
+            name,
+            hub,
+            radius,
+            blades: self.blades.unwrap_or(0),
+            rpm: self.rpm.unwrap_or(f64::NAN),
+            stations: self.stations.clone().unwrap_or_default(),
+        };
+        let Some(points) = points else {
+            return Ok(rotor(None, [0.0; 3]).blade_stations()?);
+        };
+        // the hubs checked as points (names, coordinates), then a rotor at each
+        Station::fixed(points.clone())?;
+        let mut out = Vec::new();
+        for p in points {
+            out.extend(rotor(Some(p.name), p.offset).blade_stations()?);
+        }
+        Ok(out)
+    }
 }
 
 /// Frames synthesized per write when streaming.
@@ -30,53 +113,98 @@ const FRAMES_PER_WRITE: usize = 8192;
 /// duration); JSON is built whole, within the memory cap.
 pub fn run(args: &FieldArgs, limits: &Limits) -> Result<()> {
     let output = Output::check(args.output.as_deref(), &TABLE_EXTENSIONS, "-o")?;
-    let points = read_points(&args.points, limits)?;
+    let points = args.points.as_deref().map(|p| read_points(p, limits)).transpose()?;
+    if args.modal.asked() {
+        let stations = args.modal.stations(points)?;
+        let field = args.field.check_modal(stations, args.modal.settings())?;
+        return run_modal(args, &field, limits, &output);
+    }
+    let points = points.expect("clap requires --points without --rotor-radius");
     let field = args.field.check(points)?;
     let (n, columns) = (field.samples(), 1 + field.channels());
     let what = format!("{} points at block {} samples", field.points().len(), field.block());
     let stream_bytes = field.stream_bytes() + FRAMES_PER_WRITE as f64 * columns as f64 * 8.0;
     check_streamed(limits, &what, stream_bytes)?;
-    let names = column_names(&field);
+    let names = column_names(field.points().as_slice().iter().map(|p| p.name.as_str()));
     if output.format() == Format::Json {
-        let per = columns as f64 * (16 + TEXT_BYTES_PER_VALUE) as f64;
-        let duration = number(args.field.record.duration);
-        let detail = format!("{n} samples x {columns} columns; .csv or .npy stream instead");
-        limits.check(&format!("duration {duration} s to JSON"), n as f64 * per, &detail)?;
-        output.check_space(n, columns)?;
-        return write_whole(&field, names, &output);
+        check_json(args, limits, &output, n, columns)?;
+        let rec = field.record(0)?;
+        return write_whole(&rec.values, field.dt(), names, &output);
     }
     output.check_space(n, columns)?;
-    stream(&field, &names, &output)
+    let mut s = field.stream(0)?;
+    stream(|out| Ok(s.fill(out)?), (field.dt(), n, columns - 1), &names, &output)
 }
 
-/// `time`, then `u_NAME, v_NAME, w_NAME` per point.
-fn column_names(field: &ValidField) -> Vec<String> {
-    let mut names = vec!["time".to_string()];
-    for p in field.points().as_slice() {
-        names.extend(["u", "v", "w"].map(|c| format!("{c}_{}", p.name)));
+/// The modal field's run: streamed as the Veers field's (memory of its modes).
+fn run_modal(
+    args: &FieldArgs,
+    field: &ValidModalField,
+    limits: &Limits,
+    output: &Output,
+) -> Result<()> {
+    let (n, columns) = (field.samples(), 1 + field.channels());
+    let what = format!("{} stations of {} modes", field.stations().len(), field.settings().modes);
+    let stream_bytes = field.stream_bytes() + FRAMES_PER_WRITE as f64 * columns as f64 * 8.0;
+    check_streamed(limits, &what, stream_bytes)?;
+    let names = column_names(field.stations().iter().map(|s| s.name.as_str()));
+    if output.format() == Format::Json {
+        check_json(args, limits, output, n, columns)?;
+        return write_whole(&field.record(0)?, field.dt(), names, output);
     }
-    names
+    output.check_space(n, columns)?;
+    let mut s = field.stream(0)?;
+    stream(|out| Ok(s.fill(out)?), (field.dt(), n, columns - 1), &names, output)
 }
 
-fn write_whole(field: &ValidField, names: Vec<String>, output: &Output) -> Result<()> {
-    let rec = field.record(0)?;
-    let c = field.channels();
-    let mut cols = vec![(0..rec.len()).map(|k| k as f64 * field.dt()).collect::<Vec<f64>>()];
-    cols.extend((0..c).map(|ch| rec.values.iter().skip(ch).step_by(c).copied().collect()));
+/// A JSON table is built whole: its size within the memory cap, and the disk.
+fn check_json(
+    args: &FieldArgs,
+    limits: &Limits,
+    output: &Output,
+    n: usize,
+    columns: usize,
+) -> Result<()> {
+    let per = columns as f64 * (16 + TEXT_BYTES_PER_VALUE) as f64;
+    let duration = number(args.field.record.duration);
+    let detail = format!("{n} samples x {columns} columns; .csv or .npy stream instead");
+    limits.check(&format!("duration {duration} s to JSON"), n as f64 * per, &detail)?;
+    Ok(output.check_space(n, columns)?)
+}
+
+/// `time`, then `u_NAME, v_NAME, w_NAME` per point or station.
+fn column_names<'a>(names: impl Iterator<Item = &'a str>) -> Vec<String> {
+    let mut out = vec!["time".to_string()];
+    for name in names {
+        out.extend(["u", "v", "w"].map(|c| format!("{c}_{name}")));
+    }
+    out
+}
+
+/// A whole record (`samples x channels`, row-major) as a table with its time column.
+fn write_whole(values: &[f64], dt: f64, names: Vec<String>, output: &Output) -> Result<()> {
+    let c = names.len() - 1;
+    let len = values.len() / c;
+    let mut cols = vec![(0..len).map(|k| k as f64 * dt).collect::<Vec<f64>>()];
+    cols.extend((0..c).map(|ch| values.iter().skip(ch).step_by(c).copied().collect()));
     Ok(Table::new(names, cols).write(output)?)
 }
 
-fn stream(field: &ValidField, names: &[String], output: &Output) -> Result<()> {
-    let (n, c) = (field.samples(), field.channels());
+/// Streams `n` frames of `c` channels from `fill` to the output, with the time column.
+fn stream(
+    mut fill: impl FnMut(&mut [f64]) -> Result<()>,
+    (dt, n, c): (f64, usize, usize),
+    names: &[String],
+    output: &Output,
+) -> Result<()> {
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
     let mut w = RecordWriter::new(output, &refs, n)?;
-    let mut s = field.stream(0)?;
     let mut frames = vec![0.0; FRAMES_PER_WRITE.min(n) * c];
     let mut row = vec![0.0; c + 1];
     super::progress::in_blocks(n, FRAMES_PER_WRITE, |first, len| {
-        s.fill(&mut frames[..len * c])?;
+        fill(&mut frames[..len * c])?;
         for (k, frame) in frames[..len * c].chunks(c).enumerate() {
-            row[0] = (first + k) as f64 * field.dt();
+            row[0] = (first + k) as f64 * dt;
             row[1..].copy_from_slice(frame);
             w.row(&row)?;
         }
