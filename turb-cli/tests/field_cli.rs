@@ -150,6 +150,7 @@ fn blade_stations_are_the_librarys_modal_field_with_their_columns() {
     let rotor = |name: Option<&str>, hub| Rotor {
         name: name.map(String::from),
         hub,
+        normal: [0.0, 0.0, 1.0],
         radius: 20.0,
         blades: 3,
         rpm: -300.0,

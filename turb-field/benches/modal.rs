@@ -26,6 +26,7 @@ fn bench(c: &mut Criterion) {
     let rotor = Rotor {
         name: None,
         hub: [0.0; 3],
+        normal: [0.0, 0.0, 1.0],
         radius: 26.83,
         blades: 4,
         rpm: 258.0,

@@ -1,17 +1,20 @@
 //! Where the modal field ([`crate::modes`]) is sampled: points fixed on the vehicle and
 //! stations on rotating blades (`docs/spatial-turbulence.md`, section 9).
 //!
-//! **Blade stations.** Rotor `hub` (body axes, length), disk in the body x-y plane, radius
-//! `R`, `N` blades, speed `Omega = 2 pi rpm / 60` rad/s (signed). Blade `k` is at azimuth
-//! `psi_k(t) = Omega t + 2 pi k / N` from the body `+x` axis towards `+y`, so a station at
-//! `r = x_j R` is at `hub + r (cos psi_k, sin psi_k, 0)`. A positive rpm turns from `+x` to
-//! `+y`, clockwise seen from above (z is down); a UH-60 main rotor, counter-clockwise seen
-//! from above, has `rpm < 0`.
+//! **Blade stations.** Rotor `hub` (body axes, length), disk normal `n` (unit, body axes;
+//! body `z`, down, by default: the disk in the body x-y plane), radius `R`, `N` blades,
+//! speed `Omega = 2 pi rpm / 60` rad/s (signed, about `n`). The disk's axes are `e_1`, body
+//! `x` projected on the disk (body `z` where `n` is along `x`) and normalized, and
+//! `e_2 = n x e_1`, so `(e_1, e_2, n)` is right-handed (`e_1 = x`, `e_2 = y` for the default
+//! `n`). Blade `k` is at azimuth `psi_k(t) = Omega t + 2 pi k / N` from `e_1` towards `e_2`,
+//! so a station at `r = x_j R` is at `hub + r (cos psi_k e_1 + sin psi_k e_2)`. With the
+//! default normal a positive rpm turns from `+x` to `+y`, clockwise seen from above (z is
+//! down); a UH-60 main rotor, counter-clockwise seen from above, has `rpm < 0`.
 //!
 //! **Components.** A fixed point gives the body-axis `u v w`. A blade station gives, in the
 //! rotating frame, `u` radial (outward along the blade), `v` in the plane along the blade's
-//! motion (towards its leading edge: `sign(Omega) (-sin psi, cos psi, 0)`, `+psi` at rest)
-//! and `w` normal to the disk (body `z`, down): the velocity a blade element's flap and
+//! motion (towards its leading edge: `sign(Omega) (-sin psi e_1 + cos psi e_2)`, `+psi` at
+//! rest) and `w` along `n`, normal to the disk: the velocity a blade element's flap and
 //! inflow equations take is `w`.
 
 use crate::error::Result;
@@ -34,6 +37,8 @@ pub enum Motion {
     Blade {
         /// The hub, body axes, length.
         hub: [f64; 3],
+        /// The disk's axes `[e_1, e_2, n]` (rows, unit, body axes).
+        axes: [[f64; 3]; 3],
         /// The station's radius `r`, length.
         radius: f64,
         /// Its azimuth at `t = 0`, rad.
@@ -48,9 +53,9 @@ impl Motion {
     pub fn position(&self, t: f64) -> [f64; 3] {
         match *self {
             Motion::Fixed(s) => s,
-            Motion::Blade { hub, radius, azimuth0, omega } => {
+            Motion::Blade { hub, axes, radius, azimuth0, omega } => {
                 let (sin, cos) = (omega * t + azimuth0).sin_cos();
-                [hub[0] + radius * cos, hub[1] + radius * sin, hub[2]]
+                std::array::from_fn(|i| hub[i] + radius * (cos * axes[0][i] + sin * axes[1][i]))
             }
         }
     }
@@ -59,12 +64,11 @@ impl Motion {
     pub fn to_frame(&self, t: f64, body: [f64; 3]) -> [f64; 3] {
         match *self {
             Motion::Fixed(_) => body,
-            Motion::Blade { azimuth0, omega, .. } => {
+            Motion::Blade { axes, azimuth0, omega, .. } => {
                 let (sin, cos) = (omega * t + azimuth0).sin_cos();
                 let sense = if omega < 0.0 { -1.0 } else { 1.0 };
-                let radial = cos * body[0] + sin * body[1];
-                let along = sense * (-sin * body[0] + cos * body[1]);
-                [radial, along, body[2]]
+                let [a, b, n] = axes.map(|e| e[0] * body[0] + e[1] * body[1] + e[2] * body[2]);
+                [cos * a + sin * b, sense * (-sin * a + cos * b), n]
             }
         }
     }
@@ -100,6 +104,10 @@ pub struct Rotor {
     pub name: Option<String>,
     /// The hub, body axes, length.
     pub hub: [f64; 3],
+    /// The disk's normal `n`, body axes (any length > 0, made unit; `[0, 0, 1]`, body z,
+    /// for a disk in the body x-y plane): the direction of the stations' `w` and the axis
+    /// of the rpm's sign.
+    pub normal: [f64; 3],
     /// The radius `R`, length: finite, > 0 and at most 1e9.
     pub radius: f64,
     /// Blades `N`, 1 to [`MAX_BLADES`].
@@ -115,25 +123,27 @@ impl Rotor {
     /// station `j` (0-based, the order of [`Rotor::stations`]) named `b{k}_s{j}`, with the
     /// rotor's prefix where it has one. Every value checked, the error naming it.
     pub fn blade_stations(&self) -> Result<Vec<Station>> {
-        self.check()?;
+        let axes = self.check()?;
         let omega = 2.0 * PI * self.rpm / 60.0;
         let prefix = self.name.as_ref().map_or(String::new(), |n| format!("{n}_"));
         let mut out = Vec::with_capacity(self.blades * self.stations.len());
         for k in 0..self.blades {
             let azimuth0 = 2.0 * PI * k as f64 / self.blades as f64;
             for (j, &x) in self.stations.iter().enumerate() {
-                let motion =
-                    Motion::Blade { hub: self.hub, radius: x * self.radius, azimuth0, omega };
+                let radius = x * self.radius;
+                let motion = Motion::Blade { hub: self.hub, axes, radius, azimuth0, omega };
                 out.push(Station { name: format!("{prefix}b{k}_s{j}"), motion });
             }
         }
         Ok(out)
     }
 
-    fn check(&self) -> Result<()> {
+    /// Checks every value; returns the disk's axes `[e_1, e_2, n]` (module docs).
+    fn check(&self) -> Result<[[f64; 3]; 3]> {
         for (axis, v) in ["x", "y", "z"].iter().zip(self.hub) {
             bounded(format!("hub.{axis}"), finite(format!("hub.{axis}"), v)?, MAX_OFFSET)?;
         }
+        let axes = disk_axes(self.normal)?;
         bounded("rotor_radius".into(), positive("rotor_radius", self.radius)?, MAX_OFFSET)?;
         if !(1..=MAX_BLADES).contains(&self.blades) {
             return Err(InvalidParameter::new("blades", "between 1 and 64", self.blades).into());
@@ -148,8 +158,103 @@ impl Rotor {
                 return Err(InvalidParameter::new(name, "a fraction r / R in (0, 1]", x).into());
             }
         }
-        Ok(())
+        Ok(axes)
     }
+}
+
+/// The disk moments of one rotor's blade stations (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DiskMoments {
+    blades: usize,
+    axes: [[f64; 3]; 3],
+    /// Per station (the rotor's order), the thrust weight `a_j` and the moment weight
+    /// `4 c_j / R^4` (1/length).
+    thrust: Vec<f64>,
+    moment: Vec<f64>,
+    azimuth0: Vec<f64>,
+    omega: f64,
+}
+
+impl DiskMoments {
+    /// Stations per blade.
+    pub fn stations(&self) -> usize {
+        self.thrust.len()
+    }
+
+    /// The disk's axes `[e_1, e_2, n]` (rows, body axes).
+    pub fn axes(&self) -> [[f64; 3]; 3] {
+        self.axes
+    }
+
+    /// `(w_0, omega_1, omega_2)` (length/s, rad/s about `e_1`, rad/s about `e_2`) at time
+    /// `t` (s) from the `w` of the rotor's stations, blade-major as
+    /// [`Rotor::blade_stations`] orders them (`N J` values).
+    pub fn equivalent(&self, t: f64, w: &[f64]) -> Result<[f64; 3]> {
+        let j = self.thrust.len();
+        if w.len() != self.blades * j {
+            let need =
+                format!("{} values ({} blades x {j} stations)", self.blades * j, self.blades);
+            return Err(InvalidParameter::new("w.len()", need, w.len()).into());
+        }
+        let (mut w0, mut gc, mut gs) = (0.0, 0.0, 0.0);
+        for (b, row) in w.chunks(j).enumerate() {
+            let (sin, cos) = (self.omega * t + self.azimuth0[b]).sin_cos();
+            let mean: f64 = row.iter().zip(&self.thrust).map(|(w, a)| w * a).sum();
+            let moment: f64 = row.iter().zip(&self.moment).map(|(w, c)| w * c).sum();
+            w0 += mean;
+            gc += cos * moment;
+            gs += sin * moment;
+        }
+        let n = self.blades as f64;
+        Ok([w0 / n, 2.0 * gs / n, -2.0 * gc / n])
+    }
+}
+
+impl Rotor {
+    /// The disk moments of the rotor's stations (module docs): 3 blades or more (with two,
+    /// `(2/N) sum cos^2 psi_b` is not constant and the harmonics are periodic in time).
+    pub fn disk_moments(&self) -> Result<DiskMoments> {
+        let axes = self.check()?;
+        if self.blades < 3 {
+            let need = "at least 3 for disk moments (two blades' harmonics are periodic)";
+            return Err(InvalidParameter::new("blades", need, self.blades).into());
+        }
+        let big_r = self.radius;
+        let mut order: Vec<usize> = (0..self.stations.len()).collect();
+        order.sort_by(|&a, &b| self.stations[a].total_cmp(&self.stations[b]));
+        let (mut thrust, mut moment) = (vec![0.0; order.len()], vec![0.0; order.len()]);
+        for (k, &j) in order.iter().enumerate() {
+            let x = self.stations[j];
+            let inner = if k == 0 { 0.0 } else { 0.5 * (x + self.stations[order[k - 1]]) };
+            let outer =
+                if k + 1 == order.len() { 1.0 } else { 0.5 * (x + self.stations[order[k + 1]]) };
+            // in fractions of R: int r dr / int_0^1 r dr, and 4 int r^3 dr / (x R) over R^4
+            thrust[j] = outer * outer - inner * inner;
+            moment[j] = (outer.powi(4) - inner.powi(4)) / (x * big_r);
+        }
+        let azimuth0 = (0..self.blades).map(|k| 2.0 * PI * k as f64 / self.blades as f64).collect();
+        let omega = 2.0 * PI * self.rpm / 60.0;
+        Ok(DiskMoments { blades: self.blades, axes, thrust, moment, azimuth0, omega })
+    }
+}
+
+/// `[e_1, e_2, n]` of a disk normal (module docs), or an error naming `normal`.
+fn disk_axes(normal: [f64; 3]) -> Result<[[f64; 3]; 3]> {
+    let norm = normal.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if !(norm.is_finite() && norm > 0.0) {
+        let value = format!("{normal:?}");
+        return Err(InvalidParameter::new("normal", "a finite, non-zero vector", value).into());
+    }
+    let n = normal.map(|v| v / norm);
+    // body x on the disk, or body z where the normal is (nearly) along x
+    let reference = if n[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 0.0, 1.0] };
+    let dot = reference.iter().zip(&n).map(|(a, b)| a * b).sum::<f64>();
+    let e1 = std::array::from_fn::<f64, 3, _>(|i| reference[i] - dot * n[i]);
+    let l = e1.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let e1 = e1.map(|v| v / l);
+    let e2 =
+        [n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]];
+    Ok([e1, e2, n])
 }
 
 fn bounded(name: String, v: f64, limit: f64) -> Result<f64> {

@@ -52,6 +52,7 @@ fn rotor(blades: usize) -> Vec<Station> {
     let r = Rotor {
         name: None,
         hub: [0.0; 3],
+        normal: [0.0, 0.0, 1.0],
         radius: 20.0,
         blades,
         rpm: 300.0,
@@ -354,6 +355,7 @@ fn bad_configurations_are_refused_by_name() {
     let base = Rotor {
         name: None,
         hub: [0.0; 3],
+        normal: [0.0, 0.0, 1.0],
         radius: 20.0,
         blades: 2,
         rpm: 300.0,

@@ -30,6 +30,7 @@
 
 #![warn(missing_docs)]
 
+pub mod blade_element;
 pub mod checks;
 pub mod convert;
 pub mod error;

@@ -183,11 +183,11 @@ pub(crate) fn assemble_full(spec: &VehicleSpec) -> Result<FullModel> {
     let shape = Shape {
         states: lay.names.len(),
         controls: spec.inputs.len(),
-        gusts: POINT_GUSTS + 3 * spec.rotors.len(),
+        gusts: POINT_GUSTS + 6 * spec.rotors.len(),
     };
     let mut rows: Vec<Option<(f64, Form)>> = vec![None; shape.states];
     let signals = channel_rows(&mut rows, &channels, spec, shape);
-    let ctx = Ctx { shape };
+    let ctx = Ctx { shape, rotors: spec.rotors.len() };
     let mut force: Vec3 = [0, 1, 2].map(|_| ctx.zero());
     let mut moment: Vec3 = [0, 1, 2].map(|_| ctx.zero());
     for (i, (r, st)) in spec.rotors.iter().zip(&rotor_states).enumerate() {
@@ -372,12 +372,15 @@ fn rotor_command(
 }
 
 /// The point-model gust inputs `u_g v_g w_g p_g q_g r_g`: the first columns of the full
-/// model's gust matrix, before each rotor's own `u v w`.
+/// model's gust matrix, before each rotor's own `u v w` (`3N`) and then each rotor's disk
+/// rates `p q r` (`3N`).
 pub(crate) const POINT_GUSTS: usize = 6;
 
 /// Form constructors for a model of one shape.
 struct Ctx {
     shape: Shape,
+    /// Rotors `N`: the disk-rate columns follow the `3N` hub columns.
+    rotors: usize,
 }
 
 impl Ctx {
@@ -402,6 +405,11 @@ impl Ctx {
     fn rotor_gust(&self, rotor: usize, j: usize) -> Form {
         Form::gust(self.shape, POINT_GUSTS + 3 * rotor + j, 1.0)
     }
+    /// Rotor `rotor`'s disk rate `j` (0 `p`, 1 `q`, 2 `r`, body axes, rad/s): the air's
+    /// rotation over that disk alone (`crate::rotor_gusts`).
+    fn disk_rate(&self, rotor: usize, j: usize) -> Form {
+        Form::gust(self.shape, POINT_GUSTS + 3 * (self.rotors + rotor) + j, 1.0)
+    }
 }
 
 /// Hub-frame kinematics of one rotor, as forms.
@@ -420,14 +428,15 @@ struct HubMotion {
 
 /// The hub kinematics of rotor `index`: its hub moves through the air at
 /// `v - v_g + (omega - omega_g) x r_hub - v_i`, with `(v_g, omega_g)` the point-model gust and
-/// `v_i` the rotor's own gust at its hub (per-rotor inputs); the air-relative rates take
-/// `omega_g` only.
+/// `v_i` the rotor's own gust at its hub (per-rotor inputs); the air-relative rates of its
+/// blades are `omega - omega_g - omega_i`, `omega_i = (p_i, q_i, r_i)` its disk rates.
 fn hub_motion(ctx: &Ctx, (index, t): (usize, &RotorTrim)) -> HubMotion {
     let p = &t.params;
     let (om, r) = (p.omega_rad_s, p.hub_ft);
     let s = p.spin.sign();
     let v_air: Vec3 = [0, 1, 2].map(|j| ctx.air(j).plus(-1.0, &ctx.rotor_gust(index, j)));
     let w_air: Vec3 = [0, 1, 2].map(|j| ctx.air(3 + j));
+    let w_disk: Vec3 = [0, 1, 2].map(|j| w_air[j].clone().plus(-1.0, &ctx.disk_rate(index, j)));
     let w_in: Vec3 = [0, 1, 2].map(|j| ctx.x(3 + j, 1.0));
     let vdot: Vec3 = [0, 1, 2].map(|j| ctx.xd(j, 1.0));
     let wdot: Vec3 = [0, 1, 2].map(|j| ctx.xd(3 + j, 1.0));
@@ -436,7 +445,7 @@ fn hub_motion(ctx: &Ctx, (index, t): (usize, &RotorTrim)) -> HubMotion {
         [0, 1, 2].map(|i| v_air[i].clone().plus(1.0, &wr[i]))
     };
     let mu = apply(&t.frame, &hub_v).map(|f| f.times(1.0 / (om * p.radius_ft)));
-    let wa = apply(&t.frame, &w_air).map(|f| f.times(s / om));
+    let wa = apply(&t.frame, &w_disk).map(|f| f.times(s / om));
     let wi = apply(&t.frame, &w_in).map(|f| f.times(s / om));
     let wd = apply(&t.frame, &wdot).map(|f| f.times(s / (om * om)));
     let acc: Vec3 = {

@@ -133,29 +133,44 @@ impl HoverParts {
     ///
     /// [`RotorTrim::response`]: crate::rotor::RotorTrim::response
     pub fn rotor_gusts(&self, level: Fidelity) -> Result<RotorGusts> {
-        let (states, matrix) = if level == Fidelity::QuasiStatic {
+        let n = self.rotors.len();
+        let (states, matrix, disk) = if level == Fidelity::QuasiStatic {
             let states = STATES.iter().map(|(n, u)| (n.to_string(), u.to_string())).collect();
-            (states, quasi_static_rotor_gusts(self)?)
+            let (hub, disk) = quasi_static_rotor_gusts(self)?;
+            (states, hub, disk)
         } else {
             let full = self.full(level != Fidelity::Tpp)?;
             let (_, _, g, kept) = crate::dynamics::at_level(&full, level)?;
             let states =
                 kept.iter().map(|&i| (full.names[i].clone(), full.units[i].clone())).collect();
-            let w = g.ncols() - POINT_GUSTS;
-            (states, g.as_ref().subcols(POINT_GUSTS, w).to_owned())
+            let hub = g.as_ref().subcols(POINT_GUSTS, 3 * n).to_owned();
+            let disk = g.as_ref().subcols(POINT_GUSTS + 3 * n, 3 * n).to_owned();
+            (states, hub, disk)
         };
         let hubs = self
             .rotors
             .iter()
-            .map(|r| Hub { label: r.label.clone(), position_ft: r.trim.params.hub_ft })
+            .map(|r| {
+                let p = &r.trim.params;
+                let w = p.spin.sign() * p.omega_rad_s;
+                Hub {
+                    label: r.label.clone(),
+                    position_ft: p.hub_ft,
+                    radius_ft: p.radius_ft,
+                    blades: p.blades,
+                    thrust_axis: p.axis,
+                    angular_velocity_rad_s: p.axis.map(|a| w * a),
+                }
+            })
             .collect();
-        RotorGusts::new(hubs, states, matrix, level)
+        RotorGusts::new(hubs, states, (matrix, disk), level)
     }
 
     /// The descriptor model `E x' = A x + B u + G x_g` at `level` (before E is factored),
     /// with state names and units: for hub-fixed and frequency-response checks of the rotor
     /// equations. `QuasiStatic` gives the full model reduced to the body states. `G` has the
-    /// point-model columns `u_g .. r_g` and then each rotor's `u v w` ([`crate::rotor_gusts`]).
+    /// point-model columns `u_g .. r_g`, then each rotor's `u v w`, then each rotor's disk rates
+    /// `p q r` ([`crate::rotor_gusts`]).
     pub fn descriptor(&self, level: Fidelity) -> Result<(Descriptor, Vec<String>, Vec<String>)> {
         let full = self.full(level != Fidelity::Tpp)?;
         let fast: Vec<bool> = full.kinds.iter().map(|&k| !level.keeps(k)).collect();
@@ -316,27 +331,37 @@ fn body_accelerations(airframe: &Airframe, col: [f64; 6]) -> [f64; 6] {
     out
 }
 
-/// The closed-form quasi-static per-rotor gust matrix (9 x 3N): column `3 i + j` is minus
-/// the body accelerations of rotor i's aerodynamic response to a unit hub velocity along
-/// body axis j ([`RotorTrim::response`](crate::rotor::RotorTrim::response)); the kinematic
-/// rows take none.
-fn quasi_static_rotor_gusts(parts: &HoverParts) -> Result<Matrix> {
+/// The closed-form quasi-static per-rotor gust matrices, hub and disk rates (9 x 3N each):
+/// column `3 i + j` is minus the body accelerations of rotor i's aerodynamic response to a
+/// unit hub velocity along body axis j, and of the disk minus those to a unit rate about
+/// body axis j with the hub's velocity through the air
+/// unchanged ([`RotorTrim::response`](crate::rotor::RotorTrim::response) with `v = -e_j x
+/// r_hub`); the kinematic rows take none.
+fn quasi_static_rotor_gusts(parts: &HoverParts) -> Result<(Matrix, Matrix)> {
     parts.airframe.validate()?;
-    let mut g = Matrix::zeros(9, 3 * parts.rotors.len());
+    let n = parts.rotors.len();
+    let (mut hub, mut disk) = (Matrix::zeros(9, 3 * n), Matrix::zeros(9, 3 * n));
+    let minus_accelerations = |r: &RotorSpec, v: [f64; 3], w: [f64; 3]| {
+        let fm = r.trim.response(v, w, RotorInput::default(), Part::Aerodynamic);
+        let (f, mo) = (fm.force, fm.moment);
+        body_accelerations(&parts.airframe, [f[0], f[1], f[2], mo[0], mo[1], mo[2]]).map(|a| -a)
+    };
     for (i, r) in parts.rotors.iter().enumerate() {
         for j in 0..3 {
-            let mut v = [0.0; 3];
-            v[j] = 1.0;
-            let fm = r.trim.response(v, [0.0; 3], RotorInput::default(), Part::Aerodynamic);
-            let f = fm.force;
-            let mo = fm.moment;
-            let acc = body_accelerations(&parts.airframe, [f[0], f[1], f[2], mo[0], mo[1], mo[2]]);
-            for (k, a) in acc.into_iter().enumerate() {
-                g[(k, 3 * i + j)] = -a;
+            let mut e = [0.0; 3];
+            e[j] = 1.0;
+            for (k, a) in minus_accelerations(r, e, [0.0; 3]).into_iter().enumerate() {
+                hub[(k, 3 * i + j)] = a;
+            }
+            let h = r.trim.params.hub_ft;
+            let minus_e_cross_r =
+                [e[2] * h[1] - e[1] * h[2], e[0] * h[2] - e[2] * h[0], e[1] * h[0] - e[0] * h[1]];
+            for (k, a) in minus_accelerations(r, minus_e_cross_r, e).into_iter().enumerate() {
+                disk[(k, 3 * i + j)] = a;
             }
         }
     }
-    Ok(g)
+    Ok((hub, disk))
 }
 
 /// How multirotor rotors are controlled.

@@ -38,6 +38,26 @@ fn a_uniform_field_gives_the_point_models_velocity_columns_at_every_level() {
     }
 }
 
+/// A field uniform plus a rigid rotation of the air gives every hub `v_g + omega_g x r_i`
+/// and every disk `omega_g`: the hub and disk columns so combined are the point model's
+/// whole `Bt`, rotational columns included, at every level (round-off: the same equations).
+#[test]
+fn a_uniform_field_with_a_rigid_rotation_gives_the_point_models_bt_at_every_level() {
+    for p in PHYSICAL {
+        let parts = parts(p);
+        for &level in Fidelity::VARIANTS {
+            let point = parts.at(level).unwrap();
+            let rotors = parts.rotor_gusts(level).unwrap();
+            let d = rel_diff(&rotors.rigid_field(), point.bt());
+            assert!(d < 1e-12, "{p} {level}: rigid field vs Bt differs by {d:e}");
+            assert_eq!(rotors.disk_matrix().ncols(), 3 * rotors.hubs().len());
+            // the disk rates act: without them the rotational columns would differ
+            let disk = rotors.disk_matrix().norm_max();
+            assert!(disk > 1e-3 * point.bt().norm_max(), "{p} {level}: G_disk {disk:e}");
+        }
+    }
+}
+
 /// The quasi-static per-rotor matrix (closed form of each rotor's response) equals the full
 /// model's per-rotor columns with every rotor, inflow and actuator state residualized.
 #[test]
@@ -48,11 +68,14 @@ fn the_quasi_static_closed_form_equals_the_residualized_full_model() {
         let (d, names, _) = parts.descriptor(Fidelity::QuasiStatic).unwrap();
         assert_eq!(names, closed.states().iter().map(|s| s.0.clone()).collect::<Vec<_>>());
         let (_, _, g) = d.explicit().unwrap();
-        let w = g.ncols() - 6;
-        assert_eq!(w, closed.matrix().ncols(), "{p}");
-        let residualized = g.as_ref().subcols(6, w).to_owned();
+        let n = closed.hubs().len();
+        assert_eq!(g.ncols(), 6 + 6 * n, "{p}");
+        let residualized = g.as_ref().subcols(6, 3 * n).to_owned();
         let diff = rel_diff(closed.matrix(), &residualized);
         assert!(diff < 1e-9, "{p}: closed form vs residualized differ by {diff:e}");
+        let disk = g.as_ref().subcols(6 + 3 * n, 3 * n).to_owned();
+        let diff = rel_diff(closed.disk_matrix(), &disk);
+        assert!(diff < 1e-9, "{p}: disk rates, closed form vs residualized differ by {diff:e}");
     }
 }
 

@@ -88,6 +88,7 @@ impl ModalArgs {
         let rotor = |name: Option<String>, hub: [f64; 3]| Rotor {
             name,
             hub,
+            normal: [0.0, 0.0, 1.0],
             radius,
             blades: self.blades.unwrap_or(0),
             rpm: self.rpm.unwrap_or(f64::NAN),
