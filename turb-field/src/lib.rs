@@ -46,5 +46,5 @@ pub use error::{FieldError, Result};
 pub use field::{FIELD_STREAM, FieldOptions, FieldRecord, FieldSettings, FieldStream, ValidField};
 pub use modes::{MODAL_STREAM, ModalSettings, ModalStream, ValidModalField};
 pub use points::{Point, Points};
-pub use stations::{DiskMoments, Motion, Rotor, Station};
+pub use stations::{DiskMoments, Motion, Rotor, Station, modal_stations};
 pub use synthesis::Diagnostics;

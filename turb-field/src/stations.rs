@@ -97,6 +97,29 @@ impl Station {
     }
 }
 
+/// The stations of the modal field (`turb field`, Python's `turb.modal_field`): the points
+/// without a rotor; with one, a copy of `rotor` at each point (named after it, its hub the
+/// point's offset), or `rotor` itself where there are no points. Checked as [`Points::new`]
+/// and [`Rotor::blade_stations`] check them.
+pub fn modal_stations(points: Option<Vec<Point>>, rotor: Option<&Rotor>) -> Result<Vec<Station>> {
+    match (points, rotor) {
+        (Some(points), None) => Station::fixed(points),
+        (None, Some(rotor)) => rotor.blade_stations(),
+        (Some(points), Some(rotor)) => {
+            let points = Points::new(points)?;
+            let mut out = Vec::new();
+            for p in points.as_slice() {
+                let at = Rotor { name: Some(p.name.clone()), hub: p.offset, ..rotor.clone() };
+                out.extend(at.blade_stations()?);
+            }
+            Ok(out)
+        }
+        (None, None) => {
+            Err(InvalidParameter::new("points", "points or a rotor (or both)", "neither").into())
+        }
+    }
+}
+
 /// A rotor whose blade stations are sampled (module docs).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rotor {

@@ -40,6 +40,7 @@ fn _turb(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<wind::WindConfig>()?;
     m.add_class::<wind::WindEnvironment>()?;
     m.add_function(wrap_pyfunction!(field::field, m)?)?;
+    m.add_function(wrap_pyfunction!(field::modal_field, m)?)?;
     m.add_function(wrap_pyfunction!(signal::welch, m)?)?;
     m.add_function(wrap_pyfunction!(signal::csd, m)?)?;
     m.add_function(wrap_pyfunction!(signal::coherence, m)?)?;

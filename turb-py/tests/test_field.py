@@ -98,3 +98,74 @@ def test_bad_options_and_the_memory_cap():
             turb.field(many, "dryden", **OPTS)
     finally:
         turb.set_max_memory(None)
+
+
+ROTOR = dict(rotor_radius=20.0, blades=3, rpm=300.0, stations=[0.5, 1.0])
+
+
+def test_modal_field_equals_the_command_line(tmp_path, turb_cli):
+    points = tmp_path / "hubs.csv"
+    points.write_text("name,x,y,z\nfr,8,8,0\nrl,-8,-8,-1\n")
+    opts = dict(sigma=1.0, length=40.0, airspeed=0.0, span=10.0, dt=0.01, duration=2.0, seed=5,
+                sweep_velocity=2.0, modes=64)
+    cli = ["--model", "von-karman", "--sigma", 1, "--length", 40, "--airspeed", 0, "--span", 10,
+           "--dt", 0.01, "--duration", 2, "--seed", 5, "--sweep-velocity", 2, "--modes", 64]
+    rotor_cli = ["--rotor-radius", 20, "--blades", 3, "--rpm", 300, "--stations", "0.5,1"]
+    cases = [
+        (rotor_cli, dict(ROTOR), ["b0_s0", "b0_s1", "b1_s0", "b1_s1", "b2_s0", "b2_s1"]),
+        (["--points", points, *rotor_cli], dict(ROTOR, points={"fr": (8, 8, 0), "rl": (-8, -8, -1)}),
+         [f"{h}_b{k}_s{j}" for h in ("fr", "rl") for k in range(3) for j in range(2)]),
+        (["--points", points], dict(points=[("fr", 8, 8, 0), ("rl", -8, -8, -1)]), ["fr", "rl"]),
+    ]
+    for extra, kwargs, names in cases:
+        out = tmp_path / "m.csv"
+        turb_cli("field", *cli, *extra, "-o", out)
+        table = np.genfromtxt(out, delimiter=",", names=True)
+        t, got_names, v = turb.modal_field("von-karman", **opts, **kwargs)
+        assert got_names == names
+        assert v.shape == (len(t), len(names), 3)
+        np.testing.assert_array_equal(table["time"], t)
+        for a, name in enumerate(names):
+            for i, c in enumerate("uvw"):
+                np.testing.assert_array_equal(table[f"{c}_{name}"], v[:, a, i])
+
+
+def test_a_blade_tip_in_hover_has_the_rotational_sampling_autocorrelation():
+    # frozen field, V = 0: the tip at radius r sees sigma^2 g(2 r |sin(Omega tau / 2)|) at lag
+    # tau, g from SciPy's Bessel functions; 200 realizations of two revolutions of 40 samples
+    from scipy import stats
+
+    sigma, length, r, rpm = 1.0, 40.0, 20.0, 300.0
+    a = length / (math.gamma(0.5) * math.gamma(5 / 6) / math.gamma(1 / 3))
+    dt, lags = 0.2 / 40, [5, 10, 20]
+    reals = 200
+    est = np.empty((reals, len(lags)))
+    for k in range(reals):
+        _, _, v = turb.modal_field("von-karman", sigma=sigma, length=length, airspeed=0.0, span=10.0,
+                                   dt=dt, duration=0.4, rotor_radius=r, blades=1, rpm=rpm,
+                                   stations=[1.0], seed=8, realization=k)
+        w = v[:, 0, 2]
+        est[k] = [np.mean(w[:-lag] * w[lag:]) for lag in lags]
+    omega = 2 * math.pi * rpm / 60
+    bound = stats.t.isf(1e-3 / (2 * len(lags)), reals - 1)
+    for i, lag in enumerate(lags):
+        d = 2 * r * abs(math.sin(omega * lag * dt / 2))
+        oracle = sigma**2 * vk_f_g(d, a)[1]
+        mean, se = est[:, i].mean(), est[:, i].std(ddof=1) / math.sqrt(reals)
+        assert abs(mean - oracle) < bound * se, (lag, mean, se, oracle)
+
+
+def test_modal_field_refusals_name_the_parameter():
+    base = dict(sigma=1.0, length=40.0, airspeed=0.0, span=10.0, dt=0.01, duration=1.0)
+    with pytest.raises(TypeError, match="rotor_radius needs blades, rpm"):
+        turb.modal_field("dryden", **base, rotor_radius=10.0, stations=[1.0])
+    with pytest.raises(TypeError, match="need rotor_radius"):
+        turb.modal_field("dryden", **base, points={"a": (0, 0, 0)}, blades=3)
+    with pytest.raises(ValueError, match=r"stations\[1\] must be a fraction"):
+        turb.modal_field("dryden", **base, **dict(ROTOR, stations=[0.5, 2.0]))
+    with pytest.raises(ValueError, match="airspeed must be > 0, or a sweep_velocity"):
+        turb.modal_field("dryden", **base, points={"a": (0, 0, 0)})
+    with pytest.raises(ValueError, match="points must be points or a rotor"):
+        turb.modal_field("dryden", **base)
+    with pytest.raises(ValueError, match="modes must be an integer"):
+        turb.modal_field("dryden", **base, points={"a": (0, 0, 0)}, modes=-1)

@@ -37,6 +37,7 @@ def calls(tmp_path_factory):
         "gust_config": (turb.gust_config, ("dryden",), {**GUST, "dt": 0.1}),
         "gust": (turb.gust, ("dryden",), {**GUST, "dt": 0.1, "duration": 1.0}),
         "field": (turb.field, ({"a": (0.0, 0.0, 0.0)}, "dryden"), {**GUST, "dt": 0.1, "duration": 1.0}),
+        "modal_field": (turb.modal_field, ("dryden",), {**GUST, "dt": 0.1, "duration": 1.0, "points": {"a": (0.0, 0.0, 0.0)}}),
         "spectrum": (turb.spectrum, ("w", [1.0], "dryden"), GUST),
         "predicted_variance": (turb.predicted_variance, ("dryden",), {**GUST, "dt": 0.1}),
         "ensemble": (turb.ensemble, (cfg, 16, 2), {}),

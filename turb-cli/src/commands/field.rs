@@ -6,7 +6,9 @@
 
 use crate::error::{CliError, Result};
 use clap::Args;
-use turb::field::{FieldOptions, ModalSettings, Point, Rotor, Station, ValidModalField};
+use turb::field::{
+    FieldOptions, ModalSettings, Point, Rotor, Station, ValidModalField, modal_stations,
+};
 use turb::output::limits::{Limits, TEXT_BYTES_PER_VALUE, quoted, read_text};
 use turb::output::number::number;
 use turb::output::{Format, Output, RecordWriter, TABLE_EXTENSIONS, Table, check_streamed};
@@ -81,29 +83,16 @@ impl ModalArgs {
 
     /// The stations: the points, or a rotor at each (at the origin without points).
     fn stations(&self, points: Option<Vec<Point>>) -> Result<Vec<Station>> {
-        let Some(radius) = self.rotor_radius else {
-            let points = points.expect("clap requires --points without --rotor-radius");
-            return Ok(Station::fixed(points)?);
-        };
-        let rotor = |name: Option<String>, hub: [f64; 3]| Rotor {
-            name,
-            hub,
+        let rotor = self.rotor_radius.map(|radius| Rotor {
+            name: None,
+            hub: [0.0; 3],
             normal: [0.0, 0.0, 1.0],
             radius,
             blades: self.blades.unwrap_or(0),
             rpm: self.rpm.unwrap_or(f64::NAN),
             stations: self.stations.clone().unwrap_or_default(),
-        };
-        let Some(points) = points else {
-            return Ok(rotor(None, [0.0; 3]).blade_stations()?);
-        };
-        // the hubs checked as points (names, coordinates), then a rotor at each
-        Station::fixed(points.clone())?;
-        let mut out = Vec::new();
-        for p in points {
-            out.extend(rotor(Some(p.name), p.offset).blade_stations()?);
-        }
-        Ok(out)
+        });
+        Ok(modal_stations(points, rotor.as_ref())?)
     }
 }
 
@@ -120,7 +109,10 @@ pub fn run(args: &FieldArgs, limits: &Limits) -> Result<()> {
         let field = args.field.check_modal(stations, args.modal.settings())?;
         return run_modal(args, &field, limits, &output);
     }
-    let points = points.expect("clap requires --points without --rotor-radius");
+    let Some(points) = points else {
+        let need = "a points CSV (--points) without --rotor-radius";
+        return Err(turb::names::InvalidParameter::new("points", need, "none").into());
+    };
     let field = args.field.check(points)?;
     let (n, columns) = (field.samples(), 1 + field.channels());
     let what = format!("{} points at block {} samples", field.points().len(), field.block());

@@ -20,7 +20,7 @@ from __future__ import annotations
 from . import _turb
 from ._ceti_ade import CETI_MODELS, ade, ceti, iris_ade
 from ._ensemble import ensemble
-from ._field import field
+from ._field import field, modal_field
 from ._gusts import GustGenerator, gust, gust_config, turbulence
 from ._lti import c2d, lsim
 from ._spectra import coherence, csd, predicted_variance, spectrum, welch
@@ -42,6 +42,7 @@ __all__ = [
     "gust_config",
     "gust",
     "field",
+    "modal_field",
     "spectrum",
     "predicted_variance",
     "welch",

@@ -1,5 +1,6 @@
 """Correlated turbulence at many points of a vehicle: :func:`field` (the numbers of
-``turb field``)."""
+``turb field``) and :func:`modal_field` (those of ``turb field`` with a rotor, modes or a
+sweeping velocity: blade stations, hover)."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ import numpy.typing as npt
 from ._checks import count as _count
 from ._gusts import turbulence
 from ._turb import field as _field
+from ._turb import modal_field as _modal_field
 
 PointsLike = Mapping[str, Sequence[float]] | Sequence[tuple[str, float, float, float]]
 
@@ -66,6 +68,63 @@ def field(
         coherence=coherence,
         decay=decay,
         block=block,
+        realization=_count("realization", realization),
+        common_noise=common_noise,
+    )
+
+
+def modal_field(
+    model: str,
+    *,
+    airspeed: float,
+    span: float,
+    dt: float,
+    duration: float,
+    points: PointsLike | None = None,
+    rotor_radius: float | None = None,
+    blades: int | None = None,
+    rpm: float | None = None,
+    stations: Sequence[float] | None = None,
+    modes: int = 256,
+    sweep_velocity: float = 0.0,
+    seed: int = 0,
+    realization: int = 0,
+    common_noise: str | None = None,
+    **description: Any,
+) -> tuple[npt.NDArray[np.float64], list[str], npt.NDArray[np.float64]]:
+    """``(time, names, values)``: the modal field (random Fourier modes) as ``turb field``
+    writes it with ``--rotor-radius``, ``--modes`` or ``--sweep-velocity``.
+
+    With ``rotor_radius`` (and ``blades``, ``rpm``, ``stations`` as fractions r / R in
+    (0, 1]) the field is sampled at the blade stations of a rotor at each of ``points``
+    (one at the origin without points; disk in the body x-y plane, a positive rpm turning
+    from +x towards +y); without it, at the points. ``names[a]`` is station ``a``'s
+    (``NAME_b{k}_s{j}``, ``b{k}_s{j}`` or the point's name); ``values[k, a, i]`` is its
+    component ``i`` at ``time[k] = k dt`` s in ``units``/s: radial, along the blade's motion
+    and normal to the disk (body z) for a blade station, u v w for a point. ``modes``
+    Fourier modes per field; ``sweep_velocity`` (``units``/s) makes the field evolve (random
+    sweeping), so ``airspeed=0`` (hover) is accepted; 0 is the frozen field. The noise is
+    the stream ``common_noise`` (default ``"field-modes"``).
+    """
+    rotor = None
+    if rotor_radius is not None:
+        missing = [k for k, v in (("blades", blades), ("rpm", rpm), ("stations", stations)) if v is None]
+        if missing:
+            raise TypeError(f"rotor_radius needs {', '.join(missing)}")
+        assert blades is not None and rpm is not None and stations is not None
+        rotor = (float(rotor_radius), _count("blades", blades), float(rpm), [float(x) for x in stations])
+    elif blades is not None or rpm is not None or stations is not None:
+        raise TypeError("blades, rpm and stations need rotor_radius")
+    t = turbulence(model, airspeed=airspeed, span=span, **description)
+    return _modal_field(
+        t,
+        dt=dt,
+        duration=duration,
+        points=None if points is None else _points(points),
+        rotor=rotor,
+        modes=_count("modes", modes),
+        sweep_velocity=sweep_velocity,
+        seed=_count("seed", seed),
         realization=_count("realization", realization),
         common_noise=common_noise,
     )

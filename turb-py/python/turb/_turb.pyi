@@ -25,6 +25,7 @@ __all__ = [
     "coherence",
     "csd",
     "field",
+    "modal_field",
     "iris_ade",
     "lsim",
     "run_scenario",
@@ -202,6 +203,19 @@ def field(
     realization: int = 0,
     common_noise: Optional[str] = None,
 ) -> tuple[_F64, _F64]: ...
+def modal_field(
+    turbulence: Turbulence,
+    *,
+    dt: float,
+    duration: float,
+    points: Optional[list[tuple[str, float, float, float]]] = None,
+    rotor: Optional[tuple[float, int, float, list[float]]] = None,
+    modes: int = 256,
+    sweep_velocity: float = 0.0,
+    seed: int = 0,
+    realization: int = 0,
+    common_noise: Optional[str] = None,
+) -> tuple[_F64, list[str], _F64]: ...
 def welch(x: _F64, options: Any) -> tuple[_F64, _F64]: ...
 def csd(x: _F64, y: _F64, options: Any) -> tuple[_F64, npt.NDArray[np.complex128]]: ...
 def coherence(x: _F64, y: _F64, options: Any) -> tuple[_F64, _F64]: ...
