@@ -38,6 +38,7 @@ pub mod field;
 pub mod isotropic;
 pub mod modes;
 pub mod points;
+mod sincos;
 pub mod stations;
 pub mod synthesis;
 

@@ -40,6 +40,7 @@ use crate::cross::{CoherenceModel, Layout};
 use crate::error::{FieldError, Result, filled};
 use crate::field::FieldOptions;
 use crate::isotropic::Isotropic;
+use crate::sincos::sin_cos;
 use crate::stations::Station;
 use rand_distr::{Beta, Distribution, StandardNormal, UnitSphere};
 use rand_pcg::Pcg64;
@@ -235,15 +236,19 @@ fn check_names(stations: &[Station]) -> Result<()> {
     Ok(())
 }
 
-/// One realization's modes of one isotropic field (module docs), structure of arrays.
+/// One realization's modes of one isotropic field (module docs), structure of arrays: the
+/// wavevector, the frequency and the amplitudes per mode, and a scratch for the phases'
+/// sines and cosines.
 #[derive(Debug, Clone)]
 struct Modes {
     /// The component this set gives (per-component layout), or all three.
     component: Option<usize>,
-    k: Vec<[f64; 3]>,
+    k: [Vec<f64>; 3],
     omega: Vec<f64>,
-    a: Vec<[f64; 3]>,
-    b: Vec<[f64; 3]>,
+    a: [Vec<f64>; 3],
+    b: [Vec<f64>; 3],
+    sin: Vec<f64>,
+    cos: Vec<f64>,
 }
 
 impl Modes {
@@ -257,10 +262,16 @@ impl Modes {
         let nu = if field.model() == turb_spectra::Model::Dryden { 3.0 } else { 17.0 / 6.0 };
         let beta = Beta::new(2.5, nu - 2.5).expect("Beta(5/2, nu - 5/2) with nu > 5/2");
         let q = (1.5 * field.variance() / m as f64).sqrt();
-        let mut k = filled(m, [0.0; 3], "modes (--modes)")?;
-        let mut omega = filled(m, 0.0, "modes (--modes)")?;
-        let mut a = filled(m, [0.0; 3], "modes (--modes)")?;
-        let mut b = filled(m, [0.0; 3], "modes (--modes)")?;
+        let column = || filled(m, 0.0, "modes (--modes)");
+        let mut out = Self {
+            component,
+            k: [column()?, column()?, column()?],
+            omega: column()?,
+            a: [column()?, column()?, column()?],
+            b: [column()?, column()?, column()?],
+            sin: column()?,
+            cos: column()?,
+        };
         for n in 0..m {
             let magnitude = loop {
                 let y: f64 = beta.sample(rng);
@@ -276,32 +287,53 @@ impl Modes {
                 let dot = v[0] * e[0] + v[1] * e[1] + v[2] * e[2];
                 [0, 1, 2].map(|i| q * (v[i] - dot * e[i]))
             };
-            a[n] = project(normal(rng));
-            b[n] = project(normal(rng));
+            let (a, b) = (project(normal(rng)), project(normal(rng)));
             let w: f64 = StandardNormal.sample(rng);
-            omega[n] = w * magnitude * settings.sweep;
-            k[n] = e.map(|c| c * magnitude);
-        }
-        Ok(Self { component, k, omega, a, b })
-    }
-
-    /// Adds this set's velocity at air position `x` and time `t` to `out`.
-    fn add(&self, x: [f64; 3], t: f64, out: &mut [f64; 3]) {
-        let mut acc = [0.0; 3];
-        for n in 0..self.k.len() {
-            let k = self.k[n];
-            let phase = k[0] * x[0] + k[1] * x[1] + k[2] * x[2] - self.omega[n] * t;
-            let (s, c) = phase.sin_cos();
-            let (a, b) = (self.a[n], self.b[n]);
+            out.omega[n] = w * magnitude * settings.sweep;
             for i in 0..3 {
-                acc[i] += a[i] * c + b[i] * s;
+                out.k[i][n] = e[i] * magnitude;
+                out.a[i][n] = a[i];
+                out.b[i][n] = b[i];
             }
         }
-        match self.component {
-            None => (0..3).for_each(|i| out[i] += acc[i]),
-            Some(i) => out[i] += acc[i],
+        Ok(out)
+    }
+
+    /// Whether this set gives component `i`.
+    fn gives(&self, i: usize) -> bool {
+        self.component.is_none_or(|c| c == i)
+    }
+
+    /// Adds this set's velocity at air position `x` and time `t` to `out` (the components
+    /// `wanted`): the phases' sines and cosines in one vectorized pass
+    /// ([`crate::sincos`]), then the sums in four interleaved partial sums.
+    fn add(&mut self, x: [f64; 3], t: f64, wanted: [bool; 3], out: &mut [f64; 3]) {
+        let [kx, ky, kz] = &self.k;
+        let phases = kx.iter().zip(ky).zip(kz).zip(&self.omega);
+        for (((((kx, ky), kz), w), s), c) in phases.zip(&mut self.sin).zip(&mut self.cos) {
+            (*s, *c) = sin_cos(kx * x[0] + ky * x[1] + kz * x[2] - w * t);
+        }
+        for i in (0..3).filter(|&i| wanted[i] && self.gives(i)) {
+            out[i] += dot2(&self.a[i], &self.cos, &self.b[i], &self.sin);
         }
     }
+}
+
+/// `sum_n (a_n c_n + b_n s_n)` in four interleaved partial sums (a fixed order: the same
+/// result on every machine).
+fn dot2(a: &[f64], c: &[f64], b: &[f64], s: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let chunks = a.len() / 4;
+    for j in 0..chunks {
+        for l in 0..4 {
+            let n = 4 * j + l;
+            acc[l] += a[n] * c[n] + b[n] * s[n];
+        }
+    }
+    for n in 4 * chunks..a.len() {
+        acc[0] += a[n] * c[n] + b[n] * s[n];
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3])
 }
 
 /// One realization of a modal field, stepped in frames: allocation-free after its modes.
@@ -314,10 +346,16 @@ pub struct ModalStream<'a> {
 impl ModalStream<'_> {
     /// The velocity (length/s, body axes) of the air at air-relative position `x` (length)
     /// and time `t` (s).
-    pub fn velocity(&self, x: [f64; 3], t: f64) -> [f64; 3] {
+    pub fn velocity(&mut self, x: [f64; 3], t: f64) -> [f64; 3] {
+        self.components(x, t, [true; 3])
+    }
+
+    /// The components `wanted` of [`ModalStream::velocity`] (the others 0): a station that
+    /// needs only `w` skips the `u` and `v` mode sets of the per-component layout.
+    pub fn components(&mut self, x: [f64; 3], t: f64, wanted: [bool; 3]) -> [f64; 3] {
         let mut out = [0.0; 3];
-        for set in &self.sets {
-            set.add(x, t, &mut out);
+        for set in self.sets.iter_mut().filter(|s| (0..3).any(|i| wanted[i] && s.gives(i))) {
+            set.add(x, t, wanted, &mut out);
         }
         out
     }
@@ -333,7 +371,8 @@ impl ModalStream<'_> {
         let (dt, v) = (self.field.dt, self.field.airspeed);
         for frame in out.chunks_mut(c) {
             let t = self.step as f64 * dt;
-            for (station, values) in self.field.stations.iter().zip(frame.chunks_mut(3)) {
+            let stations = &self.field.stations;
+            for (station, values) in stations.iter().zip(frame.chunks_mut(3)) {
                 let s = station.motion.position(t);
                 let body = self.velocity([s[0] + v * t, s[1], s[2]], t);
                 values.copy_from_slice(&station.motion.to_frame(t, body));
