@@ -40,8 +40,8 @@ pub struct NoiseOptions {
     #[cfg_attr(feature = "clap", arg(long, default_value_t = 0, allow_hyphen_values = true))]
     pub seed: u64,
     /// Draw the noise of this stream instead of the command's own: another command's tag
-    /// (gust, field, ceti, wind, hybrid) or a scenario source's sources.NAME, for a paired comparison
-    /// with common random numbers [default: the command's tag]
+    /// (gust, field, field-modes, ceti, wind, hybrid) or a scenario source's sources.NAME, for
+    /// a paired comparison with common random numbers [default: the command's tag]
     #[cfg_attr(feature = "clap", arg(long, value_name = "STREAM"))]
     pub common_noise: Option<String>,
 }

@@ -6,10 +6,12 @@ pub enum FieldError {
     /// A parameter outside its valid range.
     #[error(transparent)]
     InvalidParameter(#[from] turb_names::InvalidParameter),
-    /// Two points of one name.
-    #[error("points[{index}].name '{name}' appears twice (first at points[{first}])")]
+    /// Two points (or stations) of one name.
+    #[error("{set}[{index}].name '{name}' appears twice (first at {set}[{first}])")]
     DuplicateName {
-        /// The point's name.
+        /// The set: `points` or `stations`.
+        set: &'static str,
+        /// The name.
         name: String,
         /// The later index.
         index: usize,

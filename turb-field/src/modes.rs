@@ -37,14 +37,14 @@
 //! isotropic field of its own sigma and L, the three drawn independently (three mode sets).
 
 use crate::cross::{CoherenceModel, Layout};
-use crate::error::{FieldError, Result, filled};
+use crate::error::{Result, filled};
 use crate::field::FieldOptions;
 use crate::isotropic::Isotropic;
+use crate::points::check_names;
 use crate::sincos::sin_cos;
 use crate::stations::Station;
 use rand_distr::{Beta, Distribution, StandardNormal, UnitSphere};
 use rand_pcg::Pcg64;
-use std::collections::HashMap;
 use turb_lti_sim::NoiseSource;
 use turb_names::{InvalidParameter, Params, non_negative, positive};
 use turb_spectra::{Specification, ValidTurbulence};
@@ -132,7 +132,7 @@ impl ValidModalField {
             let need = format!("between 1 and {MAX_MODES}");
             return Err(InvalidParameter::new("modes", need, settings.modes).into());
         }
-        check_names(&stations)?;
+        check_names(("stations", "station"), stations.iter().map(|s| s.name.as_str()))?;
         let moves = airspeed > 0.0 || settings.sweep > 0.0;
         if !moves && !stations.iter().any(|s| s.motion.rotates()) {
             let need = "> 0, or a sweep_velocity > 0, or rotating blade stations (a frozen \
@@ -214,26 +214,6 @@ impl ValidModalField {
         self.stream(realization)?.fill(&mut out)?;
         Ok(out)
     }
-}
-
-/// Station names non-empty, of letters, digits, `_ - .`, and unique.
-fn check_names(stations: &[Station]) -> Result<()> {
-    if stations.is_empty() {
-        return Err(InvalidParameter::new("stations", "at least one station", "none").into());
-    }
-    let mut seen: HashMap<&str, usize> = HashMap::new();
-    for (i, s) in stations.iter().enumerate() {
-        let ok = |c: char| c.is_ascii_alphanumeric() || "_-.".contains(c);
-        if s.name.is_empty() || !s.name.chars().all(ok) {
-            let need = "non-empty, of letters, digits, _ - .";
-            return Err(InvalidParameter::new(format!("stations[{i}].name"), need, &s.name).into());
-        }
-        if let Some(&first) = seen.get(s.name.as_str()) {
-            return Err(FieldError::DuplicateName { name: s.name.clone(), index: i, first });
-        }
-        seen.insert(&s.name, i);
-    }
-    Ok(())
 }
 
 /// One realization's modes of one isotropic field (module docs), structure of arrays: the
@@ -325,9 +305,9 @@ fn dot2(a: &[f64], c: &[f64], b: &[f64], s: &[f64]) -> f64 {
     let mut acc = [0.0; 4];
     let chunks = a.len() / 4;
     for j in 0..chunks {
-        for l in 0..4 {
+        for (l, acc) in acc.iter_mut().enumerate() {
             let n = 4 * j + l;
-            acc[l] += a[n] * c[n] + b[n] * s[n];
+            *acc += a[n] * c[n] + b[n] * s[n];
         }
     }
     for n in 4 * chunks..a.len() {

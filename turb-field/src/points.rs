@@ -31,21 +31,38 @@ pub const MAX_OFFSET: f64 = 1e9;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Points(Vec<Point>);
 
+/// Names of a set (`what = (plural, singular)`, e.g. `("points", "point")`): at least one,
+/// each non-empty, of letters, digits, `_`, `-` or `.`, and unique; the error names the
+/// index (`points[i].name`) and the value.
+pub(crate) fn check_names<'a>(
+    (plural, singular): (&'static str, &str),
+    names: impl Iterator<Item = &'a str>,
+) -> Result<()> {
+    let mut seen: HashMap<&str, usize> = HashMap::new();
+    for (i, name) in names.enumerate() {
+        let ok = |c: char| c.is_ascii_alphanumeric() || "_-.".contains(c);
+        if name.is_empty() || !name.chars().all(ok) {
+            let need = "non-empty, of letters, digits, _ - .";
+            return Err(InvalidParameter::new(format!("{plural}[{i}].name"), need, name).into());
+        }
+        if let Some(&first) = seen.get(name) {
+            let name = name.to_string();
+            return Err(FieldError::DuplicateName { set: plural, name, index: i, first });
+        }
+        seen.insert(name, i);
+    }
+    if seen.is_empty() {
+        let need = format!("at least one {singular}");
+        return Err(InvalidParameter::new(plural, need, "none").into());
+    }
+    Ok(())
+}
+
 impl Points {
     /// Checks `points` (the error names the point's index and the value).
     pub fn new(points: Vec<Point>) -> Result<Self> {
-        if points.is_empty() {
-            return Err(InvalidParameter::new("points", "at least one point", "none").into());
-        }
-        let mut seen: HashMap<&str, usize> = HashMap::new();
+        check_names(("points", "point"), points.iter().map(|p| p.name.as_str()))?;
         for (i, p) in points.iter().enumerate() {
-            let ok = |c: char| c.is_ascii_alphanumeric() || "_-.".contains(c);
-            if p.name.is_empty() || !p.name.chars().all(ok) {
-                let need = "non-empty, of letters, digits, _ - .";
-                return Err(
-                    InvalidParameter::new(format!("points[{i}].name"), need, &p.name).into()
-                );
-            }
             for (axis, v) in ["x", "y", "z"].iter().zip(p.offset) {
                 let name = format!("points[{i}].{axis}");
                 turb_names::finite(name.clone(), v)?;
@@ -56,10 +73,6 @@ impl Points {
                     );
                 }
             }
-            if let Some(&first) = seen.get(p.name.as_str()) {
-                return Err(FieldError::DuplicateName { name: p.name.clone(), index: i, first });
-            }
-            seen.insert(&p.name, i);
         }
         Ok(Self(points))
     }

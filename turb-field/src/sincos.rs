@@ -21,9 +21,6 @@
 /// `1.5 2^52`: adding and subtracting it rounds to the nearest integer.
 const ROUND: f64 = 6_755_399_441_055_744.0;
 
-/// `2 / pi`.
-const TWO_OVER_PI: f64 = 0.636_619_772_367_581_4;
-
 /// `pi / 2` in three parts of 33 bits (fdlibm's `pio2_1, pio2_2, pio2_3`).
 const PIO2_1: f64 = 1.570_796_326_734_125_6;
 const PIO2_2: f64 = 6.077_100_506_303_966e-11;
@@ -41,7 +38,7 @@ const S: [f64; 6] = [
 
 /// fdlibm's `__kernel_cos` coefficients.
 const C: [f64; 6] = [
-    4.166_666_666_666_660_2e-2,
+    4.166_666_666_666_66e-2,
     -1.388_888_888_887_411e-3,
     2.480_158_728_947_673e-5,
     -2.755_731_435_139_066_3e-7,
@@ -52,12 +49,12 @@ const C: [f64; 6] = [
 /// `(sin x, cos x)` (module docs): branch-free, for the vectorized loop.
 #[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    let n = (x * TWO_OVER_PI + ROUND) - ROUND;
+    let n = (x * std::f64::consts::FRAC_2_PI + ROUND) - ROUND;
     let r = ((x - n * PIO2_1) - n * PIO2_2) - n * PIO2_3;
     let z = r * r;
     let sin_r = r + r * z * (S[0] + z * (S[1] + z * (S[2] + z * (S[3] + z * (S[4] + z * S[5])))));
-    let cos_r =
-        1.0 - 0.5 * z + z * z * (C[0] + z * (C[1] + z * (C[2] + z * (C[3] + z * (C[4] + z * C[5])))));
+    let cos_r = 1.0 - 0.5 * z
+        + z * z * (C[0] + z * (C[1] + z * (C[2] + z * (C[3] + z * (C[4] + z * C[5])))));
     // the quadrant k = n mod 4 in {-2 .. 2}
     let k = n - 4.0 * ((0.25 * n + ROUND) - ROUND);
     let m = k.abs();
