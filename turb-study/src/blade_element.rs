@@ -64,6 +64,30 @@ impl BladeElement {
         6 * self.hubs.len()
     }
 
+    /// The blade stations of every blade-element rotor, in rotor order (for a field to check
+    /// what moves through it).
+    pub fn stations(&self) -> Vec<Station> {
+        self.sampling
+            .iter()
+            .flat_map(|s| match s {
+                Sampling::Blades { stations, .. } => stations.clone(),
+                Sampling::Hub => Vec::new(),
+            })
+            .collect()
+    }
+
+    /// The input names and units, in order: every hub's `u v w` (ft/s), then every disk's
+    /// `p q r` (rad/s), with the rotor labels.
+    pub fn inputs(&self) -> Vec<(String, String)> {
+        let hub = self.hubs.iter().flat_map(|h| {
+            ["u", "v", "w"].map(|c| (format!("{c}_{}", h.label), "ft/s".to_string()))
+        });
+        let disk = self.hubs.iter().flat_map(|h| {
+            ["p", "q", "r"].map(|c| (format!("{c}_{}", h.label), "rad/s".to_string()))
+        });
+        hub.chain(disk).collect()
+    }
+
     /// Whether rotor `i` is blade-element sampled.
     pub fn is_blade_element(&self, i: usize) -> bool {
         matches!(self.sampling.get(i), Some(Sampling::Blades { .. }))
@@ -82,7 +106,7 @@ impl BladeElement {
 
     /// The inputs at time `t` (s) into `out` (`6N`), from `velocity(x, t)`: the field's body
     /// `u v w` (ft/s) at body position `x` (ft) and time `t`.
-    pub fn inputs(
+    pub fn sample(
         &mut self,
         t: f64,
         mut velocity: impl FnMut([f64; 3], f64) -> [f64; 3],

@@ -322,7 +322,12 @@ impl Plan {
             let veh = &vehicles[&sim.vehicle];
             let input = &series[&sim.source];
             let out = match &s.sources[&sim.source] {
-                Source::Field(_) => simulate::per_rotor(k, input, (&s.vehicles[&sim.vehicle], veh)),
+                Source::Field(f) => simulate::per_rotor(
+                    k,
+                    input,
+                    (&s.vehicles[&sim.vehicle], veh),
+                    f.stations.is_some(),
+                ),
                 src => simulate::simulate(k, sim, input, matches!(src, Source::Ceti(_)), veh),
             }
             .context(|| format!("key 'simulations.{k}'"))?;

@@ -230,10 +230,28 @@ pub struct FieldSource {
     pub decay: Option<f64>,
     /// The synthesis block, s (default: the field's choice, `turb_field::ValidField::new`).
     pub block_s: Option<f64>,
+    /// Blade stations as fractions `r / R` in `(0, 1]`: blade-element sampling
+    /// ([`crate::blade_element`]) of the modal field; the channels are then each hub's
+    /// `u v w` (its normal component the disk's mean `w_0`) and each disk's rates
+    /// `p_LABEL q_LABEL r_LABEL` (rad/s). Absent: the field at the hubs.
+    pub stations: Option<Vec<f64>>,
+    /// Fourier modes per field of the modal field (default 256). Giving it, `stations` or
+    /// `sweep_velocity_ft_s` makes the field the modal one (`turb_field::modes`).
+    pub modes: Option<usize>,
+    /// The modal field's random-sweeping velocity, ft/s rms per component (default 0: frozen);
+    /// with it the turbulence's airspeed may be 0 (hover).
+    pub sweep_velocity_ft_s: Option<f64>,
     /// Seed (default: the scenario's).
     pub seed: Option<u64>,
     /// Draw the noise of the source of this name instead of this source's own.
     pub common_noise: Option<String>,
+}
+
+impl FieldSource {
+    /// Whether the field is the modal one (blade stations, modes or sweeping given).
+    pub fn is_modal(&self) -> bool {
+        self.stations.is_some() || self.modes.is_some() || self.sweep_velocity_ft_s.is_some()
+    }
 }
 
 /// `kind = "theoretical"`.

@@ -46,8 +46,14 @@ pub fn per_rotor(
     k: &str,
     input: &Signals,
     (spec, veh): (&crate::schema::VehicleSpec, &StudyVehicle),
+    blade_element: bool,
 ) -> Result<Signals> {
     let gusts = crate::sources::rotor_gusts(spec)?;
-    let sys = gusts.gust_system(&veh.closed).context(|| k.into())?;
+    let sys = if blade_element {
+        gusts.blade_element_system(&veh.closed)
+    } else {
+        gusts.gust_system(&veh.closed)
+    }
+    .context(|| k.into())?;
     Ok(turb_lti_sim::lsim_signals(&sys, input, None, turb_lti_sim::Interpolation::Foh)?)
 }

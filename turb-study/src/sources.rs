@@ -470,6 +470,102 @@ pub fn field_hubs(spec: &crate::schema::VehicleSpec) -> Result<Vec<turb_field::P
 /// `u_LABEL v_LABEL w_LABEL` (ft/s).
 pub fn field(
     f: &crate::schema::FieldSource,
+    model: &FieldModel,
+    t: &TheoreticalSource,
+) -> Result<(Signals, SourceRecord)> {
+    match model {
+        FieldModel::Veers(valid) => veers_field(f, valid, t),
+        FieldModel::Modal { field, blades } => modal_field(f, field, blades.clone(), t),
+    }
+}
+
+/// A field source's model, checked: the Veers field at the hubs, or the modal field at the
+/// hubs or (with blade stations) sampled at the blades ([`crate::blade_element`]).
+#[derive(Debug, Clone)]
+pub enum FieldModel {
+    /// The Veers field at the hubs.
+    Veers(turb_field::ValidField),
+    /// The modal field, with the blade-element sampling where stations are given.
+    Modal {
+        /// The field (its stations: the hubs, then the blade stations).
+        field: turb_field::ValidModalField,
+        /// The blade-element sampling.
+        blades: Option<crate::blade_element::BladeElement>,
+    },
+}
+
+/// The modal field's record: per step the hubs' `u v w`, or the blade-element inputs.
+fn modal_field(
+    f: &crate::schema::FieldSource,
+    field: &turb_field::ValidModalField,
+    blades: Option<crate::blade_element::BladeElement>,
+    t: &TheoreticalSource,
+) -> Result<(Signals, SourceRecord)> {
+    let hubs: Vec<&turb_field::Station> =
+        field.stations().iter().filter(|s| !s.motion.rotates()).collect();
+    let (names, units): (Vec<String>, Vec<String>) = match &blades {
+        Some(b) => b.inputs().into_iter().unzip(),
+        None => hubs
+            .iter()
+            .flat_map(|h| ["u", "v", "w"].map(|c| (format!("{c}_{}", h.name), "ft/s".into())))
+            .unzip(),
+    };
+    let (n, dt, v) = (field.samples(), field.dt(), field.airspeed());
+    let mut values = turb_field::error::filled(n * names.len(), 0.0, "field source record")?;
+    let mut stream = field.stream(0)?;
+    let mut blades = blades;
+    for (k, row) in values.chunks_mut(names.len()).enumerate() {
+        let time = k as f64 * dt;
+        let mut air = |x: [f64; 3], t: f64| stream.velocity([x[0] + v * t, x[1], x[2]], t);
+        match &mut blades {
+            Some(b) => b.sample(time, air, row)?,
+            None => {
+                for (h, out) in hubs.iter().zip(row.chunks_mut(3)) {
+                    out.copy_from_slice(&air(h.motion.position(time), time));
+                }
+            }
+        }
+    }
+    let frames: Vec<&[f64]> = values.chunks(names.len()).collect();
+    let series = Signals::from_frames(dt, names.clone(), units, &frames)
+        .map_err(turb_lti_sim::LtiError::from)?;
+    let mut rms = BTreeMap::new();
+    for (c, name) in names.iter().enumerate() {
+        let x: Vec<f64> = values.iter().skip(c).step_by(names.len()).copied().collect();
+        rms.insert(name.clone(), turb_analysis::rms(&x)?);
+    }
+    let p = TurbulenceParams::try_from(t)?;
+    let info = crate::summary::FieldSourceRecord {
+        model: t.model.name().into(),
+        turbulence: f.turbulence.clone(),
+        synthesis: "modes".into(),
+        coherence: turb_field::CoherenceModel::Isotropic.to_string(),
+        layout: layout_name(field.layout()),
+        sigma_ft_s: p.sigma(),
+        length_ft: p.length(),
+        airspeed_ft_s: crate::convert::airspeed_ft_s(t)?,
+        points: hubs.iter().map(|h| (h.name.clone(), h.motion.position(0.0))).collect(),
+        block_s: 0.0,
+        whole: true,
+        semidefinite_bins: 0,
+        modes: Some(field.settings().modes),
+        sweep_velocity_ft_s: Some(field.settings().sweep),
+        stations: f.stations.clone(),
+        rms_ft_s: rms,
+    };
+    Ok((series, SourceRecord::Field(info)))
+}
+
+fn layout_name(layout: turb_field::Layout) -> String {
+    match layout {
+        turb_field::Layout::Tensor => "tensor".into(),
+        turb_field::Layout::PerComponent => "per-component".into(),
+    }
+}
+
+/// The Veers field's record at the hubs.
+fn veers_field(
+    f: &crate::schema::FieldSource,
     valid: &turb_field::ValidField,
     t: &TheoreticalSource,
 ) -> Result<(Signals, SourceRecord)> {
@@ -490,11 +586,9 @@ pub fn field(
     let info = crate::summary::FieldSourceRecord {
         model: t.model.name().into(),
         turbulence: f.turbulence.clone(),
+        synthesis: "veers".into(),
         coherence: f.coherence.to_string(),
-        layout: match valid.spectra().layout() {
-            turb_field::Layout::Tensor => "tensor".into(),
-            turb_field::Layout::PerComponent => "per-component".into(),
-        },
+        layout: layout_name(valid.spectra().layout()),
         sigma_ft_s: p.sigma(),
         length_ft: p.length(),
         airspeed_ft_s: crate::convert::airspeed_ft_s(t)?,
@@ -502,6 +596,9 @@ pub fn field(
         block_s: valid.block() as f64 * valid.dt(),
         whole: valid.is_whole(),
         semidefinite_bins: record.diagnostics.semidefinite_bins,
+        modes: None,
+        sweep_velocity_ft_s: None,
+        stations: None,
         rms_ft_s: rms,
     };
     Ok((series, SourceRecord::Field(info)))

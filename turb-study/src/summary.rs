@@ -162,6 +162,9 @@ pub struct FieldSourceRecord {
     pub model: String,
     /// The theoretical source whose turbulence it has.
     pub turbulence: String,
+    /// `veers` (the field at the hubs, `turb_field::field`) or `modes` (the modal field,
+    /// `turb_field::modes`).
+    pub synthesis: String,
     /// The coherence model.
     pub coherence: String,
     /// `tensor` (the full 3N x 3N isotropic tensor) or `per-component`.
@@ -181,7 +184,14 @@ pub struct FieldSourceRecord {
     pub whole: bool,
     /// Frequency bins factored by eigendecomposition (not positive definite to Cholesky).
     pub semidefinite_bins: usize,
-    /// The realized RMS of each channel, ft/s, beside the analytic sigma of its component.
+    /// The modal field's modes per field (absent for Veers).
+    pub modes: Option<usize>,
+    /// The modal field's sweeping velocity, ft/s (absent for Veers).
+    pub sweep_velocity_ft_s: Option<f64>,
+    /// The blade stations, fractions of the radius (absent: the hubs).
+    pub stations: Option<Vec<f64>>,
+    /// The realized RMS of each channel (ft/s; rad/s for the disk rates), beside the analytic
+    /// sigma of its component.
     pub rms_ft_s: BTreeMap<String, f64>,
 }
 

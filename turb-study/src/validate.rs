@@ -37,7 +37,7 @@ pub struct Resolved {
     /// The model, grid and noise of each CETI source.
     pub cetis: BTreeMap<String, ValidCeti>,
     /// The checked field of each field source, at its vehicle's hubs.
-    pub fields: BTreeMap<String, turb_field::ValidField>,
+    pub fields: BTreeMap<String, crate::sources::FieldModel>,
 }
 
 /// [`validate`], keeping the checked values of the sources ([`Resolved`]).
@@ -289,7 +289,7 @@ fn field_source(
     s: &Scenario,
     r: &Refs,
     (k, f): (&str, &schema::FieldSource),
-) -> std::result::Result<turb_field::ValidField, String> {
+) -> std::result::Result<crate::sources::FieldModel, String> {
     r.theoretical(format!("sources.{k}.turbulence"), &f.turbulence)?;
     let schema::Source::Theoretical(t) = &s.sources[&f.turbulence] else { unreachable!() };
     if t.units() != Ok(turb_spectra::LengthUnit::Feet) {
@@ -299,19 +299,67 @@ fn field_source(
         ));
     }
     r.vehicle(format!("sources.{k}.vehicle"), &f.vehicle)?;
-    let hubs = crate::sources::field_hubs(&s.vehicles[&f.vehicle])
-        .map_err(|e| format!("key 'sources.{k}.vehicle': {e}"))?;
+    let spec = &s.vehicles[&f.vehicle];
+    let hubs =
+        crate::sources::field_hubs(spec).map_err(|e| format!("key 'sources.{k}.vehicle': {e}"))?;
+    let turbulence =
+        crate::convert::turbulence(t).map_err(|e| format!("key 'sources.{k}': {e}"))?;
+    let grid = (s.scenario.dt_s, checks::samples(s)?);
+    if f.is_modal() {
+        return modal_field_source(s, (k, f), (spec, hubs), turbulence, grid);
+    }
     let settings = turb_field::FieldSettings {
         coherence: f.coherence,
         decay: f.decay.unwrap_or(turb_field::FieldSettings::default().decay),
         block: f.block_s,
     };
-    let turbulence =
-        crate::convert::turbulence(t).map_err(|e| format!("key 'sources.{k}': {e}"))?;
-    let grid = (s.scenario.dt_s, checks::samples(s)?);
     turb_field::Points::new(hubs)
         .and_then(|p| turb_field::ValidField::new(turbulence, p, grid, s.noise_of(k), &settings))
+        .map(crate::sources::FieldModel::Veers)
         .map_err(|e| format!("key 'sources.{k}': {e}"))
+}
+
+/// A field source of the modal field: at the hubs, or at the blade stations of every rotor
+/// of 3 or more blades with `stations` (the rest at their hubs).
+fn modal_field_source(
+    s: &Scenario,
+    (k, f): (&str, &schema::FieldSource),
+    (spec, hubs): (&schema::VehicleSpec, Vec<turb_field::Point>),
+    turbulence: turb_spectra::ValidTurbulence,
+    grid: (f64, usize),
+) -> std::result::Result<crate::sources::FieldModel, String> {
+    let at = |key: &str, e: String| format!("key 'sources.{k}.{key}': {e}");
+    if f.coherence != turb_field::CoherenceModel::Isotropic {
+        return Err(at("coherence", "must be isotropic for the modal field".into()));
+    }
+    if f.block_s.is_some() || f.decay.is_some() {
+        let key = if f.block_s.is_some() { "block_s" } else { "decay" };
+        return Err(at(key, "the modal field has no blocks and no decay".into()));
+    }
+    let blades = match &f.stations {
+        Some(x) => {
+            let gusts =
+                crate::sources::rotor_gusts(spec).map_err(|e| at("vehicle", e.to_string()))?;
+            let b = crate::blade_element::BladeElement::new(&gusts, x);
+            Some(b.map_err(|e| at("stations", e.to_string()))?)
+        }
+        None => None,
+    };
+    // the stations the field checks (what moves through it): the hubs, and the blades
+    let mut stations =
+        turb_field::Station::fixed(hubs).map_err(|e| at("vehicle", e.to_string()))?;
+    if let Some(b) = &blades {
+        stations.extend(b.stations());
+    }
+    let d = turb_field::ModalSettings::default();
+    let settings = turb_field::ModalSettings {
+        modes: f.modes.unwrap_or(d.modes),
+        sweep: f.sweep_velocity_ft_s.unwrap_or(d.sweep),
+    };
+    let noise = s.noise_of(k);
+    let field = turb_field::ValidModalField::new(turbulence, stations, grid, noise, settings)
+        .map_err(|e| format!("key 'sources.{k}': {e}"))?;
+    Ok(crate::sources::FieldModel::Modal { field, blades })
 }
 
 fn vehicles(s: &Scenario) -> Check {

@@ -131,3 +131,89 @@ fn bad_field_sources_and_simulations_are_refused_naming_the_key() {
     let e = resolve(&metres).unwrap_err();
     assert!(e.contains("sources.field.turbulence"), "{e}");
 }
+
+/// With `stations` the source is the blade-element sampling of the modal field: its series is
+/// what `BladeElement` gives from the library's modal field at the same stations and stream,
+/// bit for bit, its channels the hubs' `u v w` and the disks' `p q r`; the simulation is
+/// `lsim` of the blade-element system of the closed loop on it.
+#[test]
+fn a_field_source_with_stations_is_the_blade_element_sampling_and_flies_it() {
+    let keys = "vehicle = \"quad\"\nstations = [0.5, 0.9]\nmodes = 32\nsweep_velocity_ft_s = 2.0";
+    let text = scenario("")
+        .replacen("vehicle = \"quad\"", keys, 1)
+        .replace("duration_s = 60.0", "duration_s = 5.0");
+    let results = resolve(&text).unwrap().execute(&mut |_| {}).unwrap();
+    let series = &results.series["field"];
+    let parts = turb_vehicles::presets::preset_parts("nasa-quad").unwrap().unwrap();
+    let gusts = parts.rotor_gusts(turb_vehicles::Fidelity::Flapping).unwrap();
+    let mut be = turb_study::blade_element::BladeElement::new(&gusts, &[0.5, 0.9]).unwrap();
+    let names: Vec<String> = be.inputs().into_iter().map(|(n, _)| n).collect();
+    assert_eq!(series.names(), names.as_slice());
+    assert_eq!(&names[12..15], ["p_rotor1", "q_rotor1", "r_rotor1"]);
+    // the library's modal field: the hubs and the blade stations checked, the source's stream
+    let s = turb_study::parse(&text, "s.toml").unwrap();
+    let turb_study::schema::Source::Theoretical(t) = &s.sources["vk"] else { panic!() };
+    let turbulence = turb_study::convert::turbulence(t).unwrap();
+    let hubs: Vec<turb_field::Point> = gusts
+        .hubs()
+        .iter()
+        .map(|h| turb_field::Point::new(h.label.clone(), h.position_ft))
+        .collect();
+    let mut stations = turb_field::Station::fixed(hubs).unwrap();
+    stations.extend(be.stations());
+    let settings = turb_field::ModalSettings { modes: 32, sweep: 2.0 };
+    let n = series.len();
+    let noise = NoiseSource::new(5, "sources.field");
+    let field =
+        turb_field::ValidModalField::new(turbulence, stations, (0.01, n), noise, settings).unwrap();
+    let mut stream = field.stream(0).unwrap();
+    let v = field.airspeed();
+    let mut expected = vec![0.0; n * be.width()];
+    for (k, row) in expected.chunks_mut(be.width()).enumerate() {
+        let time = k as f64 * 0.01;
+        be.sample(time, |x, t| stream.velocity([x[0] + v * t, x[1], x[2]], t), row).unwrap();
+    }
+    for (c, name) in names.iter().enumerate() {
+        let want: Vec<f64> = expected.iter().skip(c).step_by(names.len()).copied().collect();
+        assert_eq!(series.channel(name).unwrap(), want.as_slice(), "{name}");
+    }
+    let SourceRecord::Field(info) = &results.summary.sources["field"] else { panic!() };
+    assert_eq!(
+        (info.synthesis.as_str(), info.modes, info.stations.as_deref()),
+        ("modes", Some(32), Some(&[0.5, 0.9][..]))
+    );
+    // the simulation: the blade-element system of the closed loop on the record
+    let open = parts.at(turb_vehicles::Fidelity::Flapping).unwrap();
+    let (closed, _) = turb_vehicles::Stabilization::AttitudeHold.apply(&open).unwrap();
+    let sys = gusts.blade_element_system(&closed).unwrap();
+    let time: Vec<f64> = (0..n).map(|k| k as f64 * 0.01).collect();
+    let want = lsim(&sys, &expected, &time, None, Interpolation::Foh).unwrap();
+    let flown = &results.series["sim_field"];
+    let p = want.n_outputs;
+    for (o, name) in closed.output_names().iter().enumerate() {
+        let got = flown.channel(name).unwrap();
+        let scale = got.iter().fold(0.0_f64, |m, y| m.max(y.abs()));
+        assert!(scale > 0.0, "{name} does not respond");
+        for (k, y) in got.iter().enumerate() {
+            let w = want.outputs[k * p + o];
+            assert!((y - w).abs() <= 1e-12 * scale, "{name} at {k}: {y} vs {w}");
+        }
+    }
+}
+
+#[test]
+fn bad_modal_field_sources_are_refused_naming_the_key() {
+    let text = scenario("");
+    let at = "vehicle = \"quad\"\n\n[vehicles";
+    for (keys, needle) in [
+        ("stations = [0.5, 1.5]", "sources.field.stations"),
+        ("stations = [0.5]\ncoherence = \"iec\"", "sources.field.coherence"),
+        ("modes = 16\nblock_s = 10.0", "sources.field.block_s"),
+        ("modes = 0", "modes must be between 1 and"),
+        ("sweep_velocity_ft_s = -1.0", "sweep_velocity must be finite and >= 0"),
+    ] {
+        let bad = text.replacen(at, &format!("vehicle = \"quad\"\n{keys}\n\n[vehicles"), 1);
+        let e = resolve(&bad).err().unwrap_or_else(|| panic!("{keys} accepted"));
+        assert!(e.contains(needle), "{keys}: {e}");
+    }
+}
