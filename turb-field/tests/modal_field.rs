@@ -374,3 +374,29 @@ fn bad_configurations_are_refused_by_name() {
     let t = ValidTurbulence { airspeed: 0.0, ..turbulence };
     assert!(ValidModalField::new(t, stations, (0.01, 10), noise, ok).is_ok());
 }
+
+#[test]
+fn a_wanted_component_is_the_velocitys_bit_for_bit_in_both_layouts() {
+    let low = TurbulenceParams::low_altitude(
+        Specification::MilF8785C,
+        50.0,
+        25.3,
+        10.0,
+        LengthUnit::Feet,
+    )
+    .unwrap();
+    for params in [isotropic(1.0, 40.0), low] {
+        let f = modal(params, rotor(2), 10.0, 2.0, (0.01, 10));
+        let mut s = f.stream(1).unwrap();
+        for (x, t) in [([1.0, -2.0, 0.5], 0.3), ([40.0, 7.0, -3.0], 12.5)] {
+            let all = s.velocity(x, t);
+            for i in 0..3 {
+                let mut wanted = [false; 3];
+                wanted[i] = true;
+                let one = s.components(x, t, wanted);
+                assert_eq!(one[i], all[i], "{:?} component {i}", f.layout());
+                assert!((0..3).filter(|&j| j != i).all(|j| one[j] == 0.0));
+            }
+        }
+    }
+}

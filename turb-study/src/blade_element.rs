@@ -104,12 +104,14 @@ impl BladeElement {
             .sum()
     }
 
-    /// The inputs at time `t` (s) into `out` (`6N`), from `velocity(x, t)`: the field's body
-    /// `u v w` (ft/s) at body position `x` (ft) and time `t`.
+    /// The inputs at time `t` (s) into `out` (`6N`), from `velocity(x, t, wanted)`: the
+    /// field's body `u v w` (ft/s) at body position `x` (ft) and time `t`, of which only the
+    /// components `wanted` are read (at a blade station, those along the disk's normal; a
+    /// field may skip the others).
     pub fn sample(
         &mut self,
         t: f64,
-        mut velocity: impl FnMut([f64; 3], f64) -> [f64; 3],
+        mut velocity: impl FnMut([f64; 3], f64, [bool; 3]) -> [f64; 3],
         out: &mut [f64],
     ) -> Result<()> {
         let n = self.hubs.len();
@@ -122,14 +124,15 @@ impl BladeElement {
         }
         let (hubs, disks) = out.split_at_mut(3 * n);
         for (i, (hub, sampling)) in self.hubs.iter().zip(&self.sampling).enumerate() {
-            let at_hub = velocity(hub.position_ft, t);
+            let at_hub = velocity(hub.position_ft, t, [true; 3]);
             hubs[3 * i..3 * i + 3].copy_from_slice(&at_hub);
             disks[3 * i..3 * i + 3].fill(0.0);
             if let Sampling::Blades { stations, moments } = sampling {
                 let [e1, e2, n] = moments.axes();
+                let wanted = n.map(|c| c != 0.0);
                 let w = &mut self.scratch[..stations.len()];
                 for (v, s) in w.iter_mut().zip(stations) {
-                    let u = velocity(s.motion.position(t), t);
+                    let u = velocity(s.motion.position(t), t, wanted);
                     *v = u[0] * n[0] + u[1] * n[1] + u[2] * n[2];
                 }
                 let [w0, omega1, omega2] = moments.equivalent(t, w)?;

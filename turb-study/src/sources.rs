@@ -516,12 +516,14 @@ fn modal_field(
     let mut blades = blades;
     for (k, row) in values.chunks_mut(names.len()).enumerate() {
         let time = k as f64 * dt;
-        let mut air = |x: [f64; 3], t: f64| stream.velocity([x[0] + v * t, x[1], x[2]], t);
+        let mut air = |x: [f64; 3], t: f64, wanted: [bool; 3]| {
+            stream.components([x[0] + v * t, x[1], x[2]], t, wanted)
+        };
         match &mut blades {
             Some(b) => b.sample(time, air, row)?,
             None => {
                 for (h, out) in hubs.iter().zip(row.chunks_mut(3)) {
-                    out.copy_from_slice(&air(h.motion.position(time), time));
+                    out.copy_from_slice(&air(h.motion.position(time), time, [true; 3]));
                 }
             }
         }

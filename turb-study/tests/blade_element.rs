@@ -68,7 +68,7 @@ fn a_uniform_field_with_a_linear_gradient_flies_as_the_hub_model_with_the_equiva
         let (mut u_be, mut u_pt) = (Vec::new(), Vec::new());
         let mut row = vec![0.0; be.width()];
         for &t in &time {
-            be.sample(t, air, &mut row).unwrap();
+            be.sample(t, |x, t, _| air(x, t), &mut row).unwrap();
             let (v, w) = rigid(t);
             u_be.extend_from_slice(&row);
             u_pt.extend_from_slice(&[v[0], v[1], v[2], w[0], w[1], w[2]]);
@@ -99,7 +99,7 @@ fn a_wrong_buffer_is_refused() {
     let rotors = parts.rotor_gusts(Fidelity::Flapping).unwrap();
     let mut be = BladeElement::new(&rotors, &[0.5, 1.0]).unwrap();
     let mut short = vec![0.0; 5];
-    let e = be.sample(0.0, |_, _| [0.0; 3], &mut short).unwrap_err().to_string();
+    let e = be.sample(0.0, |_, _, _| [0.0; 3], &mut short).unwrap_err().to_string();
     assert_eq!(e, "out.len() must be 24 (6 per rotor), got 5");
     assert!(BladeElement::new(&rotors, &[1.5]).is_err());
 }

@@ -171,7 +171,10 @@ fn a_field_source_with_stations_is_the_blade_element_sampling_and_flies_it() {
     let mut expected = vec![0.0; n * be.width()];
     for (k, row) in expected.chunks_mut(be.width()).enumerate() {
         let time = k as f64 * 0.01;
-        be.sample(time, |x, t| stream.velocity([x[0] + v * t, x[1], x[2]], t), row).unwrap();
+        let air = |x: [f64; 3], t: f64, wanted: [bool; 3]| {
+            stream.components([x[0] + v * t, x[1], x[2]], t, wanted)
+        };
+        be.sample(time, air, row).unwrap();
     }
     for (c, name) in names.iter().enumerate() {
         let want: Vec<f64> = expected.iter().skip(c).step_by(names.len()).copied().collect();
