@@ -34,6 +34,12 @@ fn isotropic(sigma: f64, length: f64) -> TurbulenceParams {
         .unwrap()
 }
 
+/// The MIL-F-8785C low-altitude turbulence at 50 ft, W20 25.3 ft/s (per component).
+fn low_altitude_50ft() -> TurbulenceParams {
+    TurbulenceParams::low_altitude(Specification::MilF8785C, 50.0, 25.3, 10.0, LengthUnit::Feet)
+        .unwrap()
+}
+
 fn modal(
     params: TurbulenceParams,
     stations: Vec<Station>,
@@ -255,14 +261,7 @@ fn two_points_at_zero_lag_have_the_isotropic_tensor() {
 
 #[test]
 fn low_altitude_components_have_their_own_variance_and_are_uncorrelated() {
-    let params = TurbulenceParams::low_altitude(
-        Specification::MilF8785C,
-        50.0,
-        25.3,
-        10.0,
-        LengthUnit::Feet,
-    )
-    .unwrap();
+    let params = low_altitude_50ft();
     let sigma = params.sigma();
     let stations = Station::fixed(vec![Point::new("cg", [0.0; 3])]).unwrap();
     let f = modal(params, stations, 20.0, 0.0, (0.1, 200));
@@ -377,14 +376,7 @@ fn bad_configurations_are_refused_by_name() {
 
 #[test]
 fn a_wanted_component_is_the_velocitys_bit_for_bit_in_both_layouts() {
-    let low = TurbulenceParams::low_altitude(
-        Specification::MilF8785C,
-        50.0,
-        25.3,
-        10.0,
-        LengthUnit::Feet,
-    )
-    .unwrap();
+    let low = low_altitude_50ft();
     for params in [isotropic(1.0, 40.0), low] {
         let f = modal(params, rotor(2), 10.0, 2.0, (0.01, 10));
         let mut s = f.stream(1).unwrap();
