@@ -89,7 +89,15 @@ fn thesis_scenarios_run_and_their_files_are_consistent() {
     let runs = run_all(tmp.path());
     assert_eq!(
         runs.keys().cloned().collect::<Vec<_>>(),
-        ["iris", "nasa_quad", "rotor_field", "turbulence_components", "uam_climb", "uh60_ceti_ade"]
+        [
+            "blade_element",
+            "iris",
+            "nasa_quad",
+            "rotor_field",
+            "turbulence_components",
+            "uam_climb",
+            "uh60_ceti_ade"
+        ]
     );
     // The UAM climb's conditions: the trajectory's waypoints interpolated by hand (t = 15 s
     // is half way from (10 s, 10 ft) to (20 s, 100 ft); t = 58 s half way from (56 s,

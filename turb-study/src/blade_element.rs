@@ -111,11 +111,23 @@ impl BladeElement {
     pub fn sample(
         &mut self,
         t: f64,
-        mut velocity: impl FnMut([f64; 3], f64, [bool; 3]) -> [f64; 3],
+        velocity: impl FnMut([f64; 3], f64, [bool; 3]) -> [f64; 3],
         out: &mut [f64],
     ) -> Result<()> {
+        self.sample_with_hubs(t, velocity, out, None)
+    }
+
+    /// [`BladeElement::sample`], and where `hub_out` is given (`6N`) the hub-sampled inputs of
+    /// the same field beside it: every hub's `u v w` as sampled at the hub, no disk rates.
+    pub fn sample_with_hubs(
+        &mut self,
+        t: f64,
+        mut velocity: impl FnMut([f64; 3], f64, [bool; 3]) -> [f64; 3],
+        out: &mut [f64],
+        mut hub_out: Option<&mut [f64]>,
+    ) -> Result<()> {
         let n = self.hubs.len();
-        if out.len() != 6 * n {
+        if out.len() != 6 * n || hub_out.as_ref().is_some_and(|h| h.len() != 6 * n) {
             let got = out.len();
             return Err(StudyError::Invalid(format!(
                 "out.len() must be {} (6 per rotor), got {got}",
@@ -126,6 +138,10 @@ impl BladeElement {
         for (i, (hub, sampling)) in self.hubs.iter().zip(&self.sampling).enumerate() {
             let at_hub = velocity(hub.position_ft, t, [true; 3]);
             hubs[3 * i..3 * i + 3].copy_from_slice(&at_hub);
+            if let Some(h) = hub_out.as_deref_mut() {
+                h[3 * i..3 * i + 3].copy_from_slice(&at_hub);
+                h[3 * (n + i)..3 * (n + i) + 3].fill(0.0);
+            }
             disks[3 * i..3 * i + 3].fill(0.0);
             if let Sampling::Blades { stations, moments } = sampling {
                 let [e1, e2, n] = moments.axes();

@@ -89,6 +89,13 @@ pub fn check_study_sizes(s: &Scenario) -> std::result::Result<(), String> {
                 ));
             }
             Study::RotorField(_) => {}
+            Study::BladeElement(b) if b.realizations > MAX_REALIZATIONS => {
+                return Err(format!(
+                    "key 'studies.{k}.realizations': {} is above {MAX_REALIZATIONS}",
+                    b.realizations
+                ));
+            }
+            Study::BladeElement(_) => {}
             Study::IrisFrequencyResponse(f) => {
                 let [lo, hi] = f.omega_rad_s;
                 if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {

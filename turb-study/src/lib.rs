@@ -42,6 +42,7 @@ pub mod memory;
 pub mod noise;
 pub mod plan;
 pub mod results;
+pub mod rotor_blades;
 pub mod rotor_field;
 pub mod schema;
 pub mod sensitivity;

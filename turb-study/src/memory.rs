@@ -65,6 +65,9 @@ pub fn memory_estimate(s: &Scenario, states_of: &dyn Fn(&str) -> usize) -> (f64,
             Study::RotorField(f) => {
                 crate::rotor_field::memory_bytes(f, f.duration_s / s.scenario.dt_s, threads)
             }
+            Study::BladeElement(b) => {
+                crate::rotor_blades::memory_bytes(b, b.duration_s / s.scenario.dt_s, threads)
+            }
             _ => 4.0 * 48.0 * n,
         })
         .fold(0.0, f64::max);

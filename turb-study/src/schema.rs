@@ -52,8 +52,14 @@ impl Kinded for Source {
 
 impl Kinded for Study {
     const TABLE: &'static str = "studies";
-    const KINDS: &'static [&'static str] =
-        &["variance-vs-dt", "method-psd", "ceti-fit", "iris-frequency-response", "rotor-field"];
+    const KINDS: &'static [&'static str] = &[
+        "variance-vs-dt",
+        "method-psd",
+        "ceti-fit",
+        "iris-frequency-response",
+        "rotor-field",
+        "blade-element",
+    ];
     fn from_kind(kind: &str, v: toml::Value) -> Option<Result<Self, VariantError>> {
         Some(match kind {
             "variance-vs-dt" => variant(v).map(Study::VarianceVsDt),
@@ -64,6 +70,7 @@ impl Kinded for Study {
             "ceti-ade-sensitivity" => variant(v).map(Study::CetiAdeSensitivity),
             "ceti-extraction" => variant(v).map(Study::CetiExtraction),
             "rotor-field" => variant(v).map(Study::RotorField),
+            "blade-element" => variant(v).map(Study::BladeElement),
             _ => return None,
         })
     }
@@ -158,6 +165,7 @@ impl Scenario {
                 }
                 Study::MethodPsd(m) => m.duration_s = m.duration_s.min(max_duration_s),
                 Study::RotorField(r) => r.duration_s = r.duration_s.min(max_duration_s),
+                Study::BladeElement(b) => b.duration_s = b.duration_s.min(max_duration_s),
                 Study::CetiFit(_)
                 | Study::IrisFrequencyResponse(_)
                 | Study::CetiAdeFidelity(_)
@@ -683,6 +691,8 @@ pub enum Study {
     CetiExtraction(ExtractionStudy),
     /// `kind = "rotor-field"`.
     RotorField(RotorFieldStudy),
+    /// `kind = "blade-element"`.
+    BladeElement(BladeElementStudy),
 }
 
 /// `kind = "rotor-field"`: a multirotor preset flown through the correlated field at its
@@ -715,6 +725,41 @@ pub struct RotorFieldStudy {
     pub duration_s: f64,
     /// Independent realizations of each model at each altitude (>= 2).
     pub realizations: usize,
+}
+
+/// `kind = "blade-element"`: a rotorcraft preset flown through the modal field sampled at
+/// its hubs and at its blades, frozen and evolving, in hover and forward flight
+/// ([`crate::rotor_blades`]).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BladeElementStudy {
+    /// The theoretical source in ft (model, spec, altitude, W20 or severity, seed); its
+    /// airspeed is replaced by each of `airspeeds_ft_s`.
+    pub source: String,
+    /// The vehicle preset (one with a rotor model).
+    pub preset: String,
+    /// The fidelity level (default `flapping`: the flap states the disk rates drive).
+    #[serde(default = "default_flapping")]
+    pub level: turb_vehicles::Fidelity,
+    /// How the loop is closed: `mirror` (default) or `acah`.
+    #[serde(default = "default_stabilize", deserialize_with = "named")]
+    pub control_law: Stabilization,
+    /// Airspeeds, ft/s (each finite, >= 0, once; 0 is hover).
+    pub airspeeds_ft_s: Vec<f64>,
+    /// Blade stations, fractions `r / R` in `(0, 1]`.
+    pub stations: Vec<f64>,
+    /// Fourier modes per field (default 128).
+    pub modes: Option<usize>,
+    /// The evolving field's sweeping velocity, ft/s (> 0).
+    pub sweep_velocity_ft_s: f64,
+    /// Length of each realization, s.
+    pub duration_s: f64,
+    /// Independent realizations per airspeed (>= 2).
+    pub realizations: usize,
+}
+
+fn default_flapping() -> turb_vehicles::Fidelity {
+    turb_vehicles::Fidelity::Flapping
 }
 
 /// `kind = "variance-vs-dt"`.

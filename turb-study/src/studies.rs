@@ -59,6 +59,7 @@ pub fn run_study(
             crate::extraction::ceti_extraction(k, e, (s, &resolved.cetis[&e.ceti]))
         }
         Study::RotorField(f) => crate::rotor_field::rotor_field(k, f, s, stop),
+        Study::BladeElement(b) => crate::rotor_blades::blade_element(k, b, s, stop),
     }
 }
 

@@ -399,6 +399,8 @@ pub enum StudyRecord {
     CetiExtraction(ExtractionRecord),
     /// A `rotor-field` study.
     RotorField(RotorFieldRecord),
+    /// A `blade-element` study.
+    BladeElement(BladeElementRecord),
 }
 
 /// A multirotor flown through the field at its hubs against the point model
@@ -433,6 +435,71 @@ pub struct RotorFieldRecord {
     pub adequate_db: f64,
     /// One entry per altitude, in the study's order.
     pub cases: Vec<RotorFieldCase>,
+}
+
+/// A `blade-element` study ([`crate::rotor_blades`]).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct BladeElementRecord {
+    /// The preset.
+    pub preset: String,
+    /// The fidelity level.
+    pub level: String,
+    /// The control law.
+    pub control_law: String,
+    /// The rotors sampled at their blades (3 or more blades), by label.
+    pub blade_element_rotors: Vec<String>,
+    /// The blade stations, fractions of the radius.
+    pub stations: Vec<f64>,
+    /// Modes per field.
+    pub modes: usize,
+    /// The evolving field's sweeping velocity, ft/s.
+    pub sweep_velocity_ft_s: f64,
+    /// Intensities `[sigma_u, sigma_v, sigma_w]`, ft/s, and scale lengths, ft (MIL-F-8785C).
+    pub sigma_ft_s: [f64; 3],
+    /// Scale lengths `[L_u, L_v, L_w]`, ft.
+    pub length_ft: [f64; 3],
+    /// Realizations per airspeed, each of `duration_s`, the first `settle_s` dropped.
+    pub realizations: usize,
+    /// Length of each realization, s.
+    pub duration_s: f64,
+    /// Settling time dropped from each record, s.
+    pub settle_s: f64,
+    /// Per airspeed, in order.
+    pub cases: Vec<BladeElementCase>,
+}
+
+/// One airspeed of a `blade-element` study.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct BladeElementCase {
+    /// Airspeed, ft/s.
+    pub airspeed_ft_s: f64,
+    /// `frozen` and `evolving` (by name).
+    pub fields: BTreeMap<String, BladeElementField>,
+}
+
+/// One field (frozen or evolving) at one airspeed: per axis (by name) the comparison.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct BladeElementField {
+    /// `p q` (rad/s) and `phi theta` (rad), by name.
+    pub axes: BTreeMap<String, BladeElementAxis>,
+}
+
+/// One response axis: hub-sampled against blade-element sampled (common random numbers).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct BladeElementAxis {
+    /// The unit.
+    pub unit: String,
+    /// The RMS about the record mean, hub-sampled (none for a frozen field in hover, which
+    /// is constant at every hub).
+    pub rms_hub: Option<MeanSe>,
+    /// The RMS about the record mean, blade-element sampled.
+    pub rms_blade: MeanSe,
+    /// Per band of [`crate::rotor_blades::BANDS_HZ`] (by key), the paired per-realization
+    /// power ratio blade over hub, dB (none where the hub record is constant).
+    pub band_ratio_db: BTreeMap<String, Option<MeanSe>>,
+    /// Per band, whether blade-element sampling attenuates the band: the ratio below 0 dB by
+    /// more than 2 standard errors.
+    pub attenuated: BTreeMap<String, bool>,
 }
 
 /// One altitude of a `rotor-field` study.

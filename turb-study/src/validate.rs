@@ -449,6 +449,7 @@ fn studies(s: &Scenario, r: &Refs) -> Check {
             schema::Study::CetiAdeSensitivity(f) => sensitivity_study(k, f, s)?,
             schema::Study::CetiExtraction(e) => extraction_study(k, e, s)?,
             schema::Study::RotorField(f) => rotor_field_study(k, f, s)?,
+            schema::Study::BladeElement(b) => blade_element_study(k, b, s)?,
         }
     }
     Ok(())
@@ -513,6 +514,53 @@ fn extraction_study(k: &str, e: &schema::ExtractionStudy, s: &Scenario) -> Check
         ));
     }
     flown(k, e.realizations.unwrap_or(2), e.control_law)
+}
+
+fn blade_element_study(k: &str, b: &schema::BladeElementStudy, s: &Scenario) -> Check {
+    match s.sources.get(&b.source) {
+        Some(schema::Source::Theoretical(t)) if t.units() == Ok(turb_spectra::LengthUnit::Feet) => {
+        }
+        _ => {
+            return Err(format!(
+                "key 'studies.{k}.source': '{}' is not a theoretical source in ft",
+                b.source
+            ));
+        }
+    }
+    let parts = b.preset.parse::<turb_vehicles::Preset>().ok().and_then(|p| p.parts());
+    let Some(Ok(parts)) = parts else {
+        return Err(format!(
+            "key 'studies.{k}.preset': '{}' is not a preset with a rotor model ({})",
+            turb_output::limits::quoted(&b.preset),
+            turb_vehicles::Preset::NAMES.join(", ")
+        ));
+    };
+    if b.airspeeds_ft_s.is_empty() {
+        return Err(format!("key 'studies.{k}.airspeeds_ft_s': empty (list at least one)"));
+    }
+    let bad = b.airspeeds_ft_s.iter().enumerate().find(|(_, v)| !(v.is_finite() && **v >= 0.0));
+    if let Some((i, v)) = bad {
+        return Err(format!(
+            "key 'studies.{k}.airspeeds_ft_s': item {i} must be finite and >= 0, got {v}"
+        ));
+    }
+    let twice =
+        b.airspeeds_ft_s.iter().enumerate().find(|(i, v)| b.airspeeds_ft_s[..*i].contains(v));
+    if let Some((i, v)) = twice {
+        return Err(format!("key 'studies.{k}.airspeeds_ft_s': {v} appears twice (item {i})"));
+    }
+    let gusts = parts.rotor_gusts(b.level).map_err(|e| format!("key 'studies.{k}.level': {e}"))?;
+    crate::blade_element::BladeElement::new(&gusts, &b.stations)
+        .map_err(|e| format!("key 'studies.{k}.stations': {e}"))?;
+    if let Some(m) = b.modes.filter(|m| !(1..=turb_field::modes::MAX_MODES).contains(m)) {
+        return Err(format!(
+            "key 'studies.{k}.modes': must be between 1 and {}, got {m}",
+            turb_field::modes::MAX_MODES
+        ));
+    }
+    finite_positive(&format!("studies.{k}.sweep_velocity_ft_s"), b.sweep_velocity_ft_s)?;
+    finite_positive(&format!("studies.{k}.duration_s"), b.duration_s)?;
+    flown(k, b.realizations, b.control_law)
 }
 
 fn rotor_field_study(k: &str, f: &schema::RotorFieldStudy, s: &Scenario) -> Check {
