@@ -283,7 +283,7 @@ fn case(v: f64, runs: &[Run]) -> Result<BladeElementCase> {
         for (a, (axis, unit)) in AXES.iter().enumerate() {
             let ms =
                 |j: usize| runs.iter().map(|r| r.stats[f][j][a].mean_square).collect::<Vec<_>>();
-            let rms_hub = if constant_hubs { None } else { Some(rms_of(&ms(0))?) };
+            let rms_hub = if constant_hubs { None } else { Some(MeanSe::rms_of(&ms(0))?) };
             let mut band_ratio_db = BTreeMap::new();
             let mut attenuated = BTreeMap::new();
             for (i, (key, _)) in BANDS_HZ.iter().enumerate() {
@@ -307,7 +307,7 @@ fn case(v: f64, runs: &[Run]) -> Result<BladeElementCase> {
             let record = BladeElementAxis {
                 unit: unit.to_string(),
                 rms_hub,
-                rms_blade: rms_of(&ms(1))?,
+                rms_blade: MeanSe::rms_of(&ms(1))?,
                 band_ratio_db,
                 attenuated,
             };
@@ -316,18 +316,6 @@ fn case(v: f64, runs: &[Run]) -> Result<BladeElementCase> {
         fields.insert(name.to_string(), BladeElementField { axes });
     }
     Ok(BladeElementCase { airspeed_ft_s: v, fields })
-}
-
-/// The RMS `sqrt(mean(ms))` and its delta-method standard error.
-fn rms_of(ms: &[f64]) -> Result<MeanSe> {
-    let m = MeanSe::of(ms)?;
-    let rms = m.mean.sqrt();
-    let scale = 1.0 / (2.0 * rms.max(f64::MIN_POSITIVE));
-    Ok(MeanSe {
-        mean: rms,
-        standard_error: m.standard_error * scale,
-        standard_deviation: m.standard_deviation * scale,
-    })
 }
 
 /// The realization-mean PSD per field, sampling and axis.

@@ -404,19 +404,6 @@ fn point_gusts(case: &CaseModel, (cg, time): (&[f64], &[f64]), r: u64) -> Result
     Ok(out)
 }
 
-/// The RMS `sqrt(mean(ms))` and its delta-method standard error, from per-realization
-/// mean squares.
-fn rms_of(ms: &[f64]) -> Result<MeanSe> {
-    let m = MeanSe::of(ms)?;
-    let rms = m.mean.sqrt();
-    let scale = 1.0 / (2.0 * rms);
-    Ok(MeanSe {
-        mean: rms,
-        standard_error: m.standard_error * scale,
-        standard_deviation: m.standard_deviation * scale,
-    })
-}
-
 /// `int S dw` over the grid intervals inside `[lo, hi]` Hz (trapezoids).
 fn band_power(omega: &[f64], s: &[f64], [lo, hi]: [f64; 2]) -> f64 {
     let inside = |w: f64| (2.0 * PI * lo..=2.0 * PI * hi).contains(&w);
@@ -463,7 +450,7 @@ fn record(
             let mut axes = BTreeMap::new();
             for (a, (name, unit)) in AXES.iter().enumerate() {
                 let column = |m: usize| sim[m].iter().map(|x| x[a]).collect::<Vec<_>>();
-                let (rot, pt) = (rms_of(&column(0))?, rms_of(&column(1))?);
+                let (rot, pt) = (MeanSe::rms_of(&column(0))?, MeanSe::rms_of(&column(1))?);
                 axes.insert(
                     name.to_string(),
                     RotorFieldAxis {

@@ -566,6 +566,19 @@ impl MeanSe {
         let sd = turb_analysis::std(x, 1)?;
         Ok(MeanSe { mean, standard_error: sd / (x.len() as f64).sqrt(), standard_deviation: sd })
     }
+
+    /// The RMS `sqrt(mean(ms))` of per-realization mean squares `ms`, with the delta-method
+    /// standard error and spread (`/ (2 RMS)`; 0 for an RMS of 0 with no spread).
+    pub fn rms_of(ms: &[f64]) -> Result<Self, turb_analysis::AnalysisError> {
+        let m = MeanSe::of(ms)?;
+        let rms = m.mean.sqrt();
+        let scale = 1.0 / (2.0 * rms.max(f64::MIN_POSITIVE));
+        Ok(MeanSe {
+            mean: rms,
+            standard_error: m.standard_error * scale,
+            standard_deviation: m.standard_deviation * scale,
+        })
+    }
 }
 
 /// The CETI-ADE experiment across fidelity levels (`ceti-ade-fidelity`).
