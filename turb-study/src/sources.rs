@@ -501,8 +501,11 @@ fn modal_field(
     blades: Option<crate::blade_element::BladeElement>,
     t: &TheoreticalSource,
 ) -> Result<(Signals, SourceRecord)> {
-    let hubs: Vec<&turb_field::Station> =
-        field.stations().iter().filter(|s| !s.motion.rotates()).collect();
+    let hubs: Vec<&turb_field::Station> = field
+        .stations()
+        .iter()
+        .filter(|s| matches!(s.motion, turb_field::Motion::Fixed(_)))
+        .collect();
     let (names, units): (Vec<String>, Vec<String>) = match &blades {
         Some(b) => b.inputs().into_iter().unzip(),
         None => hubs
